@@ -1,0 +1,10 @@
+# pathctl benchmarks (Google Benchmark). Figures are quoted as ratios to
+# BM_BaselineKernel measured in the same run; see docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+
+function(pathctl_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pathctl::pathctl pathctl_warnings benchmark::benchmark_main)
+endfunction()
+
+pathctl_add_bench(pathctl_bench bench_core.cpp)

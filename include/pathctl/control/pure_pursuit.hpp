@@ -1,0 +1,130 @@
+// pathctl - Pure pursuit (Coulter 1992; thesis section 6.4.2).
+//
+// The robot drives the circular arc through its reference point, tangent to
+// its heading, that reaches the look-ahead point on the path. With alpha the
+// bearing of that point in the body frame and l_ah its distance (eq. 6.18):
+//   curvature k = 2 sin(alpha) / l_ah,
+//   unicycle / skid-steer / omni: omega = v k = 2 v sin(alpha) / l_ah,
+//   Ackermann (eq. 6.19): steer = atan(2 L sin(alpha) / l_ah),
+//   bi-steer  (eq. 6.20): steer = atan(L sin(alpha) / l_ah).
+// The look-ahead distance l = clamp(k_l |v|, l_min, l_max) is measured along
+// the path from the projection and interpolated; near the end the point
+// stays on the path end. Reverse sub-paths are driven backwards by running
+// the law on the flipped robot (heading + pi) and negating the speed.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/goal.hpp"
+
+namespace pathctl {
+
+/// Pure pursuit path follower for any model (Unicycle, SkidSteer, Bicycle,
+/// BiSteer, Omni): every model maps (speed, curvature) to its command.
+template <class Model>
+class PurePursuit {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+
+  /// Parameters with defaults; speeds in m/s, distances in m.
+  struct Params {
+    S speed{S(1.0)};              ///< desired speed v_ref [m/s], > 0 (capped at the model limit)
+    S lookahead_gain{S(0.8)};     ///< k_l in l = k_l |v| [s] (0.8 in the original code)
+    S lookahead_min{S(0.4)};      ///< l_min [m], > 0
+    S lookahead_max{S(6.0)};      ///< l_max [m], >= l_min
+    S max_lateral_accel{S(0)};    ///< v <= sqrt(a / |k|) when > 0 [m/s^2]; 0 disables
+    GoalApproach<S> goal{};       ///< stop at the end of the path
+    ProjectionParams<S> projection{};  ///< windowed projection settings
+
+    /// True when every parameter is in range.
+    bool valid() const noexcept {
+      return is_finite(speed) && speed > S(0) && is_finite(lookahead_gain) &&
+             lookahead_gain >= S(0) && is_finite(lookahead_min) && lookahead_min > S(0) &&
+             is_finite(lookahead_max) && lookahead_max >= lookahead_min &&
+             is_finite(max_lateral_accel) && max_lateral_accel >= S(0) && goal.valid();
+    }
+  };
+
+  /// Caller-owned state.
+  struct State {
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    Index target_segment{Polyline<S>::npos};  ///< lookup hint for the look-ahead point
+  };
+
+  explicit PurePursuit(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  const Model& model() const noexcept { return model_; }
+  /// True when model and parameters are valid; otherwise every step returns
+  /// Status::invalid_params and a stop.
+  bool valid() const noexcept { return valid_; }
+
+  /// One control step.
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) {
+      return detail::safe_output(model_, x, Status::invalid_input);
+    }
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+
+    const Direction dir = path.direction();
+    const Projection<S> proj = path.project(obs.pose.position(), st.hint, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir);
+    const S remaining = out.diag.remaining;
+    // Goal: within tolerance of the end along the path (past the end counts
+    // as remaining = 0) and near the path laterally; a robot far away from
+    // the end is driven back to it instead.
+    if (p_.goal.reached(remaining) && std::abs(proj.lateral) <= p_.lookahead_max) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+
+    const S v_max = std::min(p_.speed, model_.max_speed());
+    S v = std::min(v_max, p_.goal.limit(remaining, v_max));
+    const S l = clamp(p_.lookahead_gain * v, p_.lookahead_min, p_.lookahead_max);
+    const PathPoint<S> target = path.at(std::min(proj.s + l, path.length()), st.target_segment);
+    st.target_segment = target.segment;
+
+    // Bearing of the look-ahead point from the (flipped when reversing) robot.
+    const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+    const Vec2<S> b = to_body(drive, target.position());
+    // Distance guarded below by l_min / 2 so the curvature stays bounded when
+    // the point is the path end and the robot is almost there.
+    const S l_ah = std::max(b.norm(), p_.lookahead_min / S(2));
+    const S sin_alpha = b.norm() > tiny<S>() ? b.y / b.norm() : S(0);
+    S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
+    if (p_.max_lateral_accel > S(0) && std::abs(kappa) > tiny<S>()) {
+      v = std::min(v, std::sqrt(p_.max_lateral_accel / std::abs(kappa)));
+    }
+    // Reverse: the real robot moves with -v; its curvature is -kappa.
+    const S sgn = direction_sign<S>(dir);
+    out.command = model_.from_curvature(sgn * v, sgn * kappa, x);
+    out.diag.v = sgn * v;
+    out.diag.omega = v * kappa;
+    out.status = proj.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

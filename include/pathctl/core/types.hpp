@@ -1,0 +1,118 @@
+// pathctl - planar geometry value types.
+//
+// Frames: world frame x/y with heading theta counter-clockwise from +x; body
+// frame x forward, y left. Units: metres, radians, seconds.
+#pragma once
+
+#include <cmath>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+
+namespace pathctl {
+
+/// A 2-D vector or point [m].
+template <class S>
+struct Vec2 {
+  S x{0};  ///< x component [m]
+  S y{0};  ///< y component [m]
+
+  constexpr Vec2() noexcept = default;
+  constexpr Vec2(S x_, S y_) noexcept : x(x_), y(y_) {}
+
+  constexpr Vec2 operator+(const Vec2& o) const noexcept { return {x + o.x, y + o.y}; }
+  constexpr Vec2 operator-(const Vec2& o) const noexcept { return {x - o.x, y - o.y}; }
+  constexpr Vec2 operator*(S k) const noexcept { return {x * k, y * k}; }
+  constexpr Vec2 operator-() const noexcept { return {-x, -y}; }
+  Vec2& operator+=(const Vec2& o) noexcept {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  /// Dot product.
+  constexpr S dot(const Vec2& o) const noexcept { return x * o.x + y * o.y; }
+  /// z component of the 3-D cross product (positive when o is left of this).
+  constexpr S cross(const Vec2& o) const noexcept { return x * o.y - y * o.x; }
+  /// Squared Euclidean norm [m^2].
+  constexpr S squared_norm() const noexcept { return x * x + y * y; }
+  /// Euclidean norm [m].
+  S norm() const noexcept { return std::hypot(x, y); }
+};
+
+/// Distance between two points [m].
+template <class S>
+inline S distance(const Vec2<S>& a, const Vec2<S>& b) noexcept {
+  return (a - b).norm();
+}
+
+/// A planar pose in the world frame: position [m] and heading [rad].
+template <class S>
+struct Pose2 {
+  S x{0};      ///< x position [m]
+  S y{0};      ///< y position [m]
+  S theta{0};  ///< heading, counter-clockwise from world +x [rad]
+
+  /// Position as a vector [m].
+  constexpr Vec2<S> position() const noexcept { return {x, y}; }
+  /// True when every component is finite.
+  bool is_finite() const noexcept { return all_finite(x, y, theta); }
+};
+
+/// A planar body twist: velocities expressed in the body frame.
+template <class S>
+struct Twist2 {
+  S vx{0};     ///< forward velocity [m/s]
+  S vy{0};     ///< lateral velocity, positive to the left [m/s]
+  S omega{0};  ///< yaw rate, counter-clockwise positive [rad/s]
+
+  /// True when every component is finite.
+  bool is_finite() const noexcept { return all_finite(vx, vy, omega); }
+};
+
+/// Express a world point in the body frame of pose p.
+template <class S>
+inline Vec2<S> to_body(const Pose2<S>& p, const Vec2<S>& world) noexcept {
+  const S c = std::cos(p.theta), s = std::sin(p.theta);
+  const S dx = world.x - p.x, dy = world.y - p.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+/// Express a body-frame point of pose p in the world frame.
+template <class S>
+inline Vec2<S> to_world(const Pose2<S>& p, const Vec2<S>& body) noexcept {
+  const S c = std::cos(p.theta), s = std::sin(p.theta);
+  return {p.x + c * body.x - s * body.y, p.y + s * body.x + c * body.y};
+}
+
+/// Rotate a vector by angle a [rad].
+template <class S>
+inline Vec2<S> rotate(const Vec2<S>& v, S a) noexcept {
+  const S c = std::cos(a), s = std::sin(a);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+/// The pose reached by moving with a constant body twist for dt seconds: the
+/// exact SE(2) exponential (a circular arc, a straight line when omega = 0).
+/// Small |omega dt| uses series expansions so that the result is exact to
+/// rounding and has no 0/0.
+template <class S>
+inline Pose2<S> integrate_twist(const Pose2<S>& p, const Twist2<S>& t, S dt) noexcept {
+  const S a = t.omega * dt;
+  S sa_over_a;      // sin(a) / a
+  S one_minus_ca;   // (1 - cos(a)) / a
+  if (std::abs(a) < (sizeof(S) == 4 ? S(1e-2) : S(1e-4))) {
+    const S a2 = a * a;
+    sa_over_a = S(1) - a2 / S(6) + a2 * a2 / S(120);
+    one_minus_ca = a * (S(0.5) - a2 / S(24) + a2 * a2 / S(720));
+  } else {
+    sa_over_a = std::sin(a) / a;
+    one_minus_ca = (S(1) - std::cos(a)) / a;
+  }
+  // Displacement in the body frame at the start of the interval.
+  const S dx_b = dt * (t.vx * sa_over_a - t.vy * one_minus_ca);
+  const S dy_b = dt * (t.vx * one_minus_ca + t.vy * sa_over_a);
+  const Vec2<S> w = rotate(Vec2<S>{dx_b, dy_b}, p.theta);
+  return {p.x + w.x, p.y + w.y, wrap_angle(p.theta + a)};
+}
+
+}  // namespace pathctl

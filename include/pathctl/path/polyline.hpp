@@ -1,0 +1,619 @@
+// pathctl - Polyline: the reference path type.
+//
+// A Polyline stores vertices with their cumulative arc length s, tangent
+// heading theta, curvature kappa = d theta / ds and its derivative dkappa/ds.
+// Positions between vertices are linear, heading and curvature are
+// interpolated, and projection is exact onto the segments.
+//
+// The path interface that controllers use (any path type offering the same
+// members works with every controller):
+//   length(), direction(), size(), at(s, hint), project(point, hint, params),
+//   front(), back(), vertex(i).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+
+namespace pathctl {
+
+/// Which way the robot drives along a path: with its nose along the path
+/// tangent (forward) or against it (reverse).
+enum class Direction { forward, reverse };
+
+/// +1 for forward, -1 for reverse.
+template <class S>
+constexpr S direction_sign(Direction d) noexcept {
+  return d == Direction::forward ? S(1) : S(-1);
+}
+
+/// A point on a path with its differential geometry.
+template <class S>
+struct PathPoint {
+  S s{0};        ///< arc length from the start [m]
+  S x{0};        ///< position x [m]
+  S y{0};        ///< position y [m]
+  S theta{0};    ///< tangent heading [rad]
+  S kappa{0};    ///< curvature d theta / ds [1/m], positive turning left
+  S dkappa{0};   ///< d kappa / ds [1/m^2]
+  Index segment{0};  ///< index of the segment that holds the point
+
+  /// Position as a vector [m].
+  constexpr Vec2<S> position() const noexcept { return {x, y}; }
+};
+
+/// A vertex given with exact geometry (used by analytic shapes and splines).
+template <class S>
+struct PathSample {
+  S x{0};       ///< position x [m]
+  S y{0};       ///< position y [m]
+  S theta{0};   ///< tangent heading [rad]
+  S kappa{0};   ///< curvature [1/m]
+  S dkappa{0};  ///< d kappa / ds [1/m^2]
+};
+
+/// Options for building a Polyline.
+template <class S>
+struct PolylineOptions {
+  /// Consecutive points closer than this are merged [m].
+  S min_spacing{std::is_same<S, float>::value ? S(1e-4) : S(1e-7)};
+  /// Driving direction along the path.
+  Direction direction{Direction::forward};
+};
+
+/// Parameters of the windowed projection.
+template <class S>
+struct ProjectionParams {
+  /// Arc length behind the hint that the windowed search may go back [m].
+  S window_back{S(0.3)};
+  /// Arc length ahead of the hint that the windowed search always covers [m].
+  /// The window grows by `motion_gain` times the distance the queried point
+  /// moved since the previous call, so fast robots and slow loops are covered
+  /// (the projection moves at most m / (1 - d kappa) for a motion m).
+  S window_ahead{S(0.6)};
+  /// Growth of the forward window per metre of motion since the last call [-].
+  S motion_gain{S(3)};
+  /// Upper bound on the segments scanned by the windowed search, so that the
+  /// cost of a step stays bounded on very densely sampled paths.
+  Index max_window_segments{2048};
+  /// When the windowed match is farther than this from the robot, a global
+  /// search runs [m].
+  S reacquire_distance{S(1.0)};
+  /// The global match replaces the windowed one only when it is closer by at
+  /// least this margin [m] (hysteresis against flicker near crossings).
+  S reacquire_margin{S(0.5)};
+  /// Global searches treat matches within this distance of the best one as
+  /// ties and take the one nearest in arc length to the hint (to s = 0 on the
+  /// first call), so overlaid laps and crossings resolve to progress [m].
+  S tie_margin{S(0.25)};
+};
+
+/// Caller-owned state of the windowed projection: the last projection.
+template <class S>
+struct ProjectionHint {
+  S s{0};              ///< arc length of the last projection [m]
+  Index segment{0};    ///< segment of the last projection
+  Vec2<S> position{};  ///< the point projected last time [m]
+  bool valid{false};   ///< false until the first projection
+};
+
+/// Result of projecting a point onto a path.
+template <class S>
+struct Projection {
+  S s{0};            ///< arc length of the closest point [m]
+  Vec2<S> point{};   ///< closest point on the path [m]
+  S theta{0};        ///< path heading at the closest point [rad]
+  S kappa{0};        ///< path curvature at the closest point [1/m]
+  S dkappa{0};       ///< d kappa / ds at the closest point [1/m^2]
+  S lateral{0};      ///< signed lateral error, positive left of the path [m]
+  S along{0};        ///< along-track offset in the path frame (non-zero beyond the ends) [m]
+  S distance{0};     ///< Euclidean distance to the closest point [m]
+  Index segment{0};  ///< segment holding the closest point
+  bool reacquired{false};  ///< true when the global search supplied the result
+};
+
+/// A planar path made of straight segments between vertices.
+template <class S>
+class Polyline {
+ public:
+  /// An empty path (size() == 0). Use create() to build a real one.
+  Polyline() = default;
+
+  /// Build a path from waypoints [m]. Consecutive near-duplicates are dropped;
+  /// heading, curvature (Menger curvature, exact on circles for any spacing)
+  /// and its derivative are computed. Fails with a message when fewer than two
+  /// distinct finite points remain.
+  static Result<Polyline> create(const std::vector<Vec2<S>>& waypoints,
+                                 const PolylineOptions<S>& options = {}) {
+    std::vector<PathSample<S>> samples;
+    samples.reserve(waypoints.size());
+    for (Index i = 0; i < waypoints.size(); ++i) {
+      const auto& w = waypoints[i];
+      if (!all_finite(w.x, w.y)) {
+        return make_error(Status::invalid_input,
+                          "waypoint " + std::to_string(i) + " is not finite");
+      }
+      samples.push_back({w.x, w.y, S(0), S(0), S(0)});
+    }
+    Polyline p;
+    Error e = p.assign(samples, options, /*exact_geometry=*/false);
+    if (e.code != Status::ok) {
+      return e;
+    }
+    return p;
+  }
+
+  /// Build a path from samples whose heading, curvature and curvature
+  /// derivative are known exactly (analytic shapes, splines). Positions are
+  /// connected by straight segments; near-duplicates are dropped.
+  static Result<Polyline> create_from_samples(const std::vector<PathSample<S>>& samples,
+                                              const PolylineOptions<S>& options = {}) {
+    for (Index i = 0; i < samples.size(); ++i) {
+      const auto& w = samples[i];
+      if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
+        return make_error(Status::invalid_input,
+                          "sample " + std::to_string(i) + " is not finite");
+      }
+    }
+    Polyline p;
+    Error e = p.assign(samples, options, /*exact_geometry=*/true);
+    if (e.code != Status::ok) {
+      return e;
+    }
+    return p;
+  }
+
+  /// Number of vertices (0 for an empty path).
+  Index size() const noexcept { return v_.size(); }
+  /// Number of segments.
+  Index segments() const noexcept { return v_.empty() ? 0 : v_.size() - 1; }
+  /// True when the path has no segment.
+  bool empty() const noexcept { return v_.size() < 2; }
+  /// Total arc length [m].
+  S length() const noexcept { return v_.empty() ? S(0) : v_.back().s; }
+  /// Driving direction along this path.
+  Direction direction() const noexcept { return direction_; }
+  /// Set the driving direction.
+  void set_direction(Direction d) noexcept { direction_ = d; }
+  /// Largest |kappa| over the vertices [1/m].
+  S max_abs_curvature() const noexcept { return max_abs_kappa_; }
+
+  /// Vertex i with its geometry. Requires i < size().
+  PathPoint<S> vertex(Index i) const noexcept {
+    const Vertex& a = v_[i];
+    return {a.s, a.x, a.y, a.theta, a.kappa, a.dkappa, i + 1 < v_.size() ? i : (i > 0 ? i - 1 : 0)};
+  }
+  /// First vertex. Requires !empty().
+  PathPoint<S> front() const noexcept { return vertex(0); }
+  /// Last vertex. Requires !empty().
+  PathPoint<S> back() const noexcept { return vertex(v_.size() - 1); }
+
+  /// The point at arc length s [m], clamped to [0, length()]. Position is
+  /// linear between vertices; heading and curvature are interpolated. The
+  /// optional segment hint (for example the previous result's segment) makes
+  /// the lookup O(1) for nearby s; without it the lookup is a binary search.
+  PathPoint<S> at(S s, Index hint = npos) const noexcept {
+    if (v_.empty()) {
+      return {};
+    }
+    if (v_.size() == 1 || !is_finite(s)) {
+      return vertex(0);
+    }
+    s = clamp(s, S(0), length());
+    const Index i = locate(s, hint);
+    return interpolate(i, s);
+  }
+
+  /// Project point p onto the path. The search covers an arc-length window
+  /// around the caller-owned hint (so it never jumps across a crossing or to
+  /// the far side of a U-turn) and falls back to a global search, pruned by
+  /// chunk bounding boxes, when the robot is farther than
+  /// params.reacquire_distance from the windowed match or the hint is not yet
+  /// valid. The hint is updated. Requires !empty() and finite p.
+  Projection<S> project(const Vec2<S>& p, ProjectionHint<S>& hint,
+                        const ProjectionParams<S>& params = {}) const noexcept {
+    Projection<S> best;
+    if (empty()) {
+      return best;
+    }
+    Candidate c;
+    bool reacquired = false;
+    if (hint.valid) {
+      c = window_search(p, hint, params);
+      if (std::sqrt(c.d2) > params.reacquire_distance) {
+        Candidate g = global_search(p, c);
+        if (std::sqrt(g.d2) + params.reacquire_margin < std::sqrt(c.d2)) {
+          c = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, hint.s, g), params);
+          reacquired = true;
+        }
+      }
+    } else {
+      // First acquisition: among near-equal candidates (overlaid laps, the
+      // crossing of a figure eight) take the one earliest along the path.
+      const Candidate g = global_search(p, Candidate{});
+      c = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, S(0), g), params);
+    }
+    best = finish(p, c);
+    best.reacquired = reacquired;
+    hint.s = best.s;
+    hint.segment = best.segment;
+    hint.position = p;
+    hint.valid = true;
+    return best;
+  }
+
+  /// The globally closest point (no hint, no tie-breaking): a scan of every
+  /// segment, pruned by chunk bounding boxes. Requires !empty().
+  Projection<S> project_global(const Vec2<S>& p) const noexcept {
+    if (empty()) {
+      return {};
+    }
+    return finish(p, global_search(p, Candidate{}));
+  }
+
+  /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
+  /// the discrete curvature measure of eq. 3.6 made independent of how densely
+  /// this path is sampled.
+  S curvature_sum(S s0, S lookahead, S spacing, Index hint = npos) const noexcept {
+    if (empty() || !(spacing > S(0)) || !(lookahead > S(0))) {
+      return S(0);
+    }
+    const S s1 = std::min(s0 + lookahead, length());
+    S sum = S(0);
+    Index h = hint;
+    for (S s = s0; s <= s1 + tiny<S>(); s += spacing) {
+      const PathPoint<S> q = at(s, h);
+      h = q.segment;
+      sum += std::abs(q.kappa);
+    }
+    return sum;
+  }
+
+  /// Vertex positions [m] (for drawing and export; allocates).
+  std::vector<Vec2<S>> points() const {
+    std::vector<Vec2<S>> out;
+    out.reserve(v_.size());
+    for (const auto& a : v_) {
+      out.push_back({a.x, a.y});
+    }
+    return out;
+  }
+
+  /// Marker for "no hint".
+  static constexpr Index npos = static_cast<Index>(-1);
+
+ private:
+  struct Vertex {
+    S x, y, s, theta, kappa, dkappa;
+  };
+  struct Segment {
+    S ux, uy;  // unit direction
+    S len;     // length [m]
+    S inv_len; // 1 / length [1/m]
+  };
+  struct Box {
+    S xmin, ymin, xmax, ymax;
+  };
+  struct Candidate {
+    S d2{std::numeric_limits<S>::max()};
+    Index seg{0};
+    S t{0};  // fraction along the segment
+  };
+  static constexpr Index kChunk = 32;
+
+  Error assign(const std::vector<PathSample<S>>& in, const PolylineOptions<S>& opt,
+                bool exact_geometry) {
+    direction_ = opt.direction;
+    v_.clear();
+    v_.reserve(in.size());
+    const S min_d2 = sq(std::max(opt.min_spacing, S(0)));
+    for (const auto& w : in) {
+      if (!v_.empty() && sq(w.x - v_.back().x) + sq(w.y - v_.back().y) <= min_d2) {
+        continue;  // drop consecutive (near-)duplicates
+      }
+      v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
+    }
+    if (in.empty()) {
+      v_.clear();
+      return make_error(Status::empty_path, "no waypoints given");
+    }
+    if (v_.size() < 2) {
+      v_.clear();
+      return make_error(Status::degenerate_path,
+                        "fewer than two distinct points (" + std::to_string(in.size()) +
+                            " given, all within " + std::to_string(opt.min_spacing) +
+                            " m of their predecessor)");
+    }
+    const Index n = v_.size();
+    seg_.resize(n - 1);
+    // Cumulative arc length in double-width accumulation to keep float paths
+    // accurate over hundreds of metres.
+    double acc = 0.0;
+    for (Index i = 0; i + 1 < n; ++i) {
+      const S dx = v_[i + 1].x - v_[i].x, dy = v_[i + 1].y - v_[i].y;
+      const S len = std::hypot(dx, dy);
+      seg_[i] = {dx / len, dy / len, len, S(1) / len};
+      v_[i].s = static_cast<S>(acc);
+      acc += static_cast<double>(len);
+    }
+    v_[n - 1].s = static_cast<S>(acc);
+    if (!exact_geometry) {
+      compute_geometry();
+    }
+    max_abs_kappa_ = S(0);
+    for (const auto& a : v_) {
+      max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(a.kappa));
+    }
+    build_boxes();
+    return Error{Status::ok, {}};
+  }
+
+  // Heading, curvature and its derivative from positions only.
+  void compute_geometry() {
+    const Index n = v_.size();
+    auto seg_heading = [&](Index i) { return std::atan2(seg_[i].uy, seg_[i].ux); };
+    v_[0].theta = seg_heading(0);
+    v_[n - 1].theta = seg_heading(n - 2);
+    for (Index i = 1; i + 1 < n; ++i) {
+      const S h0 = seg_[i - 1].len, h1 = seg_[i].len;
+      const S t0 = seg_heading(i - 1);
+      const S turn = angle_diff(seg_heading(i), t0);
+      // On a circle the chord direction is the tangent at the arc midpoint,
+      // so the vertex tangent splits the turn in proportion to the chords.
+      v_[i].theta = wrap_angle(t0 + turn * h0 / (h0 + h1));
+      // Menger curvature: 2 * cross(b - a, c - b) / (|ab| |bc| |ca|).
+      const S ax = v_[i - 1].x, ay = v_[i - 1].y, bx = v_[i].x, by = v_[i].y;
+      const S cx = v_[i + 1].x, cy = v_[i + 1].y;
+      const S cr = (bx - ax) * (cy - by) - (by - ay) * (cx - bx);
+      const S ac = std::hypot(cx - ax, cy - ay);
+      const S denom = h0 * h1 * ac;
+      v_[i].kappa = denom > S(0) ? S(2) * cr / denom : S(0);
+    }
+    // The Menger circle through vertices at s_i - h0, s_i, s_i + h1 has the
+    // curvature of the curve at s_i + (h1 - h0) / 3 (to second order), which
+    // matters when the spacing is uneven and the curvature varies. Re-locate
+    // each estimate there and interpolate back to the vertices.
+    if (n > 4) {
+      std::vector<S> located(n, S(0));
+      for (Index i = 1; i + 1 < n; ++i) {
+        located[i] = v_[i].s + (seg_[i].len - seg_[i - 1].len) / S(3);
+      }
+      std::vector<S> k(n);
+      for (Index i = 0; i < n; ++i) k[i] = v_[i].kappa;
+      for (Index i = 1; i + 1 < n; ++i) {
+        Index a = v_[i].s >= located[i] ? i : i - 1;
+        if (a < 1) a = 1;
+        if (a + 2 > n - 1) a = n - 3;
+        const S span = located[a + 1] - located[a];
+        if (span > S(0)) {
+          const S t = (v_[i].s - located[a]) / span;
+          v_[i].kappa = k[a] + t * (k[a + 1] - k[a]);
+        }
+      }
+    }
+    if (n > 2) {
+      v_[0].kappa = v_[1].kappa;
+      v_[n - 1].kappa = v_[n - 2].kappa;
+    } else {
+      v_[0].kappa = v_[1].kappa = S(0);
+    }
+    // dkappa/ds: derivative of the quadratic through three neighbours (exact
+    // for quadratic kappa(s), valid for uneven spacing); one-sided at ends.
+    for (Index i = 0; i < n; ++i) {
+      if (i == 0) {
+        v_[i].dkappa = (v_[1].kappa - v_[0].kappa) / seg_[0].len;
+      } else if (i + 1 == n) {
+        v_[i].dkappa = (v_[i].kappa - v_[i - 1].kappa) / seg_[i - 1].len;
+      } else {
+        const S h0 = seg_[i - 1].len, h1 = seg_[i].len;
+        const S d0 = (v_[i].kappa - v_[i - 1].kappa) / h0;
+        const S d1 = (v_[i + 1].kappa - v_[i].kappa) / h1;
+        v_[i].dkappa = (d0 * h1 + d1 * h0) / (h0 + h1);
+      }
+    }
+  }
+
+  void build_boxes() {
+    const Index nseg = seg_.size();
+    boxes_.clear();
+    boxes_.reserve((nseg + kChunk - 1) / kChunk);
+    for (Index c = 0; c * kChunk < nseg; ++c) {
+      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
+      Box b{v_[lo].x, v_[lo].y, v_[lo].x, v_[lo].y};
+      for (Index i = lo; i <= hi; ++i) {
+        b.xmin = std::min(b.xmin, v_[i].x);
+        b.xmax = std::max(b.xmax, v_[i].x);
+        b.ymin = std::min(b.ymin, v_[i].y);
+        b.ymax = std::max(b.ymax, v_[i].y);
+      }
+      boxes_.push_back(b);
+    }
+  }
+
+  // Segment index i with v_[i].s <= s <= v_[i+1].s.
+  Index locate(S s, Index hint) const noexcept {
+    const Index nseg = seg_.size();
+    if (hint < nseg) {
+      Index i = hint;
+      // Walk a few segments from the hint; fall back to bisection when far.
+      for (int k = 0; k < 16; ++k) {
+        if (s < v_[i].s) {
+          if (i == 0) return 0;
+          --i;
+        } else if (s > v_[i + 1].s) {
+          if (i + 1 >= nseg) return nseg - 1;
+          ++i;
+        } else {
+          return i;
+        }
+      }
+    }
+    auto it = std::upper_bound(v_.begin(), v_.end(), s,
+                               [](S value, const Vertex& a) { return value < a.s; });
+    Index i = static_cast<Index>(it - v_.begin());
+    i = i == 0 ? 0 : i - 1;
+    return std::min(i, nseg - 1);
+  }
+
+  PathPoint<S> interpolate(Index i, S s) const noexcept {
+    const Vertex& a = v_[i];
+    const Vertex& b = v_[i + 1];
+    const S len = seg_[i].len;
+    const S t = clamp((s - a.s) / len, S(0), S(1));
+    PathPoint<S> q;
+    q.s = s;
+    q.x = a.x + t * (b.x - a.x);
+    q.y = a.y + t * (b.y - a.y);
+    q.theta = wrap_angle(a.theta + t * angle_diff(b.theta, a.theta));
+    q.kappa = a.kappa + t * (b.kappa - a.kappa);
+    q.dkappa = a.dkappa + t * (b.dkappa - a.dkappa);
+    q.segment = i;
+    return q;
+  }
+
+  // Closest point on segment i to p.
+  Candidate on_segment(const Vec2<S>& p, Index i) const noexcept {
+    const Vertex& a = v_[i];
+    const Segment& g = seg_[i];
+    const S dx = p.x - a.x, dy = p.y - a.y;
+    const S along = dx * g.ux + dy * g.uy;
+    const S t = clamp(along * g.inv_len, S(0), S(1));
+    const S qx = a.x + t * g.len * g.ux, qy = a.y + t * g.len * g.uy;
+    Candidate c;
+    c.d2 = sq(p.x - qx) + sq(p.y - qy);
+    c.seg = i;
+    c.t = t;
+    return c;
+  }
+
+  Candidate window_search(const Vec2<S>& p, const ProjectionHint<S>& hint,
+                          const ProjectionParams<S>& params) const noexcept {
+    const Index nseg = seg_.size();
+    Index start = std::min(hint.segment, nseg - 1);
+    // The hint's segment may be stale if the caller edited the hint; relocate.
+    if (!(v_[start].s <= hint.s + tiny<S>() && hint.s <= v_[start + 1].s + tiny<S>())) {
+      start = locate(clamp(hint.s, S(0), length()), Polyline::npos);
+    }
+    const S s_lo = hint.s - std::max(params.window_back, S(0));
+    const S moved = distance(p, hint.position);
+    const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
+                   std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
+    const Index cap = std::max<Index>(params.max_window_segments, 1);
+    Index lo = start;
+    Index count = 0;
+    while (lo > 0 && v_[lo].s > s_lo && count < cap / 2) {
+      --lo;
+      ++count;
+    }
+    Candidate best;
+    count = 0;
+    for (Index i = lo; i < nseg && count < cap; ++i, ++count) {
+      const Candidate c = on_segment(p, i);
+      // Strict < keeps the earliest segment on ties, so the projection does
+      // not skip ahead at vertices.
+      if (c.d2 < best.d2) {
+        best = c;
+      }
+      if (v_[i].s > s_hi && i > start) {
+        break;
+      }
+    }
+    return best;
+  }
+
+  Candidate global_search(const Vec2<S>& p, Candidate best) const noexcept {
+    const Index nseg = seg_.size();
+    for (Index c = 0; c < boxes_.size(); ++c) {
+      const Box& b = boxes_[c];
+      const S dx = std::max({b.xmin - p.x, S(0), p.x - b.xmax});
+      const S dy = std::max({b.ymin - p.y, S(0), p.y - b.ymax});
+      if (dx * dx + dy * dy >= best.d2) {
+        continue;
+      }
+      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
+      for (Index i = lo; i < hi; ++i) {
+        const Candidate k = on_segment(p, i);
+        if (k.d2 < best.d2) {
+          best = k;
+        }
+      }
+    }
+    return best;
+  }
+
+  // Among the segments within distance `limit` of p, the candidate whose arc
+  // length is closest to s_ref (chunk-pruned scan). `fallback` if none.
+  Candidate nearest_in_s(const Vec2<S>& p, S limit, S s_ref, const Candidate& fallback) const noexcept {
+    const Index nseg = seg_.size();
+    const S limit2 = limit * limit;
+    Candidate best = fallback;
+    S best_ds = std::abs(v_[fallback.seg].s + fallback.t * seg_[fallback.seg].len - s_ref);
+    for (Index c = 0; c < boxes_.size(); ++c) {
+      const Box& b = boxes_[c];
+      const S dx = std::max({b.xmin - p.x, S(0), p.x - b.xmax});
+      const S dy = std::max({b.ymin - p.y, S(0), p.y - b.ymax});
+      if (dx * dx + dy * dy > limit2) {
+        continue;
+      }
+      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
+      for (Index i = lo; i < hi; ++i) {
+        const Candidate k = on_segment(p, i);
+        if (k.d2 <= limit2) {
+          const S ds = std::abs(v_[i].s + k.t * seg_[i].len - s_ref);
+          if (ds < best_ds) {
+            best = k;
+            best_ds = ds;
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+  // The local minimum of the distance around a tie-broken candidate: a
+  // window search a few tie margins wide centred on it.
+  Candidate refine(const Vec2<S>& p, const Candidate& c, const ProjectionParams<S>& params) const noexcept {
+    ProjectionHint<S> h;
+    h.s = v_[c.seg].s + c.t * seg_[c.seg].len;
+    h.segment = c.seg;
+    h.position = p;
+    h.valid = true;
+    ProjectionParams<S> local = params;
+    local.window_back = local.window_ahead = S(2) * params.tie_margin;
+    return window_search(p, h, local);
+  }
+
+  Projection<S> finish(const Vec2<S>& p, const Candidate& c) const noexcept {
+    const Index i = c.seg;
+    const S s = v_[i].s + c.t * seg_[i].len;
+    const PathPoint<S> q = interpolate(i, s);
+    Projection<S> r;
+    r.s = q.s;
+    r.point = {v_[i].x + c.t * seg_[i].len * seg_[i].ux, v_[i].y + c.t * seg_[i].len * seg_[i].uy};
+    r.theta = q.theta;
+    r.kappa = q.kappa;
+    r.dkappa = q.dkappa;
+    r.segment = i;
+    const S ex = p.x - r.point.x, ey = p.y - r.point.y;
+    const S ct = std::cos(q.theta), st = std::sin(q.theta);
+    r.along = ct * ex + st * ey;
+    r.lateral = -st * ex + ct * ey;
+    r.distance = std::sqrt(c.d2);
+    return r;
+  }
+
+  std::vector<Vertex> v_;
+  std::vector<Segment> seg_;
+  std::vector<Box> boxes_;
+  Direction direction_{Direction::forward};
+  S max_abs_kappa_{0};
+};
+
+}  // namespace pathctl

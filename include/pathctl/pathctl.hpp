@@ -1,0 +1,24 @@
+// pathctl - umbrella header: includes every public module of the library.
+#pragma once
+
+#include "pathctl/version.hpp"
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/path/shapes.hpp"
+#include "pathctl/path/spline.hpp"
+#include "pathctl/path/subpaths.hpp"
+
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/model/omni.hpp"
+#include "pathctl/model/skid_steer.hpp"
+#include "pathctl/model/unicycle.hpp"
+
+#include "pathctl/speed/goal.hpp"
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/control/pure_pursuit.hpp"

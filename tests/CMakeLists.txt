@@ -1,0 +1,43 @@
+# pathctl tests. Layout mirrors include/pathctl/. Randomized tests read
+# PATHCTL_TEST_SEED and PATHCTL_TEST_COUNT from the environment.
+find_package(Catch2 2 REQUIRED)
+
+function(pathctl_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pathctl::pathctl pathctl_warnings pathctl_sanitize
+    Catch2::Catch2WithMain)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+pathctl_add_test(test_core core/test_core.cpp)
+pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp)
+pathctl_add_test(test_model model/test_models.cpp)
+pathctl_add_test(test_pure_pursuit control/test_pure_pursuit.cpp)
+pathctl_add_test(test_allocations test_allocations.cpp)
+
+# Every header compiles on its own, without exceptions and RTTI, warning-free.
+file(GLOB_RECURSE PATHCTL_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/pathctl/*.hpp)
+set(_header_tus "")
+foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER "${h}" _id)
+  set(_tu ${CMAKE_CURRENT_BINARY_DIR}/headers/${_id}.cpp)
+  file(GENERATE OUTPUT ${_tu} CONTENT "#include \"${h}\"\n#include \"${h}\"\n")
+  list(APPEND _header_tus ${_tu})
+endforeach()
+add_library(pathctl_header_check OBJECT ${_header_tus} instantiate.cpp)
+target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings)
+target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti)
+
+# The installed package works for a consumer project: install into a fresh
+# prefix, configure and build tests/package against it, run its control loop.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DPATHCTL_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DPATHCTL_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+# The replaced global operator new/delete pair malloc/free by design.
+target_compile_options(test_allocations PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)

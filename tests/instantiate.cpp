@@ -1,0 +1,48 @@
+// Explicit instantiation of every public class template for float and double
+// (compiled with -fno-exceptions -fno-rtti and the full warning set), so that
+// code paths no test happens to use still compile cleanly for both scalars.
+#include "pathctl/pathctl.hpp"
+
+#define PATHCTL_INSTANTIATE_FOR(S)                          \
+  template class pathctl::Result<pathctl::Polyline<S>>;     \
+  template class pathctl::Polyline<S>;                      \
+  template class pathctl::shapes::Builder<S>;               \
+  template class pathctl::Unicycle<S>;                      \
+  template class pathctl::SkidSteer<S>;                     \
+  template class pathctl::Bicycle<S>;                       \
+  template class pathctl::BiSteer<S>;                       \
+  template class pathctl::Omni<S>;                          \
+  template class pathctl::PurePursuit<pathctl::Unicycle<S>>;  \
+  template class pathctl::PurePursuit<pathctl::SkidSteer<S>>; \
+  template class pathctl::PurePursuit<pathctl::Bicycle<S>>;   \
+  template class pathctl::PurePursuit<pathctl::BiSteer<S>>;   \
+  template class pathctl::PurePursuit<pathctl::Omni<S>>;
+
+PATHCTL_INSTANTIATE_FOR(float)
+PATHCTL_INSTANTIATE_FOR(double)
+
+// Member templates are instantiated by use.
+namespace {
+template <class S, class Model>
+[[maybe_unused]] void use_step() {
+  const auto path = pathctl::shapes::lemniscate<S>(S(20)).value();
+  pathctl::PurePursuit<Model> c;
+  typename pathctl::PurePursuit<Model>::State st;
+  pathctl::Observation<S> o;
+  (void)c(o, path, st);
+}
+}  // namespace
+
+void pathctl_instantiate_steps();
+void pathctl_instantiate_steps() {
+  use_step<float, pathctl::Unicycle<float>>();
+  use_step<double, pathctl::Unicycle<double>>();
+  use_step<float, pathctl::SkidSteer<float>>();
+  use_step<double, pathctl::SkidSteer<double>>();
+  use_step<float, pathctl::Bicycle<float>>();
+  use_step<double, pathctl::Bicycle<double>>();
+  use_step<float, pathctl::BiSteer<float>>();
+  use_step<double, pathctl::BiSteer<double>>();
+  use_step<float, pathctl::Omni<float>>();
+  use_step<double, pathctl::Omni<double>>();
+}

@@ -1,0 +1,10 @@
+# A consumer of the installed pathctl package, as a user's firmware project
+# would be: find_package, link pathctl::pathctl, run a control loop.
+cmake_minimum_required(VERSION 3.16)
+project(pathctl_consumer LANGUAGES CXX)
+
+find_package(pathctl 0.1 CONFIG REQUIRED)
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pathctl::pathctl)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)

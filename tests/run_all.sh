@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Build everything and run every test of pathctl:
+#  1. g++, Release, -Werror: unit and property tests, header self-containment
+#     and -fno-exceptions/-fno-rtti checks, the installed-package consumer,
+#     the demo smoke test; benchmarks and examples are built.
+#  2. clang, Debug, AddressSanitizer + UndefinedBehaviorSanitizer: the tests.
+# Missing Debian packages are installed first. Build trees go to
+# ${PATHCTL_BUILD_ROOT:-build}. Seed and size of the randomized tests:
+# PATHCTL_TEST_SEED, PATHCTL_TEST_COUNT.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PATHCTL_WITH_CLANG=1 bash cmake/install-deps.sh
+
+root="${PATHCTL_BUILD_ROOT:-build}"
+jobs="$(nproc)"
+
+echo "== g++ Release =="
+cmake -S . -B "$root/gcc-release" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+cmake --build "$root/gcc-release" -j "$jobs"
+ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
+
+echo "== clang Debug, ASan + UBSan =="
+cmake -S . -B "$root/clang-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
+  -DPATHCTL_SANITIZE=address,undefined -DPATHCTL_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+cmake --build "$root/clang-asan" -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/clang-asan" --output-on-failure -j "$jobs" -E package_consumer
+
+echo "pathctl: all tests passed"

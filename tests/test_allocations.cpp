@@ -1,0 +1,113 @@
+// Zero allocations per control step: a counting global operator new and
+// Eigen's runtime malloc check around steps of every controller.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <catch2/catch.hpp>
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+// Every replaceable allocation function is replaced, so that sanitizers see
+// matching pairs (all of them go through malloc/free or aligned_alloc/free).
+namespace {
+void* counted_alloc(std::size_t n) {
+  if (g_counting.load()) ++g_allocations;
+  return std::malloc(n ? n : 1);
+}
+void* counted_aligned(std::size_t n, std::size_t a) {
+  if (g_counting.load()) ++g_allocations;
+  const std::size_t rounded = (n + a - 1) / a * a;
+  return std::aligned_alloc(a, rounded ? rounded : a);
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (void* p = counted_alloc(n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  if (void* p = counted_alloc(n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (void* p = counted_aligned(n, static_cast<std::size_t>(a))) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  if (void* p = counted_aligned(n, static_cast<std::size_t>(a))) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_aligned(n, static_cast<std::size_t>(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_aligned(n, static_cast<std::size_t>(a));
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+
+using namespace pathctl;
+
+namespace {
+
+// Run `steps` control steps with allocation counting on; return the count.
+template <class Controller, class Model, class Path>
+long allocations_in_steps(const Controller& c, const Model& m, const Path& path, int steps) {
+  using S = typename Model::Scalar;
+  typename Controller::State st{};
+  const PathPoint<S> p0 = path.at(S(0));
+  auto x = m.make_state(Pose2<S>{p0.x + S(0.1), p0.y + S(0.1), p0.theta});
+  Eigen::internal::set_is_malloc_allowed(false);
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < steps; ++k) {
+    Observation<S> o;
+    o.pose = x.pose;
+    o.steering = steering_of(x);
+    const auto out = c(o, path, st);
+    x = m.integrate(x, out.command, o.dt);
+  }
+  g_counting = false;
+  Eigen::internal::set_is_malloc_allowed(true);
+  return g_allocations.load();
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double) {
+  using S = TestType;
+  const auto path = shapes::lemniscate<S>(S(22.15), 2).value();
+  // The counter works: a vector allocates.
+  g_allocations = 0;
+  g_counting = true;
+  { std::vector<int> v(10); (void)v; }
+  g_counting = false;
+  REQUIRE(g_allocations.load() == 1);
+
+  REQUIRE(allocations_in_steps(PurePursuit<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<Omni<S>>{}, Omni<S>{}, path, 500) == 0);
+}
