@@ -8,3 +8,4 @@ function(pathctl_add_bench name)
 endfunction()
 
 pathctl_add_bench(pathctl_bench bench_core.cpp)
+pathctl_add_bench(pathctl_bench_sim bench_sim.cpp)

@@ -12,3 +12,5 @@ if(PATHCTL_BUILD_TESTS)
   add_test(NAME demo_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
   set_tests_properties(demo_dir PROPERTIES FIXTURES_SETUP demo_dir)
 endif()
+
+pathctl_add_example(pathctl_compare compare.cpp)

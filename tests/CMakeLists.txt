@@ -41,3 +41,4 @@ add_test(NAME package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 # The replaced global operator new/delete pair malloc/free by design.
 target_compile_options(test_allocations PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+pathctl_add_test(test_sim sim/test_sim.cpp)

@@ -2,6 +2,7 @@
 // (compiled with -fno-exceptions -fno-rtti and the full warning set), so that
 // code paths no test happens to use still compile cleanly for both scalars.
 #include "pathctl/pathctl.hpp"
+#include "pathctl/sim/sim.hpp"
 
 #define PATHCTL_INSTANTIATE_FOR(S)                          \
   template class pathctl::Result<pathctl::Polyline<S>>;     \
@@ -16,7 +17,14 @@
   template class pathctl::PurePursuit<pathctl::SkidSteer<S>>; \
   template class pathctl::PurePursuit<pathctl::Bicycle<S>>;   \
   template class pathctl::PurePursuit<pathctl::BiSteer<S>>;   \
-  template class pathctl::PurePursuit<pathctl::Omni<S>>;
+  template class pathctl::PurePursuit<pathctl::Omni<S>>;     \
+  template class pathctl::sim::Plant<pathctl::Unicycle<S>>;  \
+  template class pathctl::sim::Plant<pathctl::SkidSteer<S>>; \
+  template class pathctl::sim::Plant<pathctl::Bicycle<S>>;   \
+  template class pathctl::sim::Plant<pathctl::BiSteer<S>>;   \
+  template class pathctl::sim::Plant<pathctl::Omni<S>>;      \
+  template struct pathctl::sim::Scenario<pathctl::SkidSteer<S>>; \
+  template class pathctl::sim::AnyController<pathctl::SkidSteer<S>>;
 
 PATHCTL_INSTANTIATE_FOR(float)
 PATHCTL_INSTANTIATE_FOR(double)
@@ -33,6 +41,14 @@ template <class S, class Model>
 }
 }  // namespace
 
+template <class S>
+[[maybe_unused]] void use_sim() {
+  auto sc = pathctl::sim::scenarios::reference<S>();
+  auto plant = sc.make_plant().value();
+  (void)pathctl::sim::run(pathctl::PurePursuit<pathctl::SkidSteer<S>>(sc.nominal, {}), plant, sc.route,
+                          sc.run_config());
+}
+
 void pathctl_instantiate_steps();
 void pathctl_instantiate_steps() {
   use_step<float, pathctl::Unicycle<float>>();
@@ -45,4 +61,6 @@ void pathctl_instantiate_steps() {
   use_step<double, pathctl::BiSteer<double>>();
   use_step<float, pathctl::Omni<float>>();
   use_step<double, pathctl::Omni<double>>();
+  use_sim<float>();
+  use_sim<double>();
 }

@@ -89,6 +89,7 @@ class Result {
   }
   const T& operator*() const& noexcept { return value(); }
   const T* operator->() const noexcept { return &value(); }
+  T* operator->() noexcept { return &value(); }
 
   /// The error (code Status::ok and an empty message when ok()).
   const Error& error() const noexcept { return error_; }

@@ -20,6 +20,8 @@ struct SteerCommand {
   S v{0};      ///< speed of the reference point [m/s]
   S steer{0};  ///< front steering angle [rad], positive turns left
   static constexpr int channels = 2;
+  /// Channel names for traces.
+  static constexpr std::array<const char*, 2> names() noexcept { return {"v", "steer"}; }
   std::array<S, 2> to_array() const noexcept { return {v, steer}; }
   static SteerCommand from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
@@ -113,6 +115,8 @@ class SteeredModel {
   State integrate(const State& x, const Command& c, S dt) const noexcept {
     return {integrate_twist(x.pose, body_twist(x, c), dt), c.steer};
   }
+  /// Per-channel magnitude limits of the actuators: speed and steering angle.
+  std::array<S, 2> channel_limits() const noexcept { return {l_.max_speed, l_.max_steer}; }
   std::array<S, 2> rate_limits() const noexcept { return {l_.max_accel, l_.max_steer_rate}; }
   S max_speed() const noexcept { return l_.max_speed; }
   /// Yaw-rate limit at top speed and full steering [rad/s].

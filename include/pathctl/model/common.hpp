@@ -14,6 +14,7 @@
 //   stop(state)                   -> the safe command (stop, hold steering)
 //   integrate(state, command, dt) -> State, exact for a constant command
 //   rate_limits()                 -> per-channel maximum rate (for plants)
+//   channel_limits()              -> per-channel maximum magnitude (for plants)
 //   max_speed()                   -> the speed limit of the reference point
 // Reference point: the pose's position (centre for unicycle, skid-steer,
 // bi-steer and omni; rear-axle centre for the bicycle).

@@ -20,6 +20,8 @@ struct OmniCommand {
   S vy{0};     ///< lateral velocity, positive left [m/s]
   S omega{0};  ///< yaw rate [rad/s]
   static constexpr int channels = 3;
+  /// Channel names for traces.
+  static constexpr std::array<const char*, 3> names() noexcept { return {"vx", "vy", "omega"}; }
   std::array<S, 3> to_array() const noexcept { return {vx, vy, omega}; }
   static OmniCommand from_array(const std::array<S, 3>& a) noexcept { return {a[0], a[1], a[2]}; }
 };
@@ -83,6 +85,8 @@ class Omni {
   State integrate(const State& x, const Command& c, S dt) const noexcept {
     return {integrate_twist(x.pose, body_twist(x, c), dt)};
   }
+  /// Per-channel magnitude limits of the actuators.
+  std::array<S, 3> channel_limits() const noexcept { return {l_.max_speed, l_.max_speed, l_.max_omega}; }
   std::array<S, 3> rate_limits() const noexcept { return {l_.max_accel, l_.max_accel, detail::no_limit<S>()}; }
   S max_speed() const noexcept { return l_.max_speed; }
   S max_omega() const noexcept { return l_.max_omega; }

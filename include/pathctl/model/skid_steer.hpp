@@ -69,6 +69,8 @@ struct TreadSpeeds {
   S left{0};   ///< V_l [m/s]
   S right{0};  ///< V_r [m/s]
   static constexpr int channels = 2;
+  /// Channel names for traces.
+  static constexpr std::array<const char*, 2> names() noexcept { return {"v_left", "v_right"}; }
   std::array<S, 2> to_array() const noexcept { return {left, right}; }
   static TreadSpeeds from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
@@ -140,6 +142,8 @@ class SkidSteer {
   State integrate(const State& x, const Command& c, S dt) const noexcept {
     return {integrate_twist(x.pose, body_twist(x, c), dt)};
   }
+  /// Per-channel magnitude limits of the actuators: V_m per tread.
+  std::array<S, 2> channel_limits() const noexcept { return {l_.max_tread_speed, l_.max_tread_speed}; }
   std::array<S, 2> rate_limits() const noexcept { return {l_.max_accel, l_.max_accel}; }
   /// Speed of the centre on a straight line at full tread speed [m/s].
   S max_speed() const noexcept {

@@ -18,6 +18,8 @@ struct UnicycleCommand {
   S v{0};      ///< forward speed [m/s]
   S omega{0};  ///< yaw rate [rad/s]
   static constexpr int channels = 2;
+  /// Channel names for traces.
+  static constexpr std::array<const char*, 2> names() noexcept { return {"v", "omega"}; }
   std::array<S, 2> to_array() const noexcept { return {v, omega}; }
   static UnicycleCommand from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
@@ -115,6 +117,8 @@ class Unicycle {
   State integrate(const State& x, const Command& c, S dt) const noexcept {
     return {integrate_twist(x.pose, body_twist(x, c), dt)};
   }
+  /// Per-channel magnitude limits of the actuators (for plants that clip).
+  std::array<S, 2> channel_limits() const noexcept { return {l_.max_speed, l_.max_omega}; }
   /// Per-channel rate limits for plants: acceleration on v, none on omega.
   std::array<S, 2> rate_limits() const noexcept { return {l_.max_accel, detail::no_limit<S>()}; }
   /// Speed limit of the reference point [m/s].

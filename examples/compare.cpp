@@ -1,0 +1,91 @@
+// pathctl_compare: run controllers over the thesis's scenarios and a sweep
+// of commanded speeds; print tables in the form of the thesis's Tables 3.1-3.3
+// and 4.1-4.2, write traces (CSV) and pictures (SVG).
+//
+//   pathctl_compare [--out DIR] [--traces] [--quick] [--only SUBSTRING]...
+//
+// --quick runs fewer speeds; --only keeps experiments whose name contains
+// the substring (repeatable). Without options the full default comparison runs.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "controllers.hpp"
+
+using namespace pathctl;
+using namespace pathctl_examples;
+
+namespace {
+
+struct Options {
+  std::string out = ".";
+  bool traces = false;
+  bool quick = false;
+  std::vector<std::string> only;
+  bool wanted(const std::string& name) const {
+    if (only.empty()) return true;
+    for (const auto& o : only) {
+      if (name.find(o) != std::string::npos) return true;
+    }
+    return false;
+  }
+};
+
+template <class Model>
+void add(sim::Comparison& cmp, const Options& opt, sim::Scenario<Model> sc,
+         std::vector<sim::ControllerEntry<Model>> ctrls, std::vector<double> speeds,
+         std::vector<double> quick_speeds, std::string label = "") {
+  sim::Experiment<Model> ex{std::move(sc), std::move(ctrls), opt.quick ? quick_speeds : speeds, std::move(label)};
+  const std::string name = ex.label.empty() ? ex.scenario.name : ex.label;
+  if (!opt.wanted(name)) return;
+  std::fprintf(stderr, "running %s ...\n", name.c_str());
+  cmp.run(ex);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) opt.out = argv[++i];
+    else if (a == "--traces") opt.traces = true;
+    else if (a == "--quick") opt.quick = true;
+    else if (a == "--only" && i + 1 < argc) opt.only.push_back(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s [--out DIR] [--traces] [--quick] [--only SUBSTRING]...\n", argv[0]);
+      return 2;
+    }
+  }
+  namespace sc = sim::scenarios;
+  namespace rb = sim::robots;
+  using I = IcrParams<double>;
+  sim::Comparison cmp(opt.out, opt.traces);
+  const std::vector<double> summit = {0.5, 1.0, 1.5, 2.0, 2.5}, summit_q = {1.0, 2.5};
+  add(cmp, opt, sc::reference<double>(), skid_steer_controllers(), summit, summit_q, "reference_grass");
+  add(cmp, opt, sc::summit_field<double>(), skid_steer_controllers(), summit, summit_q, "summit_field_grass");
+  add(cmp, opt, sc::summit_lemniscate<double>(I::vinyl(), I::vinyl()), skid_steer_controllers(), summit, summit_q,
+      "summit_lemniscate_vinyl");
+  add(cmp, opt, sc::summit_lemniscate<double>(I::macadam(), I::macadam(), true), skid_steer_controllers(), summit,
+      summit_q, "summit_lemniscate_macadam_jump");
+  add(cmp, opt, sc::reference<double>(I::vinyl(), I::grass()), skid_steer_controllers(), summit, summit_q,
+      "mismatch_grass_params_on_vinyl");
+  const std::vector<double> rmp = {0.5, 1.0, 1.5, 2.0, 3.0}, rmp_q = {1.0, 3.0};
+  add(cmp, opt, sc::rmp440<double>(false), skid_steer_controllers(), rmp, rmp_q);
+  add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), rmp, rmp_q);
+  add(cmp, opt, sc::rmp440_large<double>(), skid_steer_controllers(), {2.0, 3.5, 6.0}, {3.5, 6.0});
+  const std::vector<double> car = {0.4, 0.6, 0.8}, car_q = {0.6};
+  add(cmp, opt, sc::u_curve(rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true)), bicycle_controllers(),
+      car, car_q);
+  add(cmp, opt, sc::u_curve(rb::gloin<BiSteer<double>>(), rb::gloin_footprint<double>(false)), bi_steer_controllers(),
+      car, car_q);
+  add(cmp, opt, sc::u_curve(rb::arnie<double>(), rb::arnie_footprint<double>()), omni_controllers(), {0.8, 1.3},
+      {1.3});
+  add(cmp, opt, sc::lemniscate(Unicycle<double>{}, Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5},
+      {1.0});
+  cmp.print_tables(stdout);
+  const auto files = cmp.write_pictures();
+  std::printf("\n%zu pictures written to %s\n", files.size(), opt.out.c_str());
+  return 0;
+}

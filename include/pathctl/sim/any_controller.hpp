@@ -1,0 +1,57 @@
+// pathctl::sim - AnyController: a type-erased controller for one model, so
+// that comparison tools can hold different laws in one list. It is itself a
+// controller (same call, its State creates the erased state on first use).
+// It allocates and is meant for simulation and tooling, not for firmware.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/path/polyline.hpp"
+
+namespace pathctl {
+namespace sim {
+
+template <class Model>
+class AnyController {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+
+  /// Caller-owned state: holds the wrapped controller's state.
+  struct State {
+    std::shared_ptr<void> impl;
+  };
+
+  AnyController() = default;
+
+  /// Wrap controller `c` (copied) under a display name.
+  template <class C>
+  AnyController(std::string name, C c) : name_(std::move(name)) {
+    auto ctrl = std::make_shared<C>(std::move(c));
+    make_ = [] { return std::shared_ptr<void>(std::make_shared<typename C::State>()); };
+    step_ = [ctrl](const Observation<S>& o, const Polyline<S>& p, void* st) {
+      return (*ctrl)(o, p, *static_cast<typename C::State*>(st));
+    };
+  }
+
+  const std::string& name() const noexcept { return name_; }
+  explicit operator bool() const noexcept { return static_cast<bool>(step_); }
+
+  Output operator()(const Observation<S>& o, const Polyline<S>& p, State& st) const {
+    if (!st.impl) st.impl = make_();
+    return step_(o, p, st.impl.get());
+  }
+
+ private:
+  std::string name_;
+  std::function<std::shared_ptr<void>()> make_;
+  std::function<Output(const Observation<S>&, const Polyline<S>&, void*)> step_;
+};
+
+}  // namespace sim
+}  // namespace pathctl

@@ -1,0 +1,238 @@
+// pathctl::sim - controller comparisons: run sets of controllers over
+// scenarios and a sweep of commanded speeds, print tables shaped like the
+// thesis's Tables 3.1-3.3 and 4.1-4.2, write traces and pictures.
+//
+// Used by examples/compare.cpp (any selection) and examples/demo.cpp (the
+// flagship selection); controllers join by adding a ControllerEntry.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pathctl/sim/any_controller.hpp"
+#include "pathctl/sim/runner.hpp"
+#include "pathctl/sim/scenarios.hpp"
+#include "pathctl/sim/svg.hpp"
+
+namespace pathctl {
+namespace sim {
+
+/// A named way to build a controller for a scenario at a commanded speed.
+template <class Model>
+struct ControllerEntry {
+  std::string name;
+  std::function<AnyController<Model>(const Scenario<Model>&, double speed)> make;
+};
+
+/// One scenario with the controllers and commanded speeds to compare.
+template <class Model>
+struct Experiment {
+  Scenario<Model> scenario;
+  std::vector<ControllerEntry<Model>> controllers;
+  std::vector<double> speeds;
+  std::string label;  ///< table caption; the scenario name when empty
+};
+
+/// One run of a comparison.
+struct ResultRow {
+  std::string experiment;
+  std::string controller;
+  double v_cmd{0};
+  Metrics<double> m;
+  std::vector<double> x, y, s, e;  ///< decimated true trajectory and error along s
+};
+
+/// Collects the runs of experiments and reports them.
+class Comparison {
+ public:
+  /// Traces go to `out_dir` (CSV per run) when `write_traces`; pictures are
+  /// written by `write_pictures`.
+  explicit Comparison(std::string out_dir = ".", bool write_traces = false)
+      : out_(std::move(out_dir)), traces_(write_traces) {}
+
+  /// Run every controller of `ex` at every speed.
+  template <class Model>
+  void run(const Experiment<Model>& ex) {
+    using S = typename Model::Scalar;
+    const std::string label = ex.label.empty() ? ex.scenario.name : ex.label;
+    order_.push_back(label);
+    std::vector<double> rx, ry;
+    for (const auto& sub : ex.scenario.route) {
+      for (const auto& q : sub.points()) {
+        rx.push_back(double(q.x));
+        ry.push_back(double(q.y));
+      }
+    }
+    reference_[label] = {rx, ry};
+    for (const auto& o : ex.scenario.obstacles) {
+      Obstacle<double> d;
+      d.kind = o.kind == Obstacle<S>::Kind::circle ? Obstacle<double>::Kind::circle : Obstacle<double>::Kind::box;
+      d.center = {double(o.center.x), double(o.center.y)};
+      d.radius = double(o.radius);
+      d.half_x = double(o.half_x);
+      d.half_y = double(o.half_y);
+      d.angle = double(o.angle);
+      obstacles_[label].push_back(d);
+    }
+    for (const auto& entry : ex.controllers) {
+      for (double v : ex.speeds) {
+        auto plant = ex.scenario.make_plant();
+        ResultRow row;
+        row.experiment = label;
+        row.controller = entry.name;
+        row.v_cmd = v;
+        if (!plant) {
+          row.m.stop_reason = "plant: " + plant.message();
+          rows_.push_back(row);
+          continue;
+        }
+        const AnyController<Model> c = entry.make(ex.scenario, v);
+        RunConfig<S> cfg = ex.scenario.run_config();
+        const RunResult<S> r = sim::run(c, plant.value(), ex.scenario.route, cfg);
+        row.m = convert(r.metrics);
+        const std::size_t step = std::max<std::size_t>(1, r.trace.size() / 3000);
+        for (std::size_t i = 0; i < r.trace.size(); i += step) {
+          row.x.push_back(double(r.trace[i].true_pose.x));
+          row.y.push_back(double(r.trace[i].true_pose.y));
+          row.s.push_back(double(r.trace[i].s));
+          row.e.push_back(double(r.trace[i].error));
+        }
+        if (traces_) {
+          char name[256];
+          std::snprintf(name, sizeof name, "%s/%s_%s_%.2f.csv", out_.c_str(), label.c_str(), entry.name.c_str(), v);
+          r.write_csv(sanitize(name));
+        }
+        rows_.push_back(std::move(row));
+      }
+    }
+  }
+
+  const std::vector<ResultRow>& rows() const { return rows_; }
+
+  /// Print one table per experiment: commanded speed, mean/max speed,
+  /// mean/max |e|, signed mean and sigma of e, laps, completion, collisions.
+  void print_tables(std::FILE* f) const {
+    for (const auto& label : order_) {
+      std::fprintf(f, "\n%s\n", label.c_str());
+      std::fprintf(f, "%-22s %6s %7s %7s %8s %8s %8s %8s %6s %5s %4s %s\n", "controller", "v_cmd",
+                   "v_mean", "v_max", "|e|mean", "|e|max", "e_avg", "sigma", "laps", "done", "hit", "note");
+      for (const auto& r : rows_) {
+        if (r.experiment != label) continue;
+        const auto& m = r.m;
+        char laps[16] = "-";
+        if (m.laps > 0) std::snprintf(laps, sizeof laps, "%.2f", m.laps);
+        std::fprintf(f, "%-22s %6.2f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f %6s %5s %4d %s\n",
+                     r.controller.c_str(), r.v_cmd, m.mean_speed, m.max_speed, m.mean_abs_error,
+                     m.max_abs_error, m.mean_error, m.std_error, laps, m.completed ? "yes" : "no",
+                     m.collisions, m.completed ? "" : m.stop_reason.c_str());
+      }
+    }
+  }
+
+  /// Write, per experiment: driven paths over the reference at the highest
+  /// commanded speed, error along the path at that speed, and mean |e|
+  /// against mean speed per controller. Returns the files written.
+  std::vector<std::string> write_pictures() const {
+    std::vector<std::string> files;
+    for (const auto& label : order_) {
+      std::vector<std::string> ctrls;
+      double vmax = 0;
+      for (const auto& r : rows_) {
+        if (r.experiment != label) continue;
+        if (std::find(ctrls.begin(), ctrls.end(), r.controller) == ctrls.end()) ctrls.push_back(r.controller);
+        vmax = std::max(vmax, r.v_cmd);
+      }
+      Figure paths(label + ": driven paths at " + fmt(vmax) + " m/s commanded", "x [m]", "y [m]", true);
+      const auto& ref = reference_.at(label);
+      paths.line(ref.first, ref.second, "#000000", 2.5, "reference", "6,4");
+      if (obstacles_.count(label)) {
+        for (const auto& o : obstacles_.at(label)) {
+          if (o.kind == Obstacle<double>::Kind::circle) {
+            paths.circle(o.center.x, o.center.y, o.radius, "#f4a6a6", "#b22222");
+          } else {
+            const auto c = o.corners();
+            std::vector<double> ox, oy;
+            for (const auto& q : c) { ox.push_back(q.x); oy.push_back(q.y); }
+            ox.push_back(c[0].x);
+            oy.push_back(c[0].y);
+            paths.line(ox, oy, "#b22222", 2.0, "");
+          }
+        }
+      }
+      Figure err(label + ": cross-track error at " + fmt(vmax) + " m/s commanded", "s [m]", "e [m]", false);
+      Figure sweep(label + ": error against mean speed", "mean speed [m/s]", "mean |e| [m]", false);
+      sweep.include(0, 0);
+      for (std::size_t i = 0; i < ctrls.size(); ++i) {
+        std::vector<double> sx, sy;
+        for (const auto& r : rows_) {
+          if (r.experiment != label || r.controller != ctrls[i]) continue;
+          sx.push_back(r.m.mean_speed);
+          sy.push_back(r.m.mean_abs_error);
+          if (r.v_cmd == vmax) {
+            paths.line(r.x, r.y, palette(i), 1.2, ctrls[i]);
+            err.line(r.s, r.e, palette(i), 1.0, ctrls[i]);
+          }
+        }
+        sweep.line(sx, sy, palette(i), 1.5, ctrls[i]);
+        sweep.points(sx, sy, palette(i), 3.0, "");
+      }
+      for (auto* fig : {&paths, &err, &sweep}) {
+        const char* kind = fig == &paths ? "paths" : (fig == &err ? "error" : "sweep");
+        const std::string file = sanitize(out_ + "/" + label + "_" + kind + ".svg");
+        if (fig->save(file)) files.push_back(file);
+      }
+    }
+    return files;
+  }
+
+ private:
+  template <class S>
+  static Metrics<double> convert(const Metrics<S>& a) {
+    Metrics<double> m;
+    m.mean_abs_error = double(a.mean_abs_error);
+    m.rms_error = double(a.rms_error);
+    m.max_abs_error = double(a.max_abs_error);
+    m.mean_error = double(a.mean_error);
+    m.std_error = double(a.std_error);
+    m.mean_speed = double(a.mean_speed);
+    m.max_speed = double(a.max_speed);
+    m.time = double(a.time);
+    m.distance = double(a.distance);
+    m.progress = double(a.progress);
+    m.laps = double(a.laps);
+    m.completed = a.completed;
+    m.min_clearance = double(a.min_clearance);
+    m.collisions = a.collisions;
+    m.nan_count = a.nan_count;
+    m.lost_steps = a.lost_steps;
+    m.final_status = a.final_status;
+    m.stop_reason = a.stop_reason;
+    return m;
+  }
+  static std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return b;
+  }
+  static std::string sanitize(std::string s) {
+    for (char& c : s) {
+      if (c == ' ' || c == '<' || c == '>' || c == ',' || c == '(' || c == ')') c = '_';
+    }
+    return s;
+  }
+
+  std::string out_;
+  bool traces_;
+  std::vector<std::string> order_;
+  std::vector<ResultRow> rows_;
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> reference_;
+  std::map<std::string, std::vector<Obstacle<double>>> obstacles_;
+};
+
+}  // namespace sim
+}  // namespace pathctl

@@ -1,0 +1,264 @@
+// pathctl::sim - Plant: a simulated robot that is harder to drive than its
+// kinematic model.
+//
+// On top of the exact kinematics of a model (with *true* parameters that may
+// differ from the controller's), a plant adds, in this order each control
+// period:
+//   1. a command delay of N control periods (a FIFO of commands),
+//   2. actuator saturation per channel (tread/wheel speed, steering angle),
+//   3. a first-order lag per channel, du/dt = (u_cmd - u) / tau, together with
+//      a rate limit per channel (acceleration, steering rate),
+//   4. integration with `substeps` exact steps per period, the lagged
+//      actuator value held constant within a substep,
+//   5. for SkidSteer, optional speed-dependent slip (below),
+//   6. measurement: seeded Gaussian noise on pose and body twist, and pose
+//      jumps (a localization error that lasts for a while).
+// The plant reports the true pose (for metrics) and the measured one (for the
+// controller). sim/ may allocate and is not bound by the rules of a step.
+//
+// Speed-dependent slip (SkidSteer only). Lateral acceleration a = |v_x omega|
+// moves the ICRs outwards and backwards, as tread slip grows with the
+// centripetal force:
+//   x_icr' = x_icr + slip_x a,
+//   y_icr_l' = y_icr_l (1 + slip_y a),  y_icr_r' = y_icr_r (1 + slip_y a),
+// with slip_x [s^2] and slip_y [s^2/m] (both 0 by default), a taken from the
+// previous substep so the update is explicit.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+#include "pathctl/model/skid_steer.hpp"
+
+namespace pathctl {
+namespace sim {
+
+/// A localization error: from `start` [s] for `duration` [s] the measured
+/// pose is offset by `offset` (world frame) [m, m, rad].
+template <class S>
+struct PoseJump {
+  S start{0};
+  S duration{0};
+  Pose2<S> offset{};
+};
+
+/// Everything that makes a plant differ from its nominal model.
+template <class Model>
+struct PlantParams {
+  using S = typename Model::Scalar;
+  static constexpr int N = Model::Command::channels;
+
+  Model truth{};                 ///< the true model (terrain parameters, limits)
+  std::array<S, N> tau{};        ///< first-order lag per channel [s], >= 0 (0 = none)
+  int delay_periods{0};          ///< command delay in control periods, >= 0
+  int substeps{10};              ///< integration substeps per control period, >= 1
+  S pose_sigma_xy{0};            ///< measured position noise, standard deviation [m]
+  S pose_sigma_theta{0};         ///< measured heading noise [rad]
+  S twist_sigma_v{0};            ///< measured velocity noise [m/s]
+  S twist_sigma_omega{0};        ///< measured yaw-rate noise [rad/s]
+  std::uint64_t seed{1};         ///< noise seed; the same seed gives the same run
+  std::vector<PoseJump<S>> jumps;  ///< localization jumps
+  S slip_x{0};                   ///< SkidSteer slip: x_icr growth per m/s^2 [s^2]
+  S slip_y{0};                   ///< SkidSteer slip: relative y_icr growth per m/s^2 [s^2/m]
+
+  /// Set the same lag for every channel.
+  PlantParams& with_lag(S t) {
+    tau.fill(t);
+    return *this;
+  }
+
+  /// Validate; the message names the offending field.
+  Error check() const {
+    Error e = truth.check();
+    if (e.code != Status::ok) return e;
+    for (int i = 0; i < N; ++i) {
+      if (!(is_finite(tau[static_cast<std::size_t>(i)]) && tau[static_cast<std::size_t>(i)] >= S(0))) {
+        return make_error(Status::invalid_params,
+                          "PlantParams: tau[" + std::to_string(i) + "] must be finite and >= 0");
+      }
+    }
+    if (delay_periods < 0) return make_error(Status::invalid_params, "PlantParams: delay_periods must be >= 0");
+    if (substeps < 1) return make_error(Status::invalid_params, "PlantParams: substeps must be >= 1");
+    if (!(all_finite(pose_sigma_xy, pose_sigma_theta, twist_sigma_v, twist_sigma_omega) &&
+          pose_sigma_xy >= S(0) && pose_sigma_theta >= S(0) && twist_sigma_v >= S(0) &&
+          twist_sigma_omega >= S(0))) {
+      return make_error(Status::invalid_params, "PlantParams: noise deviations must be finite and >= 0");
+    }
+    if (!(all_finite(slip_x, slip_y) && slip_x >= S(0) && slip_y >= S(0))) {
+      return make_error(Status::invalid_params, "PlantParams: slip_x and slip_y must be finite and >= 0");
+    }
+    for (const auto& j : jumps) {
+      if (!(all_finite(j.start, j.duration) && j.offset.is_finite() && j.duration >= S(0))) {
+        return make_error(Status::invalid_params, "PlantParams: pose jumps must be finite, duration >= 0");
+      }
+    }
+    return Error{Status::ok, {}};
+  }
+};
+
+/// What the robot's sensors report.
+template <class S>
+struct Measurement {
+  Pose2<S> pose{};    ///< measured pose [m, m, rad]
+  Twist2<S> twist{};  ///< measured body twist [m/s, m/s, rad/s]
+  S steering{0};      ///< measured steering angle [rad] (car-like)
+};
+
+/// A simulated robot: model with true parameters, actuators, sensors.
+template <class Model>
+class Plant {
+ public:
+  using S = typename Model::Scalar;
+  using State = typename Model::State;
+  using Command = typename Model::Command;
+  static constexpr int N = Command::channels;
+
+  /// Build a plant at `initial` with control period `dt` [s] (> 0). Fails
+  /// with a message on invalid parameters.
+  static Result<Plant> create(PlantParams<Model> params, State initial, S dt) {
+    Error e = params.check();
+    if (e.code != Status::ok) return e;
+    if (!(is_finite(dt) && dt > S(0))) {
+      return make_error(Status::invalid_params, "Plant: control period dt must be finite and > 0");
+    }
+    if (!initial.pose.is_finite()) {
+      return make_error(Status::invalid_params, "Plant: initial pose must be finite");
+    }
+    Plant p;
+    p.params_ = std::move(params);
+    p.dt_ = dt;
+    p.x_ = initial;
+    p.rng_.seed(p.params_.seed);
+    p.applied_ = p.params_.truth.stop(initial).to_array();
+    for (int i = 0; i < p.params_.delay_periods; ++i) p.queue_.push_back(p.params_.truth.stop(initial));
+    p.measure();
+    return p;
+  }
+
+  Plant() = default;
+
+  /// Advance one control period with `cmd` (the controller's output).
+  void step(const Command& cmd) {
+    // 1. delay
+    Command c = cmd;
+    if (params_.delay_periods > 0) {
+      queue_.push_back(cmd);
+      c = queue_.front();
+      queue_.pop_front();
+    }
+    // 2. saturation per channel
+    std::array<S, N> target = c.to_array();
+    const std::array<S, N> lim = params_.truth.channel_limits();
+    const std::array<S, N> rate = params_.truth.rate_limits();
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      target[i] = is_finite(target[i]) ? clamp(target[i], -lim[i], lim[i]) : S(0);
+    }
+    const S h = dt_ / to_scalar<S>(params_.substeps);
+    for (int k = 0; k < params_.substeps; ++k) {
+      // 3. lag and rate limit
+      for (std::size_t i = 0; i < target.size(); ++i) {
+        const S tau = params_.tau[i];
+        const S a = tau > S(0) ? S(1) - std::exp(-h / tau) : S(1);
+        S du = (target[i] - applied_[i]) * a;
+        const S max_du = rate[i] * h;
+        du = clamp(du, -max_du, max_du);
+        applied_[i] += du;
+      }
+      // 4./5. integrate the true model (with slip for SkidSteer)
+      const Model m = effective_model();
+      const Command u = Command::from_array(applied_);
+      last_twist_ = m.body_twist(x_, u);
+      x_ = m.integrate(x_, u, h);
+    }
+    ++steps_;
+    time_ = to_scalar<S>(steps_) * dt_;  // no drift from summing substeps
+    measure();
+  }
+
+  /// True state (metrics use this).
+  const State& true_state() const noexcept { return x_; }
+  /// True body twist during the last substep.
+  const Twist2<S>& true_twist() const noexcept { return last_twist_; }
+  /// What the sensors report.
+  const Measurement<S>& measured() const noexcept { return meas_; }
+  /// The actuator values applied in the last substep (after delay, lag, limits).
+  Command applied() const noexcept { return Command::from_array(applied_); }
+  /// Simulated time [s].
+  S time() const noexcept { return time_; }
+  /// Control period [s].
+  S dt() const noexcept { return dt_; }
+  const PlantParams<Model>& params() const noexcept { return params_; }
+
+  /// An observation for a controller from the current measurement.
+  Observation<S> observe() const noexcept {
+    Observation<S> o;
+    o.pose = meas_.pose;
+    o.twist = meas_.twist;
+    o.steering = meas_.steering;
+    o.dt = dt_;
+    return o;
+  }
+
+ private:
+  Model effective_model() const {
+    if constexpr (std::is_same<Model, SkidSteer<S>>::value) {
+      if (params_.slip_x > S(0) || params_.slip_y > S(0)) {
+        const S a = std::abs(last_twist_.vx * last_twist_.omega);
+        IcrParams<S> p = params_.truth.params();
+        p.x_icr += params_.slip_x * a;
+        p.y_icr_l *= S(1) + params_.slip_y * a;
+        p.y_icr_r *= S(1) + params_.slip_y * a;
+        return Model(p, params_.truth.limits());
+      }
+    }
+    return params_.truth;
+  }
+
+  S gauss(S sigma) {
+    if (!(sigma > S(0))) return S(0);
+    std::normal_distribution<double> d(0.0, static_cast<double>(sigma));
+    return static_cast<S>(d(rng_));
+  }
+
+  void measure() {
+    Pose2<S> p = x_.pose;
+    for (const auto& j : params_.jumps) {
+      if (time_ >= j.start && time_ < j.start + j.duration) {
+        p.x += j.offset.x;
+        p.y += j.offset.y;
+        p.theta += j.offset.theta;
+      }
+    }
+    p.x += gauss(params_.pose_sigma_xy);
+    p.y += gauss(params_.pose_sigma_xy);
+    p.theta = wrap_angle(p.theta + gauss(params_.pose_sigma_theta));
+    Twist2<S> t = last_twist_;
+    t.vx += gauss(params_.twist_sigma_v);
+    t.vy += gauss(params_.twist_sigma_v);
+    t.omega += gauss(params_.twist_sigma_omega);
+    meas_ = {p, t, steering_of(x_)};
+  }
+
+  PlantParams<Model> params_{};
+  S dt_{S(0.02)};
+  State x_{};
+  std::array<S, N> applied_{};
+  std::deque<Command> queue_;
+  Twist2<S> last_twist_{};
+  Measurement<S> meas_{};
+  S time_{0};
+  long steps_{0};
+  std::mt19937_64 rng_{};
+};
+
+}  // namespace sim
+}  // namespace pathctl

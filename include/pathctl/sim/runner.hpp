@@ -1,0 +1,262 @@
+// pathctl::sim - the fixed-rate closed-loop runner, its trace and metrics.
+//
+// run() drives any controller through the same loop: the plant's measurement
+// becomes an Observation (plus the nearest obstacle and a followed target
+// when the world has them), the controller returns a command, the plant
+// advances one control period. Sub-paths (cusps) are driven in order, each
+// with a fresh controller state. Metrics use the *true* pose, projected with
+// a windowed projection onto the reference, so crossings are handled.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/plan/footprint.hpp"
+#include "pathctl/sim/plant.hpp"
+#include "pathctl/sim/world.hpp"
+
+namespace pathctl {
+namespace sim {
+
+/// One control period of a run.
+template <class S>
+struct TraceRow {
+  S t{0};                  ///< time [s]
+  Pose2<S> true_pose{};    ///< true pose [m, m, rad]
+  Pose2<S> measured_pose{};  ///< measured pose [m, m, rad]
+  std::array<S, 3> command{};  ///< native command channels (unused ones 0)
+  S v_cmd{0};              ///< commanded forward speed [m/s]
+  S omega_cmd{0};          ///< commanded yaw rate [rad/s]
+  S speed{0};              ///< true forward speed v_x [m/s] (negative when reversing)
+  S s{0};                  ///< arc length of the true pose on the reference (whole route) [m]
+  S error{0};              ///< true cross-track error, positive left [m]
+  S theta_e{0};            ///< true heading error [rad]
+  S lyapunov{0};           ///< the controller's Lyapunov value (0 if none)
+  S clearance{0};          ///< footprint clearance to the nearest obstacle [m] (large if none)
+  int subpath{0};          ///< index of the sub-path being driven
+  Status status{Status::ok};  ///< controller status
+};
+
+/// Summary of a run. Errors are |cross-track error| of the true pose.
+template <class S>
+struct Metrics {
+  S mean_abs_error{0};   ///< mean |e| [m]
+  S rms_error{0};        ///< RMS e [m]
+  S max_abs_error{0};    ///< max |e| [m]
+  S mean_error{0};       ///< mean signed e [m] (the thesis's e_avg)
+  S std_error{0};        ///< standard deviation of e [m] (the thesis's sigma)
+  S mean_speed{0};       ///< mean true |v_x| [m/s]
+  S max_speed{0};        ///< max true |v_x| [m/s]
+  S time{0};             ///< duration of the run [s]
+  S distance{0};         ///< arc length covered on the reference [m]
+  S progress{0};         ///< distance / route length [-]
+  S laps{0};             ///< distance / lap length (0 without a lap length)
+  bool completed{false};   ///< the goal of the last sub-path was reached
+  S min_clearance{0};    ///< smallest footprint clearance [m] (large without obstacles)
+  int collisions{0};     ///< times the footprint entered contact with an obstacle
+  int nan_count{0};      ///< non-finite commands returned by the controller (runs stop at the first)
+  int lost_steps{0};     ///< steps with Status::lost
+  Status final_status{Status::ok};  ///< the last controller status
+  std::string stop_reason;  ///< goal, timeout, stalled, non-finite command, controller failure
+};
+
+/// A run: its trace (when recorded) and metrics.
+template <class S>
+struct RunResult {
+  std::vector<TraceRow<S>> trace;
+  Metrics<S> metrics;
+  std::vector<std::string> channel_names;
+
+  /// Write the trace as CSV with a header row; false when not writable.
+  bool write_csv(const std::string& path) const {
+    std::ofstream f(path);
+    if (!f) return false;
+    f << "t,x,y,theta,x_meas,y_meas,theta_meas";
+    for (const auto& n : channel_names) f << ',' << n;
+    f << ",v_cmd,omega_cmd,speed,s,error,theta_e,lyapunov,clearance,subpath,status\n";
+    char buf[64];
+    auto num = [&](double v) {
+      std::snprintf(buf, sizeof buf, "%.6g", v);
+      f << buf;
+    };
+    for (const auto& r : trace) {
+      num(double(r.t));
+      for (double v : {double(r.true_pose.x), double(r.true_pose.y), double(r.true_pose.theta),
+                       double(r.measured_pose.x), double(r.measured_pose.y), double(r.measured_pose.theta)}) {
+        f << ',';
+        num(v);
+      }
+      for (std::size_t i = 0; i < channel_names.size(); ++i) {
+        f << ',';
+        num(double(r.command[i]));
+      }
+      for (double v : {double(r.v_cmd), double(r.omega_cmd), double(r.speed), double(r.s), double(r.error),
+                       double(r.theta_e), double(r.lyapunov), double(r.clearance)}) {
+        f << ',';
+        num(v);
+      }
+      f << ',' << r.subpath << ',' << to_string(r.status) << '\n';
+    }
+    return static_cast<bool>(f);
+  }
+};
+
+/// Configuration of a run.
+template <class S>
+struct RunConfig {
+  S max_time{S(600)};        ///< stop after this simulated time [s]
+  S stall_time{S(15)};       ///< stop when the reference progress is < 5 cm over this long [s]
+  S lap_length{S(0)};        ///< length of one lap for the lap count [m] (0: none)
+  bool record_trace{true};   ///< keep the per-step trace
+  std::vector<Obstacle<S>> obstacles;  ///< static obstacles of the world
+  Footprint<S> footprint{};  ///< robot footprint for clearance and collisions
+  S sensor_range{S(10)};     ///< obstacles farther than this are not observed [m]
+  /// Followed target at time t (for following controllers); empty: none.
+  std::function<TargetObservation<S>(S t)> target;
+};
+
+/// Drive `controller` on `plant` along the sub-paths of `route` until the
+/// goal of the last one, a timeout, a stall, a failed step or a non-finite
+/// command (reported, never continued).
+template <class Controller, class Model>
+RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
+                                      const std::vector<Polyline<typename Model::Scalar>>& route,
+                                      const RunConfig<typename Model::Scalar>& cfg) {
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  RunResult<S> res;
+  for (const char* n : Command::names()) res.channel_names.push_back(n);
+  Metrics<S>& m = res.metrics;
+  if (route.empty() || route.front().empty()) {
+    m.stop_reason = "empty route";
+    m.final_status = Status::empty_path;
+    return res;
+  }
+  S route_length = S(0);
+  for (const auto& p : route) route_length += p.length();
+
+  std::size_t sub = 0;
+  typename Controller::State state{};
+  ProjectionHint<S> ref_hint;
+  S s_offset = S(0);  // length of the sub-paths already completed
+  double sum_abs = 0, sum_sq = 0, sum = 0, sum_speed = 0;
+  long n = 0;
+  bool in_contact = false;
+  m.min_clearance = std::numeric_limits<S>::max();
+  S best_s = S(0), stall_s = S(0), stall_t = S(0);
+  const S dt = plant.dt();
+  const long max_steps = static_cast<long>(std::ceil(cfg.max_time / dt));
+  m.stop_reason = "timeout";
+  for (long k = 0; k < max_steps; ++k) {
+    const S t = plant.time();
+    Observation<S> obs = plant.observe();
+    const Pose2<S> truth = plant.true_state().pose;
+    if (!cfg.obstacles.empty()) obs.obstacle = nearest_obstacle(cfg.obstacles, truth, cfg.sensor_range);
+    if (cfg.target) obs.target = cfg.target(t);
+    const auto out = controller(obs, route[sub], state);
+
+    // Reference errors and clearance from the true pose.
+    const Projection<S> pr = route[sub].project(truth.position(), ref_hint);
+    TraceRow<S> row;
+    row.t = t;
+    row.true_pose = truth;
+    row.measured_pose = obs.pose;
+    {
+      const auto a = out.command.to_array();
+      for (std::size_t i = 0; i < a.size() && i < row.command.size(); ++i) row.command[i] = a[i];
+    }
+    row.v_cmd = out.diag.v;
+    row.omega_cmd = out.diag.omega;
+    row.speed = plant.true_twist().vx;
+    row.s = s_offset + pr.s;
+    row.error = pr.lateral;
+    const S ref_heading = route[sub].direction() == Direction::forward ? pr.theta : pr.theta + pi<S>();
+    row.theta_e = angle_diff(truth.theta, ref_heading);
+    row.lyapunov = out.diag.lyapunov;
+    row.subpath = static_cast<int>(sub);
+    row.status = out.status;
+    row.clearance = std::numeric_limits<S>::max();
+    for (const auto& ob : cfg.obstacles) row.clearance = std::min(row.clearance, ob.clearance(cfg.footprint, truth));
+    m.min_clearance = std::min(m.min_clearance, row.clearance);
+    if (row.clearance <= S(0) && !in_contact) ++m.collisions;
+    in_contact = row.clearance <= S(0);
+
+    bool finite = detail::command_finite(out.command);
+    if (!finite) {
+      ++m.nan_count;
+      m.final_status = Status::numerical_error;
+      m.stop_reason = "controller returned a non-finite command";
+      if (cfg.record_trace) res.trace.push_back(row);
+      break;
+    }
+    m.final_status = out.status;
+    if (out.status == Status::lost) ++m.lost_steps;
+    if (out.status == Status::goal_reached) {
+      if (cfg.record_trace) res.trace.push_back(row);
+      if (sub + 1 < route.size()) {
+        s_offset += route[sub].length();
+        ++sub;
+        state = typename Controller::State{};
+        ref_hint = {};
+        plant.step(out.command);
+        continue;
+      }
+      m.completed = true;
+      m.stop_reason = "goal";
+      break;
+    }
+    if (!is_operational(out.status)) {
+      m.stop_reason = std::string("controller status ") + to_string(out.status);
+      if (cfg.record_trace) res.trace.push_back(row);
+      break;
+    }
+    sum_abs += std::abs(double(row.error));
+    sum_sq += double(row.error) * double(row.error);
+    sum += double(row.error);
+    sum_speed += std::abs(double(row.speed));
+    ++n;
+    m.max_abs_error = std::max(m.max_abs_error, std::abs(row.error));
+    m.max_speed = std::max(m.max_speed, std::abs(row.speed));
+    best_s = std::max(best_s, row.s);
+    if (best_s > stall_s + S(0.05)) {
+      stall_s = best_s;
+      stall_t = t;
+    } else if (t - stall_t > cfg.stall_time) {
+      m.stop_reason = "stalled";
+      if (cfg.record_trace) res.trace.push_back(row);
+      break;
+    }
+    if (cfg.record_trace) res.trace.push_back(row);
+    plant.step(out.command);
+  }
+  m.time = plant.time();
+  if (n > 0) {
+    m.mean_abs_error = static_cast<S>(sum_abs / double(n));
+    m.rms_error = static_cast<S>(std::sqrt(sum_sq / double(n)));
+    m.mean_error = static_cast<S>(sum / double(n));
+    m.std_error = static_cast<S>(std::sqrt(std::max(0.0, sum_sq / double(n) - (sum / double(n)) * (sum / double(n)))));
+    m.mean_speed = static_cast<S>(sum_speed / double(n));
+  }
+  m.distance = m.completed ? route_length : best_s;
+  m.progress = route_length > S(0) ? m.distance / route_length : S(0);
+  m.laps = cfg.lap_length > S(0) ? m.distance / cfg.lap_length : S(0);
+  return res;
+}
+
+/// Convenience overload for a single path.
+template <class Controller, class Model>
+RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
+                                      const Polyline<typename Model::Scalar>& path,
+                                      const RunConfig<typename Model::Scalar>& cfg) {
+  return run(controller, plant, std::vector<Polyline<typename Model::Scalar>>{path}, cfg);
+}
+
+}  // namespace sim
+}  // namespace pathctl
