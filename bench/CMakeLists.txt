@@ -9,3 +9,4 @@ endfunction()
 
 pathctl_add_bench(pathctl_bench bench_core.cpp)
 pathctl_add_bench(pathctl_bench_sim bench_sim.cpp)
+pathctl_add_bench(pathctl_bench_skid bench_skid.cpp)

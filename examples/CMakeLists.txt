@@ -14,3 +14,5 @@ if(PATHCTL_BUILD_TESTS)
 endif()
 
 pathctl_add_example(pathctl_compare compare.cpp)
+
+pathctl_add_example(pathctl_tune_skid tune_skid.cpp)

@@ -8,6 +8,7 @@
 // the substring (repeatable). Without options the full default comparison runs.
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::error_code ec;
+  std::filesystem::create_directories(opt.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "cannot create %s: %s\n", opt.out.c_str(), ec.message().c_str());
+    return 1;
+  }
   namespace sc = sim::scenarios;
   namespace rb = sim::robots;
   using I = IcrParams<double>;
@@ -74,7 +81,16 @@ int main(int argc, char** argv) {
   const std::vector<double> rmp = {0.5, 1.0, 1.5, 2.0, 3.0}, rmp_q = {1.0, 3.0};
   add(cmp, opt, sc::rmp440<double>(false), skid_steer_controllers(), rmp, rmp_q);
   add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), rmp, rmp_q);
+  // Commanded faster than feasible (Figure 4.26): 3.5 against 6 m/s.
+  add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), {3.5, 6.0}, {3.5, 6.0},
+      "rmp440_faster_than_feasible");
   add(cmp, opt, sc::rmp440_large<double>(), skid_steer_controllers(), {2.0, 3.5, 6.0}, {3.5, 6.0});
+  // Table 4.2: HBZ on vinyl told grass, vinyl or macadam ICR parameters, 2 m/s.
+  add(cmp, opt, sc::summit_lemniscate<double>(I::vinyl(), I::vinyl()),
+      std::vector<sim::ControllerEntry<SkidSteer<double>>>{hbz_with_terrain("HBZ grass params", I::grass()),
+                                                           hbz_with_terrain("HBZ vinyl params", I::vinyl()),
+                                                           hbz_with_terrain("HBZ macadam params", I::macadam())},
+      {2.0}, {2.0}, "table_4_2_vinyl");
   const std::vector<double> car = {0.4, 0.6, 0.8}, car_q = {0.6};
   add(cmp, opt, sc::u_curve(rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true)), bicycle_controllers(),
       car, car_q);

@@ -22,9 +22,84 @@ sim::ControllerEntry<Model> pure_pursuit_entry() {
           }};
 }
 
+/// HBZ with or without the crab-angle compensation (the thesis's form).
+inline sim::ControllerEntry<SkidSteer<double>> hbz_entry(bool crab) {
+  const char* name = crab ? "HBZ" : "HBZ(printed psi)";
+  return {name, [crab, name](const sim::Scenario<SkidSteer<double>>& sc, double v) {
+            Hbz<SkidSteer<double>>::Params p;
+            p.v_max = v;
+            p.max_omega = sc.max_omega;
+            p.gains.crab_compensation = crab;
+            p.gains.zeta = sc.hbz_zeta;
+            return sim::AnyController<SkidSteer<double>>(name, Hbz<SkidSteer<double>>(sc.nominal, p));
+          }};
+}
+
+/// Gain sets found by examples/tune_skid.cpp (docs/skid-steer.md): tuned
+/// at 0.5 m/s ("low") or across 0.5-2.5 m/s (the Params defaults).
+struct SlpinlGains {
+  double k1, k2, gamma;
+};
+inline SlpinlGains slpinl_low_speed_gains() { return {0.5, 0.25, 4.0}; }
+struct PbrGains {
+  double k1, k2;
+};
+inline PbrGains pbr_low_speed_gains() { return {16.0, 4.0}; }
+
+template <class Model>
+sim::ControllerEntry<Model> slpinl_entry(bool low_speed_tuning = false) {
+  const char* name = low_speed_tuning ? "SLPINL(0.5 tune)" : "SLPINL";
+  return {name, [low_speed_tuning, name](const sim::Scenario<Model>& sc, double v) {
+            typename Slpinl<Model>::Params p;
+            if (low_speed_tuning) {
+              const auto g = slpinl_low_speed_gains();
+              p.k1 = g.k1;
+              p.k2 = g.k2;
+              p.gamma = g.gamma;
+            }
+            p.v_max = v;
+            p.max_omega = sc.max_omega;
+            return sim::AnyController<Model>(name, Slpinl<Model>(sc.nominal, p));
+          }};
+}
+
+inline sim::ControllerEntry<SkidSteer<double>> pbr_entry(bool low_speed_tuning = false) {
+  const char* name = low_speed_tuning ? "PBR(0.5 tune)" : "PBR";
+  return {name, [low_speed_tuning, name](const sim::Scenario<SkidSteer<double>>& sc, double v) {
+            Pbr<SkidSteer<double>>::Params p;
+            if (low_speed_tuning) {
+              const auto g = pbr_low_speed_gains();
+              p.k1 = g.k1;
+              p.k2 = g.k2;
+            }
+            p.speed = v;
+            p.max_omega = sc.max_omega;
+            return sim::AnyController<SkidSteer<double>>(name, Pbr<SkidSteer<double>>(sc.nominal, p));
+          }};
+}
+
+/// HBZ told a given terrain's ICR parameters (Table 4.2: the robot on vinyl,
+/// the controller on grass, vinyl or macadam parameters).
+inline sim::ControllerEntry<SkidSteer<double>> hbz_with_terrain(const char* name, IcrParams<double> terrain) {
+  return {name, [name, terrain](const sim::Scenario<SkidSteer<double>>& sc, double v) {
+            Hbz<SkidSteer<double>>::Params p;
+            p.v_max = v;
+            p.max_omega = sc.max_omega;
+            p.gains.zeta = sc.hbz_zeta;
+            const SkidSteer<double> told(terrain, sc.nominal.limits());
+            return sim::AnyController<SkidSteer<double>>(name, Hbz<SkidSteer<double>>(told, p));
+          }};
+}
+
 /// Every controller that drives a skid-steered robot.
 inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_controllers() {
-  return {pure_pursuit_entry<SkidSteer<double>>()};
+  return {hbz_entry(true),
+          hbz_entry(false),
+          slpinl_entry<SkidSteer<double>>(),
+          slpinl_entry<SkidSteer<double>>(true),
+          pbr_entry(),
+          pbr_entry(true),
+          pure_pursuit_entry<SkidSteer<double>>()};
 }
 
 /// Every controller for an Ackermann robot.
@@ -44,7 +119,7 @@ inline std::vector<sim::ControllerEntry<Omni<double>>> omni_controllers() {
 
 /// Every controller for a unicycle / differential drive.
 inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers() {
-  return {pure_pursuit_entry<Unicycle<double>>()};
+  return {slpinl_entry<Unicycle<double>>(), pure_pursuit_entry<Unicycle<double>>()};
 }
 
 }  // namespace pathctl_examples

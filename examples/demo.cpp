@@ -7,6 +7,7 @@
 // pictures (SVG) to the folder given as the first argument.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "controllers.hpp"
@@ -15,7 +16,13 @@ using namespace pathctl;
 using namespace pathctl_examples;
 
 int main(int argc, char** argv) {
-  const std::string out = argc > 1 ? argv[1] : ".";
+  const std::string out = argc > 1 ? argv[1] : "demo-output";
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+    return 1;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   namespace sc = sim::scenarios;
   namespace rb = sim::robots;
@@ -25,6 +32,8 @@ int main(int argc, char** argv) {
                                              {0.5, 1.0, 1.5, 2.0, 2.5}, "summit_xl_grass_lemniscate"});
   cmp.run(sim::Experiment<SkidSteer<double>>{sc::reference<double>(I::vinyl(), I::grass()), skid_steer_controllers(),
                                              {1.0, 2.0, 2.5}, "summit_xl_vinyl_with_grass_params"});
+  cmp.run(sim::Experiment<SkidSteer<double>>{sc::rmp440<double>(true), skid_steer_controllers(),
+                                             {1.0, 2.0, 3.5, 6.0}, "rmp440_98m_lemniscate"});
   cmp.run(sim::Experiment<SkidSteer<double>>{sc::rmp440_large<double>(), skid_steer_controllers(),
                                              {2.0, 3.5, 6.0}, "rmp440_400m_lemniscate"});
   cmp.run(sim::Experiment<Bicycle<double>>{

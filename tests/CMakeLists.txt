@@ -42,3 +42,18 @@ add_test(NAME package_consumer
 # The replaced global operator new/delete pair malloc/free by design.
 target_compile_options(test_allocations PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 pathctl_add_test(test_sim sim/test_sim.cpp)
+pathctl_add_test(test_hbz control/test_hbz.cpp)
+pathctl_add_test(test_icr_ekf estimate/test_icr_ekf.cpp)
+pathctl_add_test(test_slpinl_pbr control/test_slpinl_pbr.cpp)
+pathctl_add_test(test_hbz_dynamic_follow control/test_hbz_dynamic_follow.cpp)
+pathctl_add_test(test_reference_defects test_reference_defects.cpp)
+
+# Defect "configuration names that do not match the names read, so tuned
+# values were silently ignored": parameters are typed structs, so a
+# misspelled name is a compile error. This test builds a translation unit
+# with one and passes when the build fails.
+add_executable(pathctl_misspelled_param EXCLUDE_FROM_ALL misspelled_param.cpp)
+target_link_libraries(pathctl_misspelled_param PRIVATE pathctl::pathctl)
+add_test(NAME misspelled_parameter_does_not_compile
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target pathctl_misspelled_param)
+set_tests_properties(misspelled_parameter_does_not_compile PROPERTIES WILL_FAIL TRUE)

@@ -18,6 +18,13 @@
   template class pathctl::PurePursuit<pathctl::Bicycle<S>>;   \
   template class pathctl::PurePursuit<pathctl::BiSteer<S>>;   \
   template class pathctl::PurePursuit<pathctl::Omni<S>>;     \
+  template class pathctl::Hbz<pathctl::SkidSteer<S>>;        \
+  template class pathctl::HbzDynamic<pathctl::SkidSteer<S>>; \
+  template class pathctl::HbzFollow<pathctl::SkidSteer<S>>;  \
+  template class pathctl::Slpinl<pathctl::Unicycle<S>>;      \
+  template class pathctl::Slpinl<pathctl::SkidSteer<S>>;     \
+  template class pathctl::Pbr<pathctl::SkidSteer<S>>;        \
+  template class pathctl::IcrEkf<S>;                         \
   template class pathctl::sim::Plant<pathctl::Unicycle<S>>;  \
   template class pathctl::sim::Plant<pathctl::SkidSteer<S>>; \
   template class pathctl::sim::Plant<pathctl::Bicycle<S>>;   \
@@ -49,6 +56,15 @@ template <class S>
                           sc.run_config());
 }
 
+template <class S, template <class> class C, class Model>
+[[maybe_unused]] void use_law() {
+  const auto path = pathctl::shapes::lemniscate<S>(S(20)).value();
+  C<Model> c;
+  typename C<Model>::State st;
+  pathctl::Observation<S> o;
+  (void)c(o, path, st);
+}
+
 void pathctl_instantiate_steps();
 void pathctl_instantiate_steps() {
   use_step<float, pathctl::Unicycle<float>>();
@@ -61,6 +77,16 @@ void pathctl_instantiate_steps() {
   use_step<double, pathctl::BiSteer<double>>();
   use_step<float, pathctl::Omni<float>>();
   use_step<double, pathctl::Omni<double>>();
+  use_law<float, pathctl::Hbz, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::Hbz, pathctl::SkidSteer<double>>();
+  use_law<float, pathctl::HbzDynamic, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::HbzDynamic, pathctl::SkidSteer<double>>();
+  use_law<float, pathctl::HbzFollow, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::HbzFollow, pathctl::SkidSteer<double>>();
+  use_law<float, pathctl::Slpinl, pathctl::Unicycle<float>>();
+  use_law<double, pathctl::Slpinl, pathctl::SkidSteer<double>>();
+  use_law<float, pathctl::Pbr, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::Pbr, pathctl::SkidSteer<double>>();
   use_sim<float>();
   use_sim<double>();
 }

@@ -85,6 +85,9 @@ long allocations_in_steps(const Controller& c, const Model& m, const Path& path,
     Observation<S> o;
     o.pose = x.pose;
     o.steering = steering_of(x);
+    const PathPoint<S> ahead = path.at(S(0.02) * S(k) + S(3));
+    o.target = {true, {ahead.x, ahead.y, ahead.theta}, S(1)};
+    o.obstacle = {true, S(1.5), S(0.3)};
     const auto out = c(o, path, st);
     x = m.integrate(x, out.command, o.dt);
   }
@@ -110,4 +113,11 @@ TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double)
   REQUIRE(allocations_in_steps(PurePursuit<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
   REQUIRE(allocations_in_steps(PurePursuit<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
   REQUIRE(allocations_in_steps(PurePursuit<Omni<S>>{}, Omni<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Hbz<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(HbzDynamic<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(HbzFollow<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Slpinl<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Slpinl<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  // PBR runs its EKF (Eigen, fixed size) every step.
+  REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
 }

@@ -18,7 +18,16 @@
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/model/unicycle.hpp"
 
+#include "pathctl/estimate/icr_ekf.hpp"
+
 #include "pathctl/speed/goal.hpp"
+#include "pathctl/speed/hbz_speed.hpp"
+#include "pathctl/speed/obstacle_factor.hpp"
 
 #include "pathctl/control/common.hpp"
+#include "pathctl/control/hbz.hpp"
+#include "pathctl/control/hbz_dynamic.hpp"
+#include "pathctl/control/hbz_follow.hpp"
+#include "pathctl/control/pbr.hpp"
 #include "pathctl/control/pure_pursuit.hpp"
+#include "pathctl/control/slpinl.hpp"

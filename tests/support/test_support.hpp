@@ -72,7 +72,8 @@ struct LoopStats {
 
 /// Drive `controller` on the nominal model (ideal actuators, exact
 /// integration) from state x0 along `path` until goal or `max_steps`.
-/// Errors count once the robot has travelled `settle` metres along s.
+/// Errors count once the robot has progressed `settle` metres along s from
+/// where it started.
 template <class Controller, class Model, class Path>
 LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& m, const Path& path,
                                               typename Model::State x,
@@ -84,6 +85,7 @@ LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& 
   typename Controller::State st{};
   double sum = 0;
   int n = 0;
+  S s0 = S(0);
   for (int k = 0; k < max_steps; ++k) {
     pathctl::Observation<S> o;
     o.pose = x.pose;
@@ -101,7 +103,8 @@ LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& 
       r.failed = true;
       break;
     }
-    if (out.diag.s > settle) {
+    if (k == 0) s0 = out.diag.s;
+    if (out.diag.s > s0 + settle) {
       const S e = std::abs(out.diag.y_e);
       r.max_err_settled = std::max(r.max_err_settled, e);
       sum += static_cast<double>(e);

@@ -37,6 +37,14 @@ struct TargetObservation {
   S speed{0};         ///< target speed along its heading [m/s]
 };
 
+/// Measured wheel or tread ground speeds (differential and skid-steer drives).
+template <class S>
+struct WheelObservation {
+  bool valid{false};  ///< false when the robot does not report them
+  S left{0};          ///< left wheel/tread speed [m/s]
+  S right{0};         ///< right wheel/tread speed [m/s]
+};
+
 /// What a controller sees each cycle.
 template <class S>
 struct Observation {
@@ -46,6 +54,7 @@ struct Observation {
   S dt{S(0.02)};      ///< time since the previous call [s], > 0
   ObstacleObservation<S> obstacle{};  ///< nearest obstacle, if any
   TargetObservation<S> target{};      ///< followed target, if any
+  WheelObservation<S> wheels{};       ///< measured wheel/tread speeds, if any
 };
 
 /// Diagnostics of one control step. All values are finite.
@@ -78,7 +87,8 @@ namespace detail {
 /// Validate an observation: finite pose, twist and steering, dt > 0.
 template <class S>
 inline Status check_observation(const Observation<S>& o) noexcept {
-  if (!o.pose.is_finite() || !o.twist.is_finite() || !is_finite(o.steering)) {
+  if (!o.pose.is_finite() || !o.twist.is_finite() || !is_finite(o.steering) ||
+      (o.wheels.valid && !all_finite(o.wheels.left, o.wheels.right))) {
     return Status::invalid_input;
   }
   if (!(is_finite(o.dt) && o.dt > S(0))) {

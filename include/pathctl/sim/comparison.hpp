@@ -95,7 +95,7 @@ class Comparison {
         RunConfig<S> cfg = ex.scenario.run_config();
         const RunResult<S> r = sim::run(c, plant.value(), ex.scenario.route, cfg);
         row.m = convert(r.metrics);
-        const std::size_t step = std::max<std::size_t>(1, r.trace.size() / 3000);
+        const std::size_t step = std::max<std::size_t>(1, r.trace.size() / 1200);
         for (std::size_t i = 0; i < r.trace.size(); i += step) {
           row.x.push_back(double(r.trace[i].true_pose.x));
           row.y.push_back(double(r.trace[i].true_pose.y));

@@ -38,6 +38,7 @@
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
 #include "pathctl/model/skid_steer.hpp"
+#include "pathctl/model/unicycle.hpp"
 
 namespace pathctl {
 namespace sim {
@@ -111,6 +112,7 @@ struct Measurement {
   Pose2<S> pose{};    ///< measured pose [m, m, rad]
   Twist2<S> twist{};  ///< measured body twist [m/s, m/s, rad/s]
   S steering{0};      ///< measured steering angle [rad] (car-like)
+  WheelObservation<S> wheels{};  ///< wheel/tread encoder speeds (skid-steer, unicycle)
 };
 
 /// A simulated robot: model with true parameters, actuators, sensors.
@@ -205,6 +207,7 @@ class Plant {
     o.twist = meas_.twist;
     o.steering = meas_.steering;
     o.dt = dt_;
+    o.wheels = meas_.wheels;
     return o;
   }
 
@@ -245,7 +248,15 @@ class Plant {
     t.vx += gauss(params_.twist_sigma_v);
     t.vy += gauss(params_.twist_sigma_v);
     t.omega += gauss(params_.twist_sigma_omega);
-    meas_ = {p, t, steering_of(x_)};
+    WheelObservation<S> wh{};
+    // Wheel / tread encoders report the actuator state (with velocity noise).
+    if constexpr (std::is_same<Command, TreadSpeeds<S>>::value) {
+      wh = {true, applied_[0] + gauss(params_.twist_sigma_v), applied_[1] + gauss(params_.twist_sigma_v)};
+    } else if constexpr (std::is_same<Model, Unicycle<S>>::value) {
+      const auto w = params_.truth.to_wheels(Command::from_array(applied_));
+      wh = {true, w.left + gauss(params_.twist_sigma_v), w.right + gauss(params_.twist_sigma_v)};
+    }
+    meas_ = {p, t, steering_of(x_), wh};
   }
 
   PlantParams<Model> params_{};

@@ -39,6 +39,11 @@ struct Scenario {
   S max_time{S(600)};               ///< time limit [s]
   S max_omega{S(1.5)};              ///< angular-rate limit given to controllers [rad/s]
   Vec2<S> look_at{};                ///< look-at point for omni heading control (U-curve)
+  /// HBZ heading gain zeta for this robot. The thesis kept gamma 8, zeta 40,
+  /// sigma 1 on the Summit XL and "varied" them on the RMP 440; with the
+  /// reference lag, zeta 40 oscillates on the RMP 440 above ~5 m/s, zeta 20
+  /// does not (docs/skid-steer.md).
+  S hbz_zeta{S(40)};
 
   /// Total route length [m].
   S length() const {
@@ -235,8 +240,8 @@ Scenario<SkidSteer<S>> summit_lemniscate(const IcrParams<S>& plant_terrain, cons
 
 /// Segway RMP 440 on grass/dirt (Figures 4.17-4.22): 98.65 m, three laps of
 /// an oval (straights 7.02 m, radius 3 m; chosen to give the length) or a
-/// lemniscate (3 x 32.88 m). Tread lag 0.25 s (chosen for a 150 kg robot),
-/// V_m 8 m/s.
+/// lemniscate (3 x 32.88 m). Reference conditions: tread lag 0.15 s,
+/// one-period delay, V_m 8 m/s.
 template <class S>
 Scenario<SkidSteer<S>> rmp440(bool lemniscate) {
   Scenario<SkidSteer<S>> sc;
@@ -248,11 +253,12 @@ Scenario<SkidSteer<S>> rmp440(bool lemniscate) {
   const S straight = (sc.lap_length - S(2) * pi<S>() * radius) / S(2);
   sc.route = lemniscate ? detail::one(shapes::lemniscate<S>(sc.lap_length, 3))
                         : detail::one(shapes::oval<S>(straight, radius, 3));
-  sc.plant = detail::skid_plant(robots::rmp440<S>(), S(0.25));
+  sc.plant = detail::skid_plant(robots::rmp440<S>(), S(Reference::tread_lag));
   sc.nominal = robots::rmp440<S>();
   sc.footprint = robots::rmp440_footprint<S>();
   sc.start = lemniscate ? Pose2<S>{S(0), S(0), -pi<S>() / S(4)} : Pose2<S>{S(0), S(0), S(0)};
   sc.max_omega = S(Reference::max_omega);
+  sc.hbz_zeta = S(20);
   return sc;
 }
 

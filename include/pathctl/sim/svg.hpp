@@ -125,13 +125,19 @@ class Figure {
         }
         continue;
       }
-      // Decimate very long series to about 4000 vertices.
-      const std::size_t step = std::max<std::size_t>(1, n / 4000);
+      // Decimate very long series to about 2500 vertices; pixel
+      // coordinates with one decimal keep the files small.
+      const std::size_t step = std::max<std::size_t>(1, n / 2500);
       o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << s.width << "\"";
       if (!s.dash.empty()) o << " stroke-dasharray=\"" << s.dash << "\"";
       o << " stroke-linejoin=\"round\" points=\"";
-      for (std::size_t i = 0; i < n; i += step) o << X(s.x[i]) << ',' << Y(s.y[i]) << ' ';
-      if (n > 0 && (n - 1) % step != 0) o << X(s.x[n - 1]) << ',' << Y(s.y[n - 1]);
+      char buf[48];
+      auto pt = [&](std::size_t i) {
+        std::snprintf(buf, sizeof buf, "%.1f,%.1f ", X(s.x[i]), Y(s.y[i]));
+        o << buf;
+      };
+      for (std::size_t i = 0; i < n; i += step) pt(i);
+      if (n > 0 && (n - 1) % step != 0) pt(n - 1);
       o << "\"/>\n";
     }
     o << "</g>\n";

@@ -1,0 +1,291 @@
+// pathctl - Hbz: path following for skid-steered vehicles at high speed
+// (thesis chapter 4: lateral law eq. 4.15 on the ICR model in path
+// coordinates eq. 4.12, speed scheme eq. 4.33; Huskic et al. 2017).
+//
+// Per step:
+//  1. the virtual target s (controller state) gives the errors (x_e, y_e,
+//     th_e) of the robot in the path frame at s;
+//  2. the speed v comes from eq. 4.33 (tread limit V_m capped at the model's,
+//     Lyapunov value against epsilon, dominant tread by the turn direction),
+//     limited by the goal approach;
+//  3. the yaw rate solves w = th_e'(w) + c s'(w) (eq. 4.15 with
+//     w = th_e' + c s'): the law is affine in w, so the fixed point is exact
+//     and the law uses the very w it commands (OmegaSource::implicit). When
+//     the fixed point is ill-conditioned (|1 - dF/dw| < 0.2, large y_e x_icr)
+//     the previous command is used on the right-hand side instead; the
+//     measured yaw rate or the previous command can also be chosen;
+//  4. w is limited to +-max_omega, s advances with s' at that w;
+//  5. treads from eq. 4.2, scaled together so that none exceeds V_m.
+// Reverse sub-paths run the same law for the robot seen backwards (flipped
+// ICR parameters, heading + pi) and negate the speed.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/detail/hbz_law.hpp"
+#include "pathctl/detail/jet.hpp"
+#include "pathctl/model/skid_steer.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/goal.hpp"
+#include "pathctl/speed/hbz_speed.hpp"
+
+namespace pathctl {
+
+/// Which yaw rate the right-hand side of the HBZ law uses.
+enum class OmegaSource {
+  implicit,          ///< the commanded w itself (exact fixed point of the affine law)
+  previous_command,  ///< the previous step's command
+  measured,          ///< the measured yaw rate of the observation
+};
+
+namespace detail {
+
+/// Errors of a pose in the path frame at arc length s (virtual target):
+/// x_e, y_e, th_e against the direction of travel.
+template <class S>
+struct TargetErrors {
+  PathPoint<S> p;
+  S x_e, y_e, th_e;
+};
+
+template <class S, class Path>
+inline TargetErrors<S> errors_at(const Path& path, S s, Index& hint, const Pose2<S>& drive_pose) noexcept {
+  TargetErrors<S> e;
+  e.p = path.at(s, hint);
+  hint = e.p.segment;
+  const S c = std::cos(e.p.theta), sn = std::sin(e.p.theta);
+  const S dx = drive_pose.x - e.p.x, dy = drive_pose.y - e.p.y;
+  e.x_e = c * dx + sn * dy;
+  e.y_e = -sn * dx + c * dy;
+  e.th_e = angle_diff(drive_pose.theta, e.p.theta);
+  return e;
+}
+
+/// Solve w = f(w) for the affine law f (evaluated on a jet seeded in w).
+/// Returns false when ill-conditioned.
+template <class S, class F>
+inline bool solve_affine_omega(F f, S w0, S& w_out) noexcept {
+  using J = Jet<S, 1>;
+  const J r = f(J::variable(w0, 0)).omega;
+  const S slope = r.d[0];
+  const S denom = S(1) - slope;
+  if (!(std::abs(denom) > S(0.2)) || !is_finite(r.v)) {
+    return false;
+  }
+  w_out = (r.v - slope * w0) / denom;
+  return is_finite(w_out);
+}
+
+/// The virtual target of the HBZ and SLPINL laws: arc length s, owned by
+/// the controller state. It starts at the robot's projection and restarts
+/// there when the robot is farther than `reset_distance` from it (start far
+/// away, a localization jump).
+template <class S>
+struct VirtualTarget {
+  bool initialized{false};
+  S s{0};                            ///< arc length [m]
+  Index segment{Polyline<S>::npos};  ///< lookup hint
+  ProjectionHint<S> hint{};          ///< for (re-)initialisation
+
+  /// Errors of `drive` (the pose in the driving frame) at s; `reacquired`
+  /// tells whether s was restarted.
+  template <class Path>
+  TargetErrors<S> errors(const Path& path, const Pose2<S>& measured, const Pose2<S>& drive,
+                         const ProjectionParams<S>& proj, S reset_distance, bool& reacquired) noexcept {
+    reacquired = false;
+    if (!initialized) {
+      s = path.project(measured.position(), hint, proj).s;
+      initialized = true;
+    }
+    s = clamp(s, S(0), path.length());
+    TargetErrors<S> e = errors_at(path, s, segment, drive);
+    if (std::hypot(e.x_e, e.y_e) > reset_distance) {
+      hint = {};
+      s = path.project(measured.position(), hint, proj).s;
+      segment = Polyline<S>::npos;
+      e = errors_at(path, s, segment, drive);
+      reacquired = true;
+    }
+    return e;
+  }
+  /// Advance by s' dt, never beyond the end.
+  template <class Path>
+  void advance(const Path& path, S s_dot, S dt) noexcept {
+    s = std::min(s + s_dot * dt, path.length());
+  }
+};
+
+}  // namespace detail
+
+/// HBZ path following for SkidSteer (the law needs the ICR model).
+template <class Model>
+class Hbz {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+
+  /// Parameters; defaults are the thesis's (Summit XL, section 4.9.1).
+  struct Params {
+    detail::HbzGains<S> gains{};     ///< gamma 8, zeta 40, sigma 1, theta_a pi/4, k_psi 1
+    S v_max{S(2.5)};                 ///< commanded V_m [m/s], capped at the model's tread limit
+    S epsilon{S(0.5)};               ///< threshold on V for the speed scheme eq. 4.33
+    /// Curvature preview of the speed scheme [s]: eq. 4.33 uses the largest
+    /// |c| within v_m * preview metres ahead of the virtual target instead of
+    /// c(s) alone, so the robot slows before a curve rather than in it (the
+    /// look-ahead idea of eq. 3.6). 0 gives eq. 4.33 as printed.
+    S speed_preview{S(0.4)};
+    /// Keep v |c| within this fraction of max_omega, c the (previewed)
+    /// curvature, so that the yaw-rate limit never makes the path
+    /// infeasible; 0 disables (eq. 4.33 alone). Beyond the thesis, like the
+    /// preview: eq. 4.33 knows the tread limit but not the yaw-rate limit.
+    S omega_margin{S(0.8)};
+    S max_omega{S(1.5)};             ///< yaw-rate limit [rad/s]
+    OmegaSource omega_source{OmegaSource::implicit};
+    GoalApproach<S> goal{};          ///< stop at the end of the path
+    S reset_distance{S(3.0)};        ///< re-project the virtual target when the robot is farther [m]
+    ProjectionParams<S> projection{};  ///< initial projection settings
+
+    bool valid() const noexcept {
+      const auto& g = gains;
+      return all_finite(g.gamma, g.zeta, g.sigma, g.theta_a, g.k_psi, g.delta, g.u_max) && g.gamma > S(0) &&
+             g.zeta > S(0) && g.sigma > S(0) && g.theta_a > S(0) && g.theta_a < pi<S>() / S(2) &&
+             g.k_psi > S(0) && g.delta > S(0) && g.u_max > S(0) && g.u_max < pi<S>() / S(2) &&
+             is_finite(v_max) && v_max > S(0) && is_finite(epsilon) && epsilon > S(0) &&
+             is_finite(speed_preview) && speed_preview >= S(0) && is_finite(omega_margin) &&
+             omega_margin >= S(0) && omega_margin <= S(1) &&
+             is_finite(max_omega) && max_omega > S(0) && is_finite(reset_distance) &&
+             reset_distance > S(0) && goal.valid();
+    }
+  };
+
+  /// Caller-owned state.
+  struct State {
+    detail::VirtualTarget<S> target{};  ///< virtual target s
+    S omega_prev{0};            ///< previous yaw-rate command [rad/s]
+    S v_prev{0};                ///< previous speed command [m/s] (driving frame)
+  };
+
+  explicit Hbz(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  const Model& model() const noexcept { return model_; }
+  bool valid() const noexcept { return valid_; }
+
+  /// One control step.
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+
+    const Direction dir = path.direction();
+    const S sgn = direction_sign<S>(dir);
+    const IcrParams<S> icr = dir == Direction::forward ? model_.params() : flipped(model_.params());
+    const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+    Output out;
+    bool reacquired = false;
+    const detail::TargetErrors<S> e =
+        st.target.errors(path, obs.pose, drive, p_.projection, p_.reset_distance, reacquired);
+    const S c = e.p.kappa, dc = e.p.dkappa;
+    const S remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
+
+    out.diag.s = st.target.s;
+    out.diag.x_e = e.x_e;
+    out.diag.y_e = e.y_e;
+    out.diag.theta_e = e.th_e;
+    out.diag.kappa = c;
+    out.diag.remaining = remaining;
+    out.diag.has_lyapunov = true;
+    out.diag.reacquired = reacquired;
+
+    // Goal: the robot is within the tolerance of the end along the path
+    // (remaining = L - s - x_e) and near the path.
+    if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      out.diag.lyapunov = S(0);
+      detail::finalize(model_, x, out);
+      return out;
+    }
+
+    // Speed scheme (eq. 4.33) with V of the current errors and the turn
+    // direction of the previous command; one refinement if w changes sign.
+    const S v_m = std::min(p_.v_max, model_.limits().max_tread_speed);
+    S c_speed = c;
+    if (p_.speed_preview > S(0)) {
+      const S ahead = v_m * p_.speed_preview;
+      const S step = std::max(ahead / S(8), S(0.05));
+      Index h = st.target.segment;
+      for (S d = step; d <= ahead + tiny<S>(); d += step) {
+        const PathPoint<S> q = path.at(st.target.s + d, h);
+        h = q.segment;
+        if (std::abs(q.kappa) > std::abs(c_speed)) c_speed = q.kappa;
+      }
+    }
+    auto law_at = [&](S v) {
+      return [&, v](auto w) {
+        using T = decltype(w);
+        return detail::hbz_law<T, S>(p_.gains, icr.x_icr, T(e.x_e), T(e.y_e), T(e.th_e), T(c), T(dc), T(v), w);
+      };
+    };
+    const detail::HbzTerms<S> at_prev = law_at(S(0))(st.omega_prev);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, at_prev.u, p_.gains.sigma);
+    S v = S(0), w = S(0);
+    for (int pass = 0; pass < 2; ++pass) {
+      const S turn = pass == 0 ? st.omega_prev : w;
+      v = hbz_speed(icr, v_m, lyap, p_.epsilon, turn, c_speed);
+      if (p_.omega_margin > S(0) && std::abs(c_speed) > tiny<S>()) {
+        v = std::min(v, p_.omega_margin * p_.max_omega / std::abs(c_speed));
+      }
+      v = std::min(v, p_.goal.limit(remaining, v_m));
+      w = omega_for(law_at(v), obs, st, sgn);
+      if ((w >= S(0)) == (turn >= S(0))) break;
+    }
+    w = clamp(w, -p_.max_omega, p_.max_omega);
+    // Advance the virtual target with s' at the commanded w.
+    const detail::HbzTerms<S> fin = law_at(v)(w);
+    st.target.advance(path, fin.s_dot, obs.dt);
+    st.omega_prev = w;
+    st.v_prev = v;
+
+    out.diag.lyapunov = detail::hbz_lyapunov(e.x_e, e.y_e, fin.u, p_.gains.sigma);
+    out.diag.v = sgn * v;
+    out.diag.omega = w;
+    // Treads (eq. 4.2) of the real robot: speed sgn * v, same yaw rate.
+    Command cmd = model_.from_body(sgn * v, w, x);
+    detail::scale_pair_to(cmd.left, cmd.right, v_m);
+    out.command = cmd;
+    out.status = reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  template <class Law>
+  S omega_for(Law law, const Observation<S>& obs, const State& st, S sgn) const noexcept {
+    S w = S(0);
+    switch (p_.omega_source) {
+      case OmegaSource::implicit:
+        if (detail::solve_affine_omega<S>(law, st.omega_prev, w)) return w;
+        return law(st.omega_prev).omega;
+      case OmegaSource::previous_command:
+        return law(st.omega_prev).omega;
+      case OmegaSource::measured:
+        // yaw rate is the same in the driving frame
+        (void)sgn;
+        return law(obs.twist.omega).omega;
+    }
+    return law(st.omega_prev).omega;
+  }
+
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

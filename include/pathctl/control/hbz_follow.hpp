@@ -1,0 +1,162 @@
+// pathctl - HbzFollow: target (person) following with the HBZ law (thesis
+// section 5.4, eqs. 5.2-5.4).
+//
+// The target's arc length s_p on the path (its windowed projection) and the
+// virtual target s give the curvilinear distance Ds = s_p - s and the
+// following error e_p = Ds - l(t), l the desired distance. Along the HBZ law
+// e_p' = v_p - (v_x cos th_e + x_icr w sin th_e + gamma x_e) - l'   (eq. 5.3)
+// and the speed law
+//   v_x = (v_p - x_icr w sin th_e - gamma x_e - l' + k_e e_p) / cos th_e   (eq. 5.4)
+// makes e_p' = -k_e e_p. That v_x is the V_m given to the speed scheme
+// eq. 4.33, whose output is restrained by the obstacle factor eq. 5.2.
+//
+// Choices beyond the printed equations, each documented:
+//  * eq. 5.4 divides by cos th_e: the divisor is kept >= cos_min (0.3 by
+//    default) so the speed stays bounded near th_e = +-pi/2;
+//  * eq. 4.33 returns alpha V_m / (1 + |y c|), less than V_m, so "V_m = v_x"
+//    would make the robot slower than eq. 5.4 asks and leave a following
+//    error; pathctl inverts the small-error branch, V_m = v_x (1 + |y c|) /
+//    alpha, capped at the tread limit, so that the scheme returns v_x;
+//  * the robot never overtakes: v_x >= 0, and it stops when its own arc
+//    length comes within `min_gap` of the target's.
+// The previous step's yaw rate is used in eq. 5.4 (w is computed after v).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/control/hbz.hpp"
+#include "pathctl/detail/hbz_law.hpp"
+#include "pathctl/speed/hbz_speed.hpp"
+#include "pathctl/speed/obstacle_factor.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class HbzFollow {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+
+  struct Params {
+    typename Hbz<Model>::Params hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
+    S distance{S(3.0)};   ///< desired curvilinear distance l [m]
+    S k_e{S(1.0)};        ///< following gain k_e [1/s]
+    S cos_min{S(0.3)};    ///< lower bound of cos th_e in eq. 5.4
+    S min_gap{S(1.0)};    ///< stop when the robot is this close behind the target along the path [m]
+    ObstacleFactor<S> obstacle{};  ///< eq. 5.2
+
+    bool valid() const noexcept {
+      return hbz.valid() && all_finite(distance, k_e, cos_min, min_gap) && distance > S(0) && k_e > S(0) &&
+             cos_min > S(0) && cos_min <= S(1) && min_gap >= S(0) && min_gap < distance && obstacle.valid();
+    }
+  };
+
+  struct State {
+    detail::VirtualTarget<S> target{};
+    ProjectionHint<S> target_hint{};  ///< projection of the followed target
+    S omega_prev{0};
+    S distance_prev{0};   ///< l of the previous step, for l'
+    bool started{false};
+  };
+
+  explicit HbzFollow(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  /// One step with the desired distance of the parameters.
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    return step(obs, path, st, p_.distance);
+  }
+
+  /// One step with a time-varying desired distance l(t) [m] (l' is taken
+  /// from the change since the previous step).
+  template <class Path>
+  Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok || !is_finite(desired) || !(desired > S(0))) {
+      return detail::safe_output(model_, x, Status::invalid_input);
+    }
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const auto& hp = p_.hbz;
+    const IcrParams<S> icr = model_.params();  // forward driving only
+    bool reacquired = false;
+    const detail::TargetErrors<S> e =
+        st.target.errors(path, obs.pose, obs.pose, hp.projection, hp.reset_distance, reacquired);
+    const S c = e.p.kappa, dc = e.p.dkappa;
+    Output out;
+    out.diag.s = st.target.s;
+    out.diag.x_e = e.x_e;
+    out.diag.y_e = e.y_e;
+    out.diag.theta_e = e.th_e;
+    out.diag.kappa = c;
+    out.diag.remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
+    out.diag.has_lyapunov = true;
+    if (!obs.target.valid || !obs.target.pose.is_finite() || !is_finite(obs.target.speed)) {
+      // Nobody to follow: stop and hold position.
+      out.command = model_.stop(x);
+      out.status = Status::not_found;
+      st.omega_prev = S(0);
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const S l_dot = st.started ? (desired - st.distance_prev) / obs.dt : S(0);
+    st.distance_prev = desired;
+    st.started = true;
+    const S s_p = path.project(obs.target.pose.position(), st.target_hint, hp.projection).s;
+    const S e_p = (s_p - st.target.s) - desired;
+    const S gap = s_p - (st.target.s + e.x_e);  // robot's own arc length behind the target
+    // Eq. 5.4 with the previous yaw rate and a guarded cos th_e.
+    const S wp = st.omega_prev;
+    const S cos_g = std::max(std::cos(e.th_e), p_.cos_min);
+    S v_x = (obs.target.speed - icr.x_icr * wp * std::sin(e.th_e) - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
+            cos_g;
+    const S v_cap = std::min(hp.v_max, model_.max_speed());
+    v_x = clamp(v_x, S(0), v_cap);
+    if (gap < p_.min_gap) v_x = S(0);
+    // V_m for eq. 4.33 such that its small-error branch returns v_x.
+    const S tread_limit = model_.limits().max_tread_speed;
+    const detail::HbzTerms<S> at_prev =
+        detail::hbz_law<S, S>(hp.gains, icr.x_icr, e.x_e, e.y_e, e.th_e, c, dc, v_x, wp);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, at_prev.u, hp.gains.sigma);
+    out.diag.lyapunov = lyap;
+    const bool left = wp >= S(0);
+    const S alpha = left ? icr.alpha_r : icr.alpha_l;
+    const S y_dom = left ? icr.y_icr_r : icr.y_icr_l;
+    const S v_m = std::min(v_x * (S(1) + std::abs(y_dom * c)) / alpha, tread_limit);
+    S v = v_x > S(0) ? hbz_speed(icr, v_m, lyap, hp.epsilon, wp, c) : S(0);
+    v *= p_.obstacle(obs.obstacle);  // eq. 5.2
+    // Lateral law (eq. 4.15) at this speed; implicit w as in Hbz.
+    auto law = [&, v](auto w) {
+      using T = decltype(w);
+      return detail::hbz_law<T, S>(hp.gains, icr.x_icr, T(e.x_e), T(e.y_e), T(e.th_e), T(c), T(dc), T(v), w);
+    };
+    S w = S(0);
+    if (!detail::solve_affine_omega<S>(law, wp, w)) w = law(wp).omega;
+    w = clamp(w, -hp.max_omega, hp.max_omega);
+    if (!(v > S(1e-3))) w = S(0);  // waiting: no turning on the spot
+    st.target.advance(path, law(w).s_dot, obs.dt);
+    st.omega_prev = w;
+    out.diag.v = v;
+    out.diag.omega = w;
+    Command cmd = model_.from_body(v, w, x);
+    detail::scale_pair_to(cmd.left, cmd.right, std::max(v_m, S(1e-3)));
+    out.command = cmd;
+    out.status = reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,173 @@
+// pathctl - Pbr: path following of skid-steered vehicles by Pentzer,
+// Brennan and Reichard (2014) (thesis section 4.8, eqs. 4.55-4.58): a
+// unicycle law (de Wit et al. 1993) applied to a virtual differential drive
+// whose wheels are the ICRs estimated online by an EKF (IcrEkf, eq. 4.56).
+//
+// Virtual differential drive. A body point with x = x_icr has no lateral
+// velocity (v_y = -x_icr w, eq. 4.1), so the point
+//   P = Q + R(theta) q,  q = (x_icr, (y_icr_l + y_icr_r) / 2)
+// between the two tread ICRs moves like a unicycle with forward speed
+// v_P = v_x - q_y w. Eq. 4.58 prints q_y = (y_icr_l - y_icr_r) / 2, half the
+// track; with symmetric ICRs (y_l = -y_r) the virtual drive is centred and
+// that value would shift the path by half the track, so pathctl uses the
+// midpoint, which is what the geometry of Figure 4.6 gives.
+// The path is offset by the same vector in its own frame,
+//   P'(s) = p(s) + q_x t(s) + q_y n(s),
+// and P is projected onto P' by Newton iterations on (P - P'(s)) . P''(s) = 0
+// started at the robot's windowed projection. The offset is recomputed from
+// the current estimate every step (the reference implementation appended the
+// offset path each cycle but indexed it from the start, freezing q at its
+// first estimate).
+// Law (eq. 4.57): v_P = u(t) (the desired speed), and
+//   w = -k1 v_P d sin(th_e) / th_e - k2 |v_P| th_e,
+// with d the signed distance of P to P', th_e its heading error, and
+// sin(th_e) / th_e evaluated by sinc (NaN at th_e = 0 in the reference code).
+// Treads from the estimated ICR model without alphas (eq. 4.55).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/estimate/icr_ekf.hpp"
+#include "pathctl/model/skid_steer.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/goal.hpp"
+#include "pathctl/speed/hbz_speed.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class Pbr {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static_assert(std::is_same<Command, TreadSpeeds<S>>::value, "Pbr drives skid-steered (tread) models");
+
+  /// Parameters. The thesis gives no gains; the defaults are the "tuned
+  /// across the speed range" set of docs/skid-steer.md.
+  struct Params {
+    S k1{S(2.0)};          ///< lateral gain [1/m^2]
+    S k2{S(2.0)};          ///< heading gain [1/m]
+    S speed{S(1.0)};       ///< desired speed u of the virtual drive [m/s]
+    S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
+    bool curvature_feedforward{false};  ///< add v_P c to w (not in eq. 4.57)
+    typename IcrEkf<S>::Params ekf{};   ///< the estimator
+    GoalApproach<S> goal{};
+    ProjectionParams<S> projection{};
+
+    bool valid() const noexcept {
+      return all_finite(k1, k2, speed, max_omega) && k1 > S(0) && k2 > S(0) && speed > S(0) &&
+             max_omega > S(0) && ekf.valid() && goal.valid();
+    }
+  };
+
+  struct State {
+    typename IcrEkf<S>::State ekf{};  ///< ICR estimate and pose filter
+    ProjectionHint<S> hint{};         ///< projection of the robot on the path
+    Index segment{Polyline<S>::npos};
+    TreadSpeeds<S> last{};            ///< previous command (EKF input without encoders)
+    S s_offset{0};                    ///< arc length on the offset path [m]
+    bool started{false};
+  };
+
+  explicit Pbr(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), ekf_(params.ekf), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  const Model& model() const noexcept { return model_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+
+    // EKF: predict with the treads of the last period, correct with the pose.
+    if (!st.ekf.initialized) {
+      st.ekf = ekf_.init(obs.pose);
+    } else {
+      const TreadSpeeds<S> applied = obs.wheels.valid ? TreadSpeeds<S>{obs.wheels.left, obs.wheels.right} : st.last;
+      ekf_.predict(st.ekf, applied, obs.dt);
+      if (ekf_.update(st.ekf, obs.pose) != Status::ok) {
+        st.ekf = ekf_.init(obs.pose);  // a singular filter restarts
+      }
+    }
+    const Direction dir = path.direction();
+    const S sgn = direction_sign<S>(dir);
+    const IcrParams<S> est = ekf_.icr(st.ekf);
+    const IcrParams<S> icr = dir == Direction::forward ? est : flipped(est);
+    const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+    const Vec2<S> q{icr.x_icr, (icr.y_icr_l + icr.y_icr_r) / S(2)};
+    const Vec2<S> P = to_world(drive, q);
+
+    // Projection of P onto the offset path, from the robot's projection.
+    const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+    S s = pr.s;
+    PathPoint<S> pt = path.at(s, st.segment);
+    Vec2<S> off{}, tan{};
+    for (int it = 0; it < 4; ++it) {
+      pt = path.at(s, pt.segment);
+      const Vec2<S> t{std::cos(pt.theta), std::sin(pt.theta)}, n{-t.y, t.x};
+      off = pt.position() + t * q.x + n * q.y;
+      tan = t * (S(1) - q.y * pt.kappa) + n * (q.x * pt.kappa);  // dP'/ds
+      const S g2 = tan.squared_norm();
+      if (!(g2 > tiny<S>())) break;
+      const S ds = clamp((P - off).dot(tan) / g2, S(-0.5), S(0.5));
+      s = clamp(s + ds, S(0), path.length());
+      if (std::abs(ds) < S(1e-6)) break;
+    }
+    st.segment = pt.segment;
+    st.s_offset = s;
+    const S th_t = std::atan2(tan.y, tan.x);
+    const Vec2<S> r = P - off;
+    const Vec2<S> tn = tan.norm() > tiny<S>() ? tan * (S(1) / tan.norm()) : Vec2<S>{std::cos(pt.theta), std::sin(pt.theta)};
+    const S d = tn.cross(r);  // signed, positive left
+    const S th_e = angle_diff(drive.theta, th_t);
+
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
+    out.diag.lyapunov = S(0);
+    const S remaining = out.diag.remaining;
+    if (p_.goal.reached(remaining) && pr.distance < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      st.last = out.command;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const S v_lim = model_.max_speed();
+    S v = std::min(std::min(p_.speed, v_lim), p_.goal.limit(remaining, v_lim));
+    S w = -p_.k1 * v * d * sinc(th_e) - p_.k2 * std::abs(v) * th_e;  // eq. 4.57
+    if (p_.curvature_feedforward) w += v * pt.kappa;
+    w = clamp(w, -p_.max_omega, p_.max_omega);
+    // Body speed of Q from the virtual drive's speed: v_x = v_P + q_y w.
+    const S vx = v + q.y * w;
+    // Treads from the estimated model (eq. 4.55, no alphas), driving frame.
+    TreadSpeeds<S> drive_cmd{vx - icr.y_icr_l * w, vx - icr.y_icr_r * w};
+    // Back to the real robot: reversing swaps and negates the treads.
+    Command cmd = dir == Direction::forward ? drive_cmd : Command{-drive_cmd.right, -drive_cmd.left};
+    out.command = cmd;
+    out.diag.v = sgn * vx;
+    out.diag.omega = w;
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    st.last = out.command;
+    (void)sgn;
+    return out;
+  }
+
+  /// The current ICR estimate of a state.
+  IcrParams<S> estimate(const State& st) const noexcept { return ekf_.icr(st.ekf); }
+
+ private:
+  Model model_;
+  Params p_;
+  IcrEkf<S> ekf_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,136 @@
+// pathctl::detail - the HBZ lateral law (thesis section 4.4, eqs. 4.12-4.16),
+// written once for plain scalars and for jets (forward-mode derivatives), and
+// shared by Hbz, HbzDynamic and HbzFollow.
+//
+// Model in path coordinates at the virtual target s (eq. 4.12):
+//   x_e' = v cos th_e + x_icr w sin th_e - s' (1 - c y_e)
+//   y_e' = v sin th_e - x_icr w cos th_e - c s' x_e
+//   th_e' = w - c s'
+// Law (eq. 4.15), with u = th_e - psi:
+//   s'   = v cos th_e + x_icr w sin th_e + gamma x_e          (clamped >= 0)
+//   th_e' = psi' + F(u) (-sigma y_e v sin th_e + sigma y_e x_icr w cos th_e - zeta u^2)
+//   F(u) = |sin u| / (sin u cos u)
+// and w = th_e' + c s'. The transient function psi = -theta_a tanh(k_psi y_e)
+// (+ the steady-state crab angle atan(x_icr c) when compensation is on), and
+// its time derivative psi' = dpsi/dy_e y_e' + dpsi/ds s' is analytic.
+//
+// Lyapunov function. With V = (x_e^2 + y_e^2) / 2 + |sin u| / sigma the law
+// gives V' = -gamma x_e^2 - (zeta / sigma) u^2 (eq. 4.16). (The thesis prints
+// (x_e^2 + y_e^2 + |sin u| / sigma) / 2 in eq. 4.13; with that factor 1/2 on
+// the sine term the cross terms of eq. 4.14 do not cancel, so pathctl uses the
+// form for which eq. 4.16 holds.)
+//
+// Finite evaluation of F(u) (the reference implementation produced NaN at
+// u = 0 and infinity at u = +-pi/2):
+//  * near u = 0, sign(sin u) is replaced by the smooth sign
+//    w(u) = sin u / sqrt(sin^2 u + delta^2). Then
+//      V' = -gamma x_e^2 - (zeta/sigma) u^2 - (1 - w) B / sigma,
+//    B the bracket above: outside the band |sin u| > 3 delta, w > 0.95 and at
+//    most 5 % of the cross term is left over; inside it the law no longer
+//    chatters (the sign flip of the printed law makes th_e' jump by 2 B each
+//    time u crosses 0). When B < 0 the band is a sliding surface u ~ 0 on
+//    which th_e = psi(y_e), and y_e v sin psi <= 0 makes y_e converge.
+//  * cos u is evaluated at u clamped to [-u_max, u_max] (u_max = 1.5 rad), so
+//    |F| <= 1 / cos(u_max) ~ 14. Near +-pi/2 this scales the sine term of V'
+//    by cos u / cos u_max < 1 (V still decreases while zeta u^2 dominates B),
+//    and beyond it (|u| > pi/2, the robot facing away, where the thesis's
+//    proof does not apply and |sin u| would pull u to +-pi) the law keeps
+//    turning the robot back towards u = 0 at the saturated rate.
+#pragma once
+
+#include <cmath>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/detail/jet.hpp"
+
+namespace pathctl {
+namespace detail {
+
+/// Gains and options of the HBZ lateral law.
+template <class S>
+struct HbzGains {
+  S gamma{S(8)};          ///< gamma (k1): virtual target gain [1/s]
+  S zeta{S(40)};          ///< zeta (k2): heading-error gain [1/s]
+  S sigma{S(1)};          ///< sigma (lambda): weight of y_e against the heading term [1/m^2]
+  S theta_a{pi<S>() / S(4)};  ///< theta_a: largest approach angle of psi [rad]
+  S k_psi{S(1)};          ///< k_psi: slope of psi [1/m]
+  bool crab_compensation{true};  ///< add the steady-state crab angle atan(x_icr c) to psi
+  S delta{S(0.005)};      ///< width of the smooth sign near u = 0 [-]
+  S u_max{S(1.5)};        ///< u is clamped to this for cos u in F [rad]
+};
+
+/// Result of evaluating the law.
+template <class T>
+struct HbzTerms {
+  T s_dot;      ///< virtual target speed [m/s]
+  T y_e_dot;    ///< y_e' [m/s]
+  T psi;        ///< transient function [rad]
+  T psi_dot;    ///< its time derivative [rad/s]
+  T u;          ///< th_e - psi [rad]
+  T factor;     ///< F(u), finite
+  T phi;        ///< desired th_e' (eq. 4.15 / virtual control eq. 4.44) [rad/s]
+  T omega;      ///< phi + c s' [rad/s]
+  bool s_clamped;  ///< s' was negative and clamped to 0
+};
+
+/// The HBZ law for errors (x_e, y_e, th_e) at the virtual target, path
+/// curvature c and its derivative dc at s, speed v and yaw rate w.
+template <class T, class S>
+inline HbzTerms<T> hbz_law(const HbzGains<S>& g, S x_icr, const T& x_e, const T& y_e, const T& th_e,
+                           const T& c, const T& dc, const T& v, const T& w) noexcept {
+  using std::atan;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  using std::tanh;
+  HbzTerms<T> r;
+  const T st = sin(th_e), ct = cos(th_e);
+  T s_dot = v * ct + T(x_icr) * w * st + T(g.gamma) * x_e;
+  r.s_clamped = value_of(s_dot) < S(0);
+  if (r.s_clamped) s_dot = T(S(0));
+  r.s_dot = s_dot;
+  r.y_e_dot = v * st - T(x_icr) * w * ct - c * s_dot * x_e;
+  const T th = tanh(T(g.k_psi) * y_e);
+  r.psi = -T(g.theta_a) * th;
+  r.psi_dot = -T(g.theta_a * g.k_psi) * (T(S(1)) - th * th) * r.y_e_dot;
+  if (g.crab_compensation) {
+    const T xc = T(x_icr) * c;
+    r.psi = r.psi + atan(xc);
+    r.psi_dot = r.psi_dot + T(x_icr) * dc * s_dot / (T(S(1)) + xc * xc);
+  }
+  // u wrapped into [-pi, pi): the heading error relative to psi.
+  T u = th_e - r.psi;
+  const S uv = value_of(u);
+  if (uv >= pi<S>()) u = u - T(S(2) * pi<S>());
+  if (uv < -pi<S>()) u = u + T(S(2) * pi<S>());
+  r.u = u;
+  // F(u): smooth sign near 0 over cos u at u clamped to +-u_max.
+  const S umax = g.u_max;
+  T uc = u;
+  if (value_of(u) > umax) uc = T(umax);
+  if (value_of(u) < -umax) uc = T(-umax);
+  const T su = sin(uc);
+  const T bracket = -T(g.sigma) * y_e * v * st + T(g.sigma * x_icr) * y_e * w * ct - T(g.zeta) * u * u;
+  r.factor = su / (sqrt(su * su + T(g.delta * g.delta)) * cos(uc));
+  r.phi = r.psi_dot + r.factor * bracket;
+  r.omega = r.phi + c * s_dot;
+  return r;
+}
+
+/// |sin u| for |u| <= pi/2, continued monotonically as 2 - |sin u| beyond,
+/// so that a robot facing away from the path never counts as converged.
+template <class S>
+inline S hbz_sine_term(S u) noexcept {
+  const S a = std::abs(std::sin(u));
+  return std::abs(u) <= pi<S>() / S(2) ? a : S(2) - a;
+}
+
+/// Lyapunov value V = (x_e^2 + y_e^2) / 2 + |sin u| / sigma (see above).
+template <class S>
+inline S hbz_lyapunov(S x_e, S y_e, S u, S sigma) noexcept {
+  return (x_e * x_e + y_e * y_e) / S(2) + hbz_sine_term(u) / sigma;
+}
+
+}  // namespace detail
+}  // namespace pathctl

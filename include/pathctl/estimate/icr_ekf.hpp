@@ -1,0 +1,194 @@
+// pathctl - IcrEkf: online estimation of the ICR coordinates of a
+// skid-steered vehicle with an extended Kalman filter (thesis eq. 4.56, after
+// Pentzer et al. 2014a).
+//
+// State x = [X, Y, theta, y_icr_r, y_icr_l, x_icr]. Kinematics without the
+// alpha factors (eq. 4.55):
+//   v_x = (V_l y_r - V_r y_l) / (y_r - y_l),  v_y = (V_r - V_l) x_icr / (y_r - y_l),
+//   w   = (V_l - V_r) / (y_r - y_l);
+// the ICR coordinates are random walks. The position rows are derived again
+// from eq. 4.4: X' = v_x cos th - v_y sin th, Y' = v_x sin th + v_y cos th
+// (eq. 4.56 prints "- v_y cos th" in the Y row, inconsistent with the
+// rotation of eq. 4.4). The prediction integrates the constant body twist
+// over dt exactly (SE(2) exponential); its Jacobian is obtained by forward
+// automatic differentiation of that same integration, so it is exact too.
+// Correction from the measured pose, with the heading innovation wrapped to
+// [-pi, pi). The covariance is updated in Joseph form and symmetrised, which
+// keeps it symmetric positive definite. Fixed-size Eigen types; no step
+// allocates.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+#include "pathctl/detail/jet.hpp"
+#include "pathctl/model/skid_steer.hpp"
+
+namespace pathctl {
+
+template <class S>
+class IcrEkf {
+ public:
+  using Vec6 = Eigen::Matrix<S, 6, 1>;
+  using Mat6 = Eigen::Matrix<S, 6, 6>;
+  using Vec3 = Eigen::Matrix<S, 3, 1>;
+  using Mat3 = Eigen::Matrix<S, 3, 3>;
+
+  /// Filter parameters; defaults are those of the original implementation.
+  struct Params {
+    /// Initial ICR estimate: y_icr_r, y_icr_l, x_icr [m].
+    S y_icr_r0{S(-0.45)};
+    S y_icr_l0{S(0.45)};
+    S x_icr0{S(-0.004)};
+    /// Initial standard deviations (P0 = I in the original: 1 for each).
+    S sigma0_pose{S(1)};      ///< [m] and [rad]
+    S sigma0_icr{S(1)};       ///< [m]
+    /// Process noise standard deviations per 0.02 s step (the original ran
+    /// at 50 Hz); scaled by dt / 0.02 for other rates.
+    S q_xy{S(0.1)};                    ///< [m]
+    S q_theta{deg_to_rad(S(5))};       ///< [rad]
+    S q_icr{S(0.001)};                 ///< [m]
+    /// Measurement noise standard deviations.
+    S r_xy{S(0.01)};                   ///< [m]
+    S r_theta{deg_to_rad(S(1))};       ///< [rad]
+    /// Physical bounds kept after every update: y_l - y_r >= min_track,
+    /// |x_icr| <= max_abs_x_icr.
+    S min_track{S(0.05)};     ///< [m]
+    S max_abs_x_icr{S(2.0)};  ///< [m]
+
+    bool valid() const noexcept {
+      return all_finite(y_icr_r0, y_icr_l0, x_icr0, sigma0_pose, sigma0_icr, q_xy, q_theta, q_icr, r_xy, r_theta,
+                        min_track, max_abs_x_icr) &&
+             y_icr_l0 - y_icr_r0 >= min_track && sigma0_pose > S(0) && sigma0_icr > S(0) && q_xy >= S(0) &&
+             q_theta >= S(0) && q_icr >= S(0) && r_xy > S(0) && r_theta > S(0) && min_track > S(0) &&
+             max_abs_x_icr > S(0);
+    }
+  };
+
+  /// Filter state: mean and covariance.
+  struct State {
+    Vec6 x{Vec6::Zero()};
+    Mat6 P{Mat6::Identity()};
+    bool initialized{false};
+  };
+
+  explicit IcrEkf(Params p = Params{}) noexcept : p_(p) {}
+  const Params& params() const noexcept { return p_; }
+
+  /// A state at the measured pose with the initial ICR estimate.
+  State init(const Pose2<S>& pose) const noexcept {
+    State st;
+    st.x << pose.x, pose.y, pose.theta, p_.y_icr_r0, p_.y_icr_l0, p_.x_icr0;
+    st.P.setZero();
+    st.P.diagonal() << sq(p_.sigma0_pose), sq(p_.sigma0_pose), sq(p_.sigma0_pose), sq(p_.sigma0_icr),
+        sq(p_.sigma0_icr), sq(p_.sigma0_icr);
+    st.initialized = true;
+    return st;
+  }
+
+  /// Prediction with the tread speeds [m/s] applied during the last dt [s].
+  void predict(State& st, const TreadSpeeds<S>& treads, S dt) const noexcept {
+    using J = detail::Jet<S, 6>;
+    std::array<J, 6> xs;
+    for (std::size_t i = 0; i < 6; ++i) xs[i] = J::variable(st.x(static_cast<Eigen::Index>(i)), i);
+    const std::array<J, 3> next = transition(xs, treads, dt);
+    Mat6 F = Mat6::Identity();
+    for (int r = 0; r < 3; ++r) {
+      st.x(r) = next[static_cast<std::size_t>(r)].v;
+      for (int c = 0; c < 6; ++c) F(r, c) = next[static_cast<std::size_t>(r)].d[static_cast<std::size_t>(c)];
+    }
+    st.x(2) = wrap_angle(st.x(2));
+    const S k = dt / S(0.02);
+    Vec6 q;
+    q << sq(p_.q_xy), sq(p_.q_xy), sq(p_.q_theta), sq(p_.q_icr), sq(p_.q_icr), sq(p_.q_icr);
+    st.P = F * st.P * F.transpose();
+    st.P.diagonal() += q * k;
+    symmetrize(st.P);
+  }
+
+  /// Correction with a measured pose. Returns Status::numerical_error (and
+  /// leaves the state unchanged) when the innovation covariance is singular.
+  Status update(State& st, const Pose2<S>& z) const noexcept {
+    Vec3 innov;
+    innov << z.x - st.x(0), z.y - st.x(1), angle_diff(z.theta, st.x(2));
+    Mat3 R = Mat3::Zero();
+    R.diagonal() << sq(p_.r_xy), sq(p_.r_xy), sq(p_.r_theta);
+    const Mat3 Sm = st.P.template topLeftCorner<3, 3>() + R;
+    const Eigen::LDLT<Mat3> ldlt(Sm);
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return Status::numerical_error;
+    // K = P H^T S^-1 with H = [I 0]: P H^T is the first three columns of P.
+    const Eigen::Matrix<S, 6, 3> PHt = st.P.template leftCols<3>();
+    const Eigen::Matrix<S, 6, 3> K = ldlt.solve(PHt.transpose()).transpose();
+    if (!K.allFinite()) return Status::numerical_error;
+    st.x += K * innov;
+    st.x(2) = wrap_angle(st.x(2));
+    // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
+    Mat6 IKH = Mat6::Identity();
+    IKH.template leftCols<3>() -= K;
+    st.P = IKH * st.P * IKH.transpose() + K * R * K.transpose();
+    symmetrize(st.P);
+    enforce_bounds(st);
+    return Status::ok;
+  }
+
+  /// The estimated ICR parameters (alpha = 1, the model of eq. 4.55).
+  IcrParams<S> icr(const State& st) const noexcept {
+    return {st.x(5), st.x(4), st.x(3), S(1), S(1)};
+  }
+
+  /// Exact discrete transition of the pose for constant treads over dt,
+  /// on jets so that the Jacobian comes with it. Public for tests.
+  template <class T>
+  static std::array<T, 3> transition(const std::array<T, 6>& x, const TreadSpeeds<S>& t, S dt) noexcept {
+    using std::abs;
+    using std::cos;
+    using std::sin;
+    const T& yr = x[3];
+    const T& yl = x[4];
+    const T& xi = x[5];
+    const T d = yr - yl;
+    const T vx = (T(t.left) * yr - T(t.right) * yl) / d;
+    const T vy = T(t.right - t.left) * xi / d;
+    const T w = T(t.left - t.right) / d;
+    const T a = w * T(dt);
+    T sa, ca;  // sin(a)/a and (1 - cos a)/a, series near 0
+    const S av = detail::value_of(a);
+    if (std::abs(av) < (sizeof(S) == 4 ? S(1e-2) : S(1e-4))) {
+      const T a2 = a * a;
+      sa = T(S(1)) - a2 / T(S(6)) + a2 * a2 / T(S(120));
+      ca = a * (T(S(0.5)) - a2 / T(S(24)) + a2 * a2 / T(S(720)));
+    } else {
+      sa = sin(a) / a;
+      ca = (T(S(1)) - cos(a)) / a;
+    }
+    const T bx = T(dt) * (vx * sa - vy * ca);
+    const T by = T(dt) * (vx * ca + vy * sa);
+    const T c = cos(x[2]), s = sin(x[2]);
+    return {x[0] + c * bx - s * by, x[1] + s * bx + c * by, x[2] + a};
+  }
+
+ private:
+  static void symmetrize(Mat6& P) noexcept { P = (P + P.transpose()) * S(0.5); }
+
+  void enforce_bounds(State& st) const noexcept {
+    S& yr = st.x(3);
+    S& yl = st.x(4);
+    if (yl - yr < p_.min_track) {
+      const S mid = (yl + yr) / S(2);
+      yl = mid + p_.min_track / S(2);
+      yr = mid - p_.min_track / S(2);
+    }
+    st.x(5) = clamp(st.x(5), -p_.max_abs_x_icr, p_.max_abs_x_icr);
+  }
+
+  Params p_;
+};
+
+}  // namespace pathctl

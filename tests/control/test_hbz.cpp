@@ -1,0 +1,341 @@
+// Tests for control/hbz.hpp and detail/hbz_law.hpp: the HBZ law (eq. 4.15),
+// its speed scheme (eq. 4.33), Lyapunov decrease (eq. 4.16), analytic
+// derivatives, finiteness at the singular points, reverse driving, and the
+// accuracy targets in the reference conditions.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "pathctl/sim/sim.hpp"
+#include "test_support.hpp"
+
+using namespace pathctl;
+using pathctl_test::Rng;
+using pathctl_test::tol;
+
+namespace {
+
+template <class S>
+Pose2<S> offset_pose(const Polyline<S>& path, S s, S lateral, S dtheta) {
+  const PathPoint<S> q = path.at(s);
+  return {q.x - std::sin(q.theta) * lateral, q.y + std::cos(q.theta) * lateral, wrap_angle(q.theta + dtheta)};
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("HBZ converges on the nominal model from random starts", "[hbz][closed-loop]", float, double) {
+  using S = TestType;
+  const auto lem = shapes::lemniscate<S>(S(22.15), 2).value();
+  const auto ov = shapes::oval<S>(S(10), S(3), 2).value();
+  Rng rng(70);
+  for (const IcrParams<S>& icr : {IcrParams<S>::grass(), IcrParams<S>::rmp440()}) {
+    const SkidSteer<S> m{icr, {S(3), S(4)}};
+    for (const auto* path : {&lem, &ov}) {
+      for (int i = 0; i < pathctl_test::count(8); ++i) {
+        typename Hbz<SkidSteer<S>>::Params p;
+        p.v_max = rng.uniform<S>(S(0.5), S(2.5));
+        p.max_omega = S(3);
+        const Pose2<S> x0 = offset_pose(*path, S(0), rng.uniform<S>(-1, 1), rng.uniform<S>(S(-0.8), S(0.8)));
+        const auto r = pathctl_test::run_nominal(Hbz<SkidSteer<S>>(m, p), m, *path, m.make_state(x0), S(12));
+        INFO("seed " << pathctl_test::seed() << " case " << i << " x0 " << x0.x << " " << x0.y << " " << x0.theta);
+        REQUIRE_FALSE(r.failed);
+        REQUIRE(r.goal);
+        // With the crab-angle compensation the errors vanish up to the
+        // transients of curvature changes, which grow with x_icr: the RMP 440
+        // (x_icr = 0.6 m) on the Summit-sized lemniscate (tip radius 1.4 m)
+        // keeps about 8 cm; the curvature steps of the oval cost the Summit XL ~4 cm.
+        // On the oval the curvature jumps (0 to 1/3 m^-1), so the crab angle
+        // of psi jumps by atan(x_icr c): the RMP 440 then swings out by up to
+        // ~16 cm before it settles again.
+        const bool steps = path == &ov;
+        const S bound = icr.x_icr > S(0.5) ? (steps ? S(0.2) : S(0.1)) : S(0.05);
+        REQUIRE(r.max_err_settled < bound);
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ: V does not increase (eq. 4.16) on the nominal model", "[hbz][lyapunov]", float, double) {
+  using S = TestType;
+  // Constant curvature (a circle), unsaturated yaw rate, small steps; the
+  // speed may change (the proof only needs v bounded and non-vanishing).
+  const auto circle = shapes::arc<S>(S(4), S(6)).value();
+  const auto line = shapes::line<S>(S(40)).value();
+  Rng rng(71);
+  for (bool crab : {true, false}) {
+    for (const auto* path : {&circle, &line}) {
+      for (int i = 0; i < pathctl_test::count(10); ++i) {
+        const SkidSteer<S> m{IcrParams<S>::grass(), {S(50), S(1e3)}};
+        typename Hbz<SkidSteer<S>>::Params p;
+        p.gains.crab_compensation = crab;
+        p.v_max = S(2);
+        p.max_omega = S(100);
+        p.speed_preview = S(0);
+        const Hbz<SkidSteer<S>> c(m, p);
+        typename Hbz<SkidSteer<S>>::State st;
+        auto x = m.make_state(offset_pose(*path, S(0), rng.uniform<S>(S(-0.8), S(0.8)),
+                                          rng.uniform<S>(S(-0.6), S(0.6))));
+        const S dt = S(0.002);
+        S prev = std::numeric_limits<S>::max(), first = 0;
+        S worst_rise = 0;
+        for (int k = 0; k < 2500; ++k) {
+          Observation<S> o;
+          o.pose = x.pose;
+          o.dt = dt;
+          const auto out = c(o, *path, st);
+          REQUIRE(out.diag.has_lyapunov);
+          if (k == 0) first = out.diag.lyapunov;
+          if (k > 0) worst_rise = std::max(worst_rise, out.diag.lyapunov - prev);
+          prev = out.diag.lyapunov;
+          x = m.integrate(x, out.command, dt);
+        }
+        INFO("crab " << crab << " case " << i << " V0 " << first << " V_end " << prev);
+        // Discrete steps and the smooth sign near u = 0 allow rises of the
+        // order of dt^2; V falls by orders of magnitude.
+        REQUIRE(worst_rise < pathctl_test::tol<S>(2e-5, 1e-4));
+        REQUIRE(prev < S(0.5) * first + S(1e-4));  // and it keeps falling (slowly near u = 0: V' ~ -u^2)
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ: psi' is the exact time derivative of psi", "[hbz][derivatives]", float, double) {
+  using S = TestType;
+  // Integrate eq. 4.12 with the law's own s' on a path with curvature
+  // c(s) = c0 + c1 s, and compare psi' of the law with central differences.
+  Rng rng(72);
+  detail::HbzGains<S> g;
+  for (int i = 0; i < pathctl_test::count(50); ++i) {
+    g.crab_compensation = i % 2 == 0;
+    const S x_icr = rng.uniform<S>(S(-0.6), S(0.6));
+    const double c0 = double(rng.uniform<S>(S(-0.5), S(0.5))), c1 = double(rng.uniform<S>(S(-0.1), S(0.1)));
+    double xe = double(rng.uniform<S>(-1, 1)), ye = double(rng.uniform<S>(-1, 1));
+    double th = double(rng.uniform<S>(S(-1), S(1))), s = 0;
+    const double v = double(rng.uniform<S>(S(0.2), S(2))), w = double(rng.uniform<S>(S(-1), S(1)));
+    auto eval = [&](double xe_, double ye_, double th_, double s_) {
+      return detail::hbz_law<double, double>(
+          detail::HbzGains<double>{double(g.gamma), double(g.zeta), double(g.sigma), double(g.theta_a),
+                                   double(g.k_psi), g.crab_compensation, double(g.delta), double(g.u_max)},
+          double(x_icr), xe_, ye_, th_, c0 + c1 * s_, c1, v, w);
+    };
+    const auto now = eval(xe, ye, th, s);
+    // state derivative along eq. 4.12
+    auto deriv = [&](double xe_, double ye_, double th_, double s_, double out[4]) {
+      const auto t = eval(xe_, ye_, th_, s_);
+      const double c = c0 + c1 * s_;
+      out[0] = v * std::cos(th_) + double(x_icr) * w * std::sin(th_) - t.s_dot * (1 - c * ye_);
+      out[1] = v * std::sin(th_) - double(x_icr) * w * std::cos(th_) - c * t.s_dot * xe_;
+      out[2] = w - c * t.s_dot;
+      out[3] = t.s_dot;
+    };
+    const double h = 1e-5;
+    double d[4];
+    deriv(xe, ye, th, s, d);
+    const auto plus = eval(xe + h * d[0], ye + h * d[1], th + h * d[2], s + h * d[3]);
+    const auto minus = eval(xe - h * d[0], ye - h * d[1], th - h * d[2], s - h * d[3]);
+    const double fd = (plus.psi - minus.psi) / (2 * h);
+    REQUIRE(now.psi_dot == Approx(fd).margin(1e-6));
+    REQUIRE(now.y_e_dot == Approx(d[1]).margin(1e-12));
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ law is finite at u = 0, u = +-pi/2, theta_e = +-pi/2 and v = 0", "[hbz][bad-input]", float, double) {
+  using S = TestType;
+  detail::HbzGains<S> g;
+  g.crab_compensation = false;
+  const S y = S(0.3);
+  const S psi = -g.theta_a * std::tanh(g.k_psi * y);
+  const S cases[] = {psi, psi + pi<S>() / S(2), psi - pi<S>() / S(2), pi<S>() / S(2), -pi<S>() / S(2),
+                     psi + S(1e-7), psi - S(1e-7), S(3.14159), S(-3.14159)};
+  for (S th : cases) {
+    for (S v : {S(0), S(1.5)}) {
+      const auto t = detail::hbz_law<S, S>(g, S(0.28), S(0.1), y, th, S(0.5), S(0.1), v, S(0.3));
+      INFO("theta_e " << th << " v " << v << " u " << t.u);
+      REQUIRE(std::isfinite(t.phi));
+      REQUIRE(std::isfinite(t.omega));
+      REQUIRE(std::isfinite(t.factor));
+      REQUIRE(std::abs(t.factor) <= S(1) / std::cos(g.u_max) + S(1e-3));
+    }
+  }
+  // Exactly u = 0: the smooth sign is 0 there (the printed factor is NaN).
+  const auto at0 = detail::hbz_law<S, S>(g, S(0.28), S(0), y, psi, S(0), S(0), S(1), S(0));
+  REQUIRE(at0.u == Approx(S(0)).margin(1e-7));
+  REQUIRE(std::abs(at0.factor) < S(1e-3));
+  // Away from the band the factor is the printed |sin u| / (sin u cos u).
+  for (S u : {S(0.2), S(-0.4), S(1.0), S(-1.2)}) {
+    const auto t = detail::hbz_law<S, S>(g, S(0.28), S(0), y, psi + u, S(0), S(0), S(1), S(0));
+    const S printed = std::abs(std::sin(u)) / (std::sin(u) * std::cos(u));
+    REQUIRE(t.factor == Approx(printed).epsilon(1e-3));
+  }
+  // Whole controller at those poses: finite treads, status ok.
+  const auto path = shapes::line<S>(S(20)).value();
+  const SkidSteer<S> m;
+  const Hbz<SkidSteer<S>> c(m, {});
+  for (S th : cases) {
+    typename Hbz<SkidSteer<S>>::State st;
+    Observation<S> o;
+    o.pose = {S(1), y, th};
+    const auto out = c(o, path, st);
+    REQUIRE(out.status == Status::ok);
+    REQUIRE(std::isfinite(out.command.left));
+    REQUIRE(std::isfinite(out.command.right));
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ speed scheme: eq. 4.33 values, V_m capped, treads never above V_m", "[hbz][speed]", float, double) {
+  using S = TestType;
+  const IcrParams<S> p = IcrParams<S>::grass();
+  const S vm = S(3);
+  // Large error: the speeds of eqs. 4.24 / 4.26.
+  REQUIRE(hbz_speed(p, vm, S(1), S(0.5), S(0.1), S(0)) == Approx(p.alpha_r * p.y_icr_l * vm / (p.y_icr_l - p.y_icr_r)));
+  REQUIRE(hbz_speed(p, vm, S(1), S(0.5), S(-0.1), S(0)) == Approx(-p.alpha_l * p.y_icr_r * vm / (p.y_icr_l - p.y_icr_r)));
+  // Small error: eq. 4.32 with the dominant tread.
+  REQUIRE(hbz_speed(p, vm, S(0.1), S(0.5), S(0.1), S(0.5)) == Approx(p.alpha_r * vm / (S(1) + std::abs(p.y_icr_r) * S(0.5))));
+  REQUIRE(hbz_speed(p, vm, S(0.1), S(0.5), S(-0.1), S(0.5)) == Approx(p.alpha_l * vm / (S(1) + p.y_icr_l * S(0.5))));
+
+  // Commanding 6 m/s on a 3 m/s robot behaves exactly like commanding 3 m/s.
+  const auto path = shapes::lemniscate<S>(S(22.15), 1).value();
+  const SkidSteer<S> m{IcrParams<S>::grass(), {S(3), S(4)}};
+  typename Hbz<SkidSteer<S>>::Params p6, p3;
+  p6.v_max = S(6);
+  p3.v_max = S(3);
+  const Hbz<SkidSteer<S>> c6(m, p6), c3(m, p3);
+  typename Hbz<SkidSteer<S>>::State s6, s3;
+  auto x = m.make_state({S(0.2), S(-0.1), S(-0.5)});
+  for (int k = 0; k < 1500; ++k) {
+    Observation<S> o;
+    o.pose = x.pose;
+    const auto a = c6(o, path, s6), b = c3(o, path, s3);
+    REQUIRE(a.command.left == b.command.left);
+    REQUIRE(a.command.right == b.command.right);
+    REQUIRE(std::abs(a.command.left) <= S(3) + S(1e-5));
+    REQUIRE(std::abs(a.command.right) <= S(3) + S(1e-5));
+    if (a.status == Status::goal_reached) break;
+    x = m.integrate(x, a.command, o.dt);
+  }
+  // With V_m below the tread limit no tread exceeds V_m either.
+  typename Hbz<SkidSteer<S>>::Params p1;
+  p1.v_max = S(1.2);
+  const Hbz<SkidSteer<S>> c1(m, p1);
+  typename Hbz<SkidSteer<S>>::State s1;
+  x = m.make_state({S(0.5), S(0.5), S(1.0)});
+  for (int k = 0; k < 1000; ++k) {
+    Observation<S> o;
+    o.pose = x.pose;
+    const auto a = c1(o, path, s1);
+    REQUIRE(std::max(std::abs(a.command.left), std::abs(a.command.right)) <= S(1.2) + S(1e-5));
+    x = m.integrate(x, a.command, o.dt);
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ drives reverse sub-paths without oscillation", "[hbz][reverse]", float, double) {
+  using S = TestType;
+  shapes::ShapeOptions<S> o;
+  o.direction = Direction::reverse;
+  const auto path = shapes::arc<S>(S(5), S(1.5), o).value();
+  Rng rng(73);
+  for (int i = 0; i < pathctl_test::count(8); ++i) {
+    const SkidSteer<S> m{IcrParams<S>::grass(), {S(3), S(4)}};
+    typename Hbz<SkidSteer<S>>::Params p;
+    p.v_max = S(1);
+    const Hbz<SkidSteer<S>> c(m, p);
+    typename Hbz<SkidSteer<S>>::State st;
+    // Facing against the path (it is driven backwards).
+    auto x = m.make_state(offset_pose(path, S(0), rng.uniform<S>(S(-0.4), S(0.4)), pi<S>() + rng.uniform<S>(S(-0.3), S(0.3))));
+    int sign_changes = 0;
+    S last_e = 0, max_late = 0;
+    bool goal = false;
+    for (int k = 0; k < 3000; ++k) {
+      Observation<S> ob;
+      ob.pose = x.pose;
+      const auto out = c(ob, path, st);
+      if (out.status == Status::goal_reached) {
+        goal = true;
+        break;
+      }
+      REQUIRE(out.status == Status::ok);
+      REQUIRE(out.diag.v <= S(0));
+      if (out.diag.s > S(4)) {
+        if (std::abs(out.diag.y_e) > S(0.005) && std::abs(last_e) > S(0.005) && (out.diag.y_e > 0) != (last_e > 0)) ++sign_changes;
+        if (std::abs(out.diag.y_e) > S(0.005)) last_e = out.diag.y_e;
+        max_late = std::max(max_late, std::abs(out.diag.y_e));
+      }
+      x = m.integrate(x, out.command, ob.dt);
+    }
+    INFO("case " << i);
+    REQUIRE(goal);
+    REQUIRE(sign_changes <= 1);
+    REQUIRE(max_late < S(0.05));
+  }
+}
+
+TEMPLATE_TEST_CASE("HBZ rejects bad input with a safe command", "[hbz][bad-input]", float, double) {
+  using S = TestType;
+  const auto path = shapes::line<S>(S(10)).value();
+  const Hbz<SkidSteer<S>> c;
+  typename Hbz<SkidSteer<S>>::State st;
+  Observation<S> o;
+  o.pose.x = std::numeric_limits<S>::quiet_NaN();
+  auto out = c(o, path, st);
+  REQUIRE(out.status == Status::invalid_input);
+  REQUIRE(out.command.left == S(0));
+  o = {};
+  o.dt = S(0);
+  REQUIRE(c(o, path, st).status == Status::invalid_input);
+  o = {};
+  o.wheels = {true, std::numeric_limits<S>::infinity(), S(0)};
+  REQUIRE(c(o, path, st).status == Status::invalid_input);
+  REQUIRE(c(Observation<S>{}, Polyline<S>{}, st).status == Status::empty_path);
+  for (int which = 0; which < 6; ++which) {
+    typename Hbz<SkidSteer<S>>::Params p;
+    if (which == 0) p.gains.gamma = S(0);
+    if (which == 1) p.gains.theta_a = S(2);
+    if (which == 2) p.v_max = S(-1);
+    if (which == 3) p.epsilon = std::numeric_limits<S>::quiet_NaN();
+    if (which == 4) p.max_omega = S(0);
+    if (which == 5) p.speed_preview = S(-1);
+    const Hbz<SkidSteer<S>> bad(SkidSteer<S>{}, p);
+    REQUIRE_FALSE(bad.valid());
+    REQUIRE(bad(Observation<S>{}, path, st).status == Status::invalid_params);
+  }
+  IcrParams<S> broken = IcrParams<S>::grass();
+  broken.y_icr_l = broken.y_icr_r;
+  REQUIRE(Hbz<SkidSteer<S>>(SkidSteer<S>{broken}, {})(Observation<S>{}, path, st).status == Status::invalid_params);
+}
+
+TEST_CASE("HBZ meets the accuracy targets in the reference conditions", "[hbz][targets][sim]") {
+  namespace sc = pathctl::sim::scenarios;
+  using I = IcrParams<double>;
+  struct Case {
+    const char* name;
+    sim::Scenario<SkidSteer<double>> scenario;
+    bool crab;
+    double mean, max;
+  };
+  std::vector<Case> cases = {
+      {"lemniscate, printed psi", sc::reference<double>(), false, 0.16, 0.25},
+      {"lemniscate, compensated", sc::reference<double>(), true, 0.07, 0.12},
+      {"rectangle, printed psi", sc::summit_field<double>(), false, 0.04, 1e9},
+      {"rectangle, compensated", sc::summit_field<double>(), true, 0.04, 1e9},
+      {"grass controller on vinyl, compensated", sc::reference<double>(I::vinyl(), I::grass()), true, 0.08, 1e9},
+  };
+  for (const auto& c : cases) {
+    for (double v : {0.5, 1.0, 1.5, 2.0, 2.5}) {
+      auto plant = c.scenario.make_plant().value();
+      Hbz<SkidSteer<double>>::Params p;
+      p.v_max = v;
+      p.max_omega = c.scenario.max_omega;
+      p.gains.crab_compensation = c.crab;
+      const auto r = sim::run(Hbz<SkidSteer<double>>(c.scenario.nominal, p), plant, c.scenario.route,
+                              c.scenario.run_config());
+      INFO(c.name << " at " << v << " m/s: mean " << r.metrics.mean_abs_error << " max "
+                  << r.metrics.max_abs_error << " " << r.metrics.stop_reason);
+      REQUIRE(r.metrics.completed);
+      REQUIRE(r.metrics.nan_count == 0);
+      if (c.scenario.lap_length > 0) REQUIRE(r.metrics.laps == Approx(5.0).margin(1e-3));
+      REQUIRE(r.metrics.mean_abs_error <= c.mean);
+      REQUIRE(r.metrics.max_abs_error <= c.max);
+    }
+  }
+}
