@@ -92,10 +92,14 @@ int main(int argc, char** argv) {
                                                            hbz_with_terrain("HBZ macadam params", I::macadam())},
       {2.0}, {2.0}, "table_4_2_vinyl");
   const std::vector<double> car = {0.4, 0.6, 0.8}, car_q = {0.6};
-  add(cmp, opt, sc::u_curve(rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true)), bicycle_controllers(),
-      car, car_q);
-  add(cmp, opt, sc::u_curve(rb::gloin<BiSteer<double>>(), rb::gloin_footprint<double>(false)), bi_steer_controllers(),
-      car, car_q);
+  const auto ack = rb::gloin<Bicycle<double>>();
+  const auto bis = rb::gloin<BiSteer<double>>();
+  add(cmp, opt, sc::u_curve(ack, rb::gloin_footprint<double>(true)), bicycle_controllers(), car, car_q);
+  add(cmp, opt, sc::lemniscate(ack, rb::gloin_footprint<double>(true), 1), bicycle_controllers(), car, car_q);
+  add(cmp, opt, sc::sine(ack, rb::gloin_footprint<double>(true)), bicycle_controllers(), car, car_q);
+  add(cmp, opt, sc::u_curve(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
+  add(cmp, opt, sc::lemniscate(bis, rb::gloin_footprint<double>(false), 1), bi_steer_controllers(), car, car_q);
+  add(cmp, opt, sc::sine(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::u_curve(rb::arnie<double>(), rb::arnie_footprint<double>()), omni_controllers(), {0.8, 1.3},
       {1.3});
   add(cmp, opt, sc::lemniscate(Unicycle<double>{}, Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5},

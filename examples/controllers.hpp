@@ -17,7 +17,7 @@ template <class Model>
 sim::ControllerEntry<Model> pure_pursuit_entry() {
   return {"PurePursuit", [](const sim::Scenario<Model>& sc, double v) {
             typename PurePursuit<Model>::Params p;
-            p.speed = v;
+            p.cruise.speed = v;
             return sim::AnyController<Model>("PurePursuit", PurePursuit<Model>(sc.nominal, p));
           }};
 }
@@ -102,14 +102,43 @@ inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_controlle
           pure_pursuit_entry<SkidSteer<double>>()};
 }
 
+template <class Model>
+sim::ControllerEntry<Model> stanley_entry() {
+  return {"Stanley", [](const sim::Scenario<Model>& sc, double v) {
+            typename Stanley<Model>::Params p;
+            p.cruise.speed = v;
+            return sim::AnyController<Model>("Stanley", Stanley<Model>(sc.nominal, p));
+          }};
+}
+
+template <class Model>
+sim::ControllerEntry<Model> input_scaling_entry() {
+  return {"InputScaling", [](const sim::Scenario<Model>& sc, double v) {
+            typename InputScaling<Model>::Params p;
+            p.cruise.speed = v;
+            return sim::AnyController<Model>("InputScaling", InputScaling<Model>(sc.nominal, p));
+          }};
+}
+
+template <class Model>
+sim::ControllerEntry<Model> ackermann_pid_entry() {
+  return {"AckermannPid", [](const sim::Scenario<Model>& sc, double v) {
+            typename AckermannPid<Model>::Params p;
+            p.cruise.speed = v;
+            return sim::AnyController<Model>("AckermannPid", AckermannPid<Model>(sc.nominal, p));
+          }};
+}
+
 /// Every controller for an Ackermann robot.
 inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_controllers() {
-  return {pure_pursuit_entry<Bicycle<double>>()};
+  return {pure_pursuit_entry<Bicycle<double>>(), stanley_entry<Bicycle<double>>(),
+          input_scaling_entry<Bicycle<double>>(), ackermann_pid_entry<Bicycle<double>>()};
 }
 
 /// Every controller for a bi-steerable robot.
 inline std::vector<sim::ControllerEntry<BiSteer<double>>> bi_steer_controllers() {
-  return {pure_pursuit_entry<BiSteer<double>>()};
+  return {pure_pursuit_entry<BiSteer<double>>(), stanley_entry<BiSteer<double>>(),
+          input_scaling_entry<BiSteer<double>>(), ackermann_pid_entry<BiSteer<double>>()};
 }
 
 /// Every controller for an omnidirectional robot.
@@ -119,7 +148,8 @@ inline std::vector<sim::ControllerEntry<Omni<double>>> omni_controllers() {
 
 /// Every controller for a unicycle / differential drive.
 inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers() {
-  return {slpinl_entry<Unicycle<double>>(), pure_pursuit_entry<Unicycle<double>>()};
+  return {slpinl_entry<Unicycle<double>>(), input_scaling_entry<Unicycle<double>>(),
+          pure_pursuit_entry<Unicycle<double>>()};
 }
 
 }  // namespace pathctl_examples

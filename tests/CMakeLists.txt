@@ -57,3 +57,4 @@ target_link_libraries(pathctl_misspelled_param PRIVATE pathctl::pathctl)
 add_test(NAME misspelled_parameter_does_not_compile
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target pathctl_misspelled_param)
 set_tests_properties(misspelled_parameter_does_not_compile PROPERTIES WILL_FAIL TRUE)
+pathctl_add_test(test_car_like control/test_car_like.cpp)

@@ -25,6 +25,13 @@
   template class pathctl::Slpinl<pathctl::SkidSteer<S>>;     \
   template class pathctl::Pbr<pathctl::SkidSteer<S>>;        \
   template class pathctl::IcrEkf<S>;                         \
+  template class pathctl::Pid<S>;                            \
+  template class pathctl::Stanley<pathctl::Bicycle<S>>;      \
+  template class pathctl::Stanley<pathctl::BiSteer<S>>;      \
+  template class pathctl::InputScaling<pathctl::Unicycle<S>>; \
+  template class pathctl::InputScaling<pathctl::Bicycle<S>>; \
+  template class pathctl::InputScaling<pathctl::BiSteer<S>>; \
+  template class pathctl::AckermannPid<pathctl::Bicycle<S>>; \
   template class pathctl::sim::Plant<pathctl::Unicycle<S>>;  \
   template class pathctl::sim::Plant<pathctl::SkidSteer<S>>; \
   template class pathctl::sim::Plant<pathctl::Bicycle<S>>;   \
@@ -87,6 +94,13 @@ void pathctl_instantiate_steps() {
   use_law<double, pathctl::Slpinl, pathctl::SkidSteer<double>>();
   use_law<float, pathctl::Pbr, pathctl::SkidSteer<float>>();
   use_law<double, pathctl::Pbr, pathctl::SkidSteer<double>>();
+  use_law<float, pathctl::Stanley, pathctl::Bicycle<float>>();
+  use_law<double, pathctl::Stanley, pathctl::BiSteer<double>>();
+  use_law<float, pathctl::InputScaling, pathctl::Unicycle<float>>();
+  use_law<double, pathctl::InputScaling, pathctl::Bicycle<double>>();
+  use_law<float, pathctl::InputScaling, pathctl::BiSteer<float>>();
+  use_law<float, pathctl::AckermannPid, pathctl::Bicycle<float>>();
+  use_law<double, pathctl::AckermannPid, pathctl::Bicycle<double>>();
   use_sim<float>();
   use_sim<double>();
 }

@@ -118,6 +118,12 @@ TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double)
   REQUIRE(allocations_in_steps(HbzFollow<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
   REQUIRE(allocations_in_steps(Slpinl<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
   REQUIRE(allocations_in_steps(Slpinl<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Stanley<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Stanley<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(AckermannPid<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
   // PBR runs its EKF (Eigen, fixed size) every step.
   REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
 }

@@ -84,9 +84,30 @@ TEST_CASE("Defect: PBR's path offset was frozen at its first estimate", "[defect
 }
 
 TEST_CASE("Defect: the Ackermann input-scaling output transform was marked wrong", "[defect][input_scaling]") {
-  // Covered by tests/control/test_input_scaling.cpp (chained-form check of
-  // eqs. 6.14-6.16 along closed-loop trajectories) once InputScaling lands.
-  SUCCEED("see test_input_scaling");
+  // Eqs. 6.14-6.16 checked numerically: with the steering held (phi' = 0)
+  // x2' = alpha1 u1 along eq. 6.13, and alpha2 = 1 / (dx2/dphi). (The
+  // closed-loop chained-form check is in tests/control/test_car_like.cpp.)
+  pathctl_test::Rng rng(120);
+  for (double K : {1.0, 2.0}) {
+    for (int i = 0; i < 50; ++i) {
+      const double L = 0.5, c0 = rng.uniform(-0.4, 0.4), c1 = rng.uniform(-0.1, 0.1), c2 = rng.uniform(-0.02, 0.02);
+      auto c = [&](double s) { return c0 + c1 * s + c2 * s * s; };
+      auto dc = [&](double s) { return c1 + 2 * c2 * s; };
+      double s = 1.0, d = rng.uniform(-0.5, 0.5), th = rng.uniform(-0.6, 0.6);
+      const double phi = rng.uniform(-0.4, 0.4), v = 1.0;
+      auto x2 = [&](double s_, double d_, double th_, double phi_) {
+        return detail::chained_car_x2<double, double>(d_, th_, phi_, c(s_), dc(s_), L, K);
+      };
+      const auto al = detail::chained_car_alphas(d, th, phi, c(s), dc(s), 2 * c2, L, K);
+      const double u1 = v * std::cos(th) / (1 - d * c(s));
+      const double h = 1e-6;
+      const double sd = u1, dd = v * std::sin(th), thd = v * K * std::tan(phi) / L - c(s) * sd;
+      const double x2dot = (x2(s + h * sd, d + h * dd, th + h * thd, phi) - x2(s - h * sd, d - h * dd, th - h * thd, phi)) / (2 * h);
+      REQUIRE(x2dot == Approx(al[0] * u1).epsilon(1e-6).margin(1e-8));
+      const double dphi = (x2(s, d, th, phi + h) - x2(s, d, th, phi - h)) / (2 * h);
+      REQUIRE(al[1] == Approx(1.0 / dphi).epsilon(1e-6));
+    }
+  }
 }
 
 TEST_CASE("Defect: projection onto the nearest sample instead of onto segments", "[defect][path]") {

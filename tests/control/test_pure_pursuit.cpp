@@ -18,7 +18,7 @@ void converges_from_random_starts(const Model& m, const Polyline<typename Model:
                                   std::uint64_t salt) {
   using S = typename Model::Scalar;
   typename PurePursuit<Model>::Params p;
-  p.speed = speed;
+  p.cruise.speed = speed;
   const PurePursuit<Model> pp(m, p);
   REQUIRE(pp.valid());
   Rng rng(salt);
@@ -91,7 +91,7 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
       // Robot at the cusp facing +x (it drove the first piece forwards).
       const Pose2<S> x0{S(6), off, rng.uniform<S>(S(-0.2), S(0.2))};
       typename PurePursuit<Unicycle<S>>::Params p;
-      p.speed = S(0.6);
+      p.cruise.speed = S(0.6);
       if (model == 0) {
         const Unicycle<S> m;
         const auto r = run_nominal(PurePursuit<Unicycle<S>>(m, p), m, rev, m.make_state(x0), S(1.5));
@@ -101,7 +101,7 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
       } else if (model == 1) {
         const Bicycle<S> m;
         typename PurePursuit<Bicycle<S>>::Params pb;
-        pb.speed = S(0.6);
+        pb.cruise.speed = S(0.6);
         const auto r = run_nominal(PurePursuit<Bicycle<S>>(m, pb), m, rev, m.make_state(x0), S(1.5));
         REQUIRE(r.goal);
         REQUIRE(r.max_v <= S(0));
@@ -109,7 +109,7 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
       } else {
         const SkidSteer<S> m{IcrParams<S>::differential(S(0.5))};
         typename PurePursuit<SkidSteer<S>>::Params ps;
-        ps.speed = S(0.6);
+        ps.cruise.speed = S(0.6);
         const auto r = run_nominal(PurePursuit<SkidSteer<S>>(m, ps), m, rev, m.make_state(x0), S(1.5));
         REQUIRE(r.goal);
         REQUIRE(r.max_v <= S(0));
@@ -124,7 +124,7 @@ TEMPLATE_TEST_CASE("Pure pursuit slows down and stops at the goal", "[control]",
   const auto path = shapes::line<S>(S(10)).value();
   const Unicycle<S> m;
   typename PurePursuit<Unicycle<S>>::Params p;
-  p.speed = S(1.5);
+  p.cruise.speed = S(1.5);
   const PurePursuit<Unicycle<S>> pp(m, p);
   typename PurePursuit<Unicycle<S>>::State st;
   auto x = m.make_state({0, 0, 0});

@@ -280,7 +280,7 @@ TEMPLATE_TEST_CASE("The runner drives sub-paths in order with fresh states", "[s
   REQUIRE(subs.size() == 2);
   auto plant = sim::Plant<Unicycle<S>>::create({}, {}, S(0.02)).value();
   typename PurePursuit<Unicycle<S>>::Params pp;
-  pp.speed = S(0.8);
+  pp.cruise.speed = S(0.8);
   const auto r = sim::run(PurePursuit<Unicycle<S>>(Unicycle<S>{}, pp), plant, subs, {});
   REQUIRE(r.metrics.completed);
   REQUIRE(r.metrics.distance == Approx(S(10)));
@@ -343,7 +343,7 @@ TEST_CASE("A comparison reports every run and writes pictures", "[sim][compariso
   ex.speeds = {0.5, 1.0};
   ex.controllers.push_back({"pp", [](const sim::Scenario<Unicycle<double>>& s, double v) {
                               PurePursuit<Unicycle<double>>::Params p;
-                              p.speed = v;
+                              p.cruise.speed = v;
                               return sim::AnyController<Unicycle<double>>("pp", PurePursuit<Unicycle<double>>(s.nominal, p));
                             }});
   sim::Comparison cmp(".");

@@ -22,7 +22,7 @@
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
 #include "pathctl/path/polyline.hpp"
-#include "pathctl/speed/goal.hpp"
+#include "pathctl/speed/cruise.hpp"
 
 namespace pathctl {
 
@@ -37,20 +37,17 @@ class PurePursuit {
 
   /// Parameters with defaults; speeds in m/s, distances in m.
   struct Params {
-    S speed{S(1.0)};              ///< desired speed v_ref [m/s], > 0 (capped at the model limit)
+    Cruise<S> cruise{};           ///< desired speed, lateral-acceleration limit, goal approach
     S lookahead_gain{S(0.8)};     ///< k_l in l = k_l |v| [s] (0.8 in the original code)
     S lookahead_min{S(0.4)};      ///< l_min [m], > 0
     S lookahead_max{S(6.0)};      ///< l_max [m], >= l_min
-    S max_lateral_accel{S(0)};    ///< v <= sqrt(a / |k|) when > 0 [m/s^2]; 0 disables
-    GoalApproach<S> goal{};       ///< stop at the end of the path
     ProjectionParams<S> projection{};  ///< windowed projection settings
 
     /// True when every parameter is in range.
     bool valid() const noexcept {
-      return is_finite(speed) && speed > S(0) && is_finite(lookahead_gain) &&
-             lookahead_gain >= S(0) && is_finite(lookahead_min) && lookahead_min > S(0) &&
-             is_finite(lookahead_max) && lookahead_max >= lookahead_min &&
-             is_finite(max_lateral_accel) && max_lateral_accel >= S(0) && goal.valid();
+      return cruise.valid() && is_finite(lookahead_gain) && lookahead_gain >= S(0) &&
+             is_finite(lookahead_min) && lookahead_min > S(0) && is_finite(lookahead_max) &&
+             lookahead_max >= lookahead_min;
     }
   };
 
@@ -87,15 +84,14 @@ class PurePursuit {
     // Goal: within tolerance of the end along the path (past the end counts
     // as remaining = 0) and near the path laterally; a robot far away from
     // the end is driven back to it instead.
-    if (p_.goal.reached(remaining) && std::abs(proj.lateral) <= p_.lookahead_max) {
+    if (p_.cruise.goal.reached(remaining) && std::abs(proj.lateral) <= p_.lookahead_max) {
       out.command = model_.stop(x);
       out.status = Status::goal_reached;
       detail::finalize(model_, x, out);
       return out;
     }
 
-    const S v_max = std::min(p_.speed, model_.max_speed());
-    S v = std::min(v_max, p_.goal.limit(remaining, v_max));
+    S v = p_.cruise(model_.max_speed(), remaining, S(0));
     const S l = clamp(p_.lookahead_gain * v, p_.lookahead_min, p_.lookahead_max);
     const PathPoint<S> target = path.at(std::min(proj.s + l, path.length()), st.target_segment);
     st.target_segment = target.segment;
@@ -107,10 +103,8 @@ class PurePursuit {
     // the point is the path end and the robot is almost there.
     const S l_ah = std::max(b.norm(), p_.lookahead_min / S(2));
     const S sin_alpha = b.norm() > tiny<S>() ? b.y / b.norm() : S(0);
-    S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
-    if (p_.max_lateral_accel > S(0) && std::abs(kappa) > tiny<S>()) {
-      v = std::min(v, std::sqrt(p_.max_lateral_accel / std::abs(kappa)));
-    }
+    const S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
+    v = std::min(v, p_.cruise(model_.max_speed(), remaining, kappa));
     // Reverse: the real robot moves with -v; its curvature is -kappa.
     const S sgn = direction_sign<S>(dir);
     out.command = model_.from_curvature(sgn * v, sgn * kappa, x);

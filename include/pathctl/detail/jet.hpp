@@ -78,6 +78,11 @@ inline Jet<S, N> sin(const Jet<S, N>& a) noexcept { return chain(a, std::sin(a.v
 template <class S, std::size_t N>
 inline Jet<S, N> cos(const Jet<S, N>& a) noexcept { return chain(a, std::cos(a.v), -std::sin(a.v)); }
 template <class S, std::size_t N>
+inline Jet<S, N> tan(const Jet<S, N>& a) noexcept {
+  const S t = std::tan(a.v);
+  return chain(a, t, S(1) + t * t);
+}
+template <class S, std::size_t N>
 inline Jet<S, N> tanh(const Jet<S, N>& a) noexcept {
   const S t = std::tanh(a.v);
   return chain(a, t, S(1) - t * t);

@@ -325,6 +325,25 @@ Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::S
   return sc;
 }
 
+/// Any robot on a sine path y = 1.5 sin(2 pi x / 12) over 36 m (three
+/// periods, minimum radius of curvature 2.4 m), lag 0.1 s on speed and
+/// steering, one-period delay.
+template <class Model>
+Scenario<Model> sine(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
+  using S = typename Model::Scalar;
+  Scenario<Model> sc;
+  sc.name = std::string("sine_") + Model::name;
+  sc.description = "sine 1.5 m x 12 m, three periods";
+  sc.route = detail::one(shapes::sine<S>(S(1.5), S(12), S(36)));
+  sc.plant.truth = robot;
+  sc.plant.tau.fill(S(0.1));
+  sc.plant.delay_periods = 1;
+  sc.nominal = robot;
+  sc.footprint = footprint;
+  sc.start = {S(0), S(0), sc.route.empty() ? S(0) : sc.route.front().front().theta};
+  return sc;
+}
+
 /// The chapter 5 obstacle experiment (Figure 5.10): a 99.15 m three-lap oval
 /// (straights 5.53 m, radius 3.5 m; chosen to give the length) with three
 /// 0.5 m cardboard boxes on the path, Summit XL on grass, desired 2.5 m/s.

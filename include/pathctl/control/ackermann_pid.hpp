@@ -1,0 +1,170 @@
+// pathctl - AckermannPid: the PID line follower of thesis section 6.4.4
+// (eq. 6.22) for Ackermann robots.
+//
+// Waypoints are taken every `waypoint_spacing` metres along the path. The
+// line runs through the next waypoint wp_n ahead of the robot and the one
+// before it, wp_{n-1}. The front and rear axle centres are predicted
+// `dead_time` seconds ahead with the bicycle model at the current speed and
+// steering, their signed distances to the line (positive left) are e_f and
+// e_r, and
+//   e = -(k1 e_f + k2 e_r) + wrap(theta_t - theta)                 (eq. 6.22)
+// (the thesis writes k1 e_f + k2 e_r with the distances signed the other
+// way) is the error a Pid turns into the steering angle. The next waypoint
+// advances when the predicted rear axle passes the normal of the line at
+// wp_n; at the end of the path wp_n stays the end point. Reverse sub-paths
+// run the same law for the robot seen backwards with the axles' roles
+// swapped and the steering negated.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/control/pid.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/cruise.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class AckermannPid {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static_assert(std::is_same<Command, SteerCommand<S>>::value, "AckermannPid drives steered models");
+
+  struct Params {
+    S k1{S(2.0)};                ///< weight of the front-axle distance [rad/m]
+    S k2{S(0.5)};                ///< weight of the rear-axle distance [rad/m]
+    S dead_time{S(0.3)};         ///< prediction horizon [s], >= 0
+    S waypoint_spacing{S(0.5)};  ///< distance between waypoints along the path [m], > 0
+    /// Steering PID (kp 1, ki 1 1/s, kd 0.05 s, tau_d 0.05 s); its output
+    /// limits are intersected with the model's steering limit.
+    typename Pid<S>::Params pid{default_pid()};
+    Cruise<S> cruise{};
+    ProjectionParams<S> projection{};
+
+    bool valid() const noexcept {
+      return all_finite(k1, k2, dead_time, waypoint_spacing) && k1 >= S(0) && k2 >= S(0) && k1 + k2 > S(0) &&
+             dead_time >= S(0) && waypoint_spacing > S(0) && pid.valid() && cruise.valid();
+    }
+  };
+
+  /// The default PID of the steering loop: kp 1, ki 1 [1/s], kd 0.05 [s],
+  /// derivative filter 0.05 s (tuned on the Gloin scenarios, docs/car-like.md).
+  static typename Pid<S>::Params default_pid() noexcept {
+    typename Pid<S>::Params p;
+    p.kp = S(1.0);
+    p.ki = S(1.0);
+    p.kd = S(0.05);
+    p.tau_d = S(0.05);
+    return p;
+  }
+
+  struct State {
+    ProjectionHint<S> hint{};
+    typename Pid<S>::State pid{};
+    Index segment{Polyline<S>::npos};
+    S s_next{-1};  ///< arc length of wp_n (-1: not yet chosen)
+  };
+
+  explicit AckermannPid(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), pid_(steering_pid(model, params.pid)), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Direction dir = path.direction();
+    const bool fwd = dir == Direction::forward;
+    const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
+    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
+    // Prediction over the dead time with the current steering (flipped
+    // frame when reversing: the robot seen backwards moves forwards with
+    // curvature minus the real one).
+    const S sgn = fwd ? S(1) : S(-1);
+    const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+    const S kappa_drive = sgn * model_.curvature(clamp(obs.steering, -model_.limits().max_steer, model_.limits().max_steer));
+    const Pose2<S> pred = integrate_twist(drive, Twist2<S>{v, S(0), v * kappa_drive}, p_.dead_time);
+    // Leading (driving-frame front) and trailing axles of the prediction.
+    const Vec2<S> lead = leading_axle(pred, fwd), trail = trailing_axle(pred, fwd);
+    // Waypoint line: wp_n is the first waypoint ahead of the projected
+    // trailing axle; it never moves backwards.
+    const S L = path.length(), h = p_.waypoint_spacing;
+    ProjectionHint<S> tmp = st.hint;
+    const S s_trail = path.project(trail, tmp, p_.projection).s;
+    S s_n = std::min(std::ceil((s_trail + tiny<S>()) / h) * h, L);
+    if (s_n < st.s_next) s_n = st.s_next;
+    st.s_next = s_n;
+    const S s_prev = std::max(s_n - h, S(0));
+    const PathPoint<S> a = path.at(s_prev, st.segment);
+    const PathPoint<S> b = path.at(s_n, a.segment);
+    st.segment = a.segment;
+    Vec2<S> dir_line = b.position() - a.position();
+    const S len = dir_line.norm();
+    if (!(len > tiny<S>())) dir_line = {std::cos(b.theta), std::sin(b.theta)};
+    else dir_line = dir_line * (S(1) / len);
+    const S theta_t = std::atan2(dir_line.y, dir_line.x);
+    auto dist = [&](const Vec2<S>& p) { return dir_line.cross(p - a.position()); };  // positive left
+    const S e_f = dist(lead), e_r = dist(trail);
+    const S e = -(p_.k1 * e_f + p_.k2 * e_r) + angle_diff(theta_t, pred.theta);  // eq. 6.22
+    // PID on e with the derivative on the error (the "measurement" is -e).
+    const S phi_drive = pid_.update(e, -e, obs.dt, st.pid);
+    const S phi = fwd ? phi_drive : -phi_drive;
+    out.command = {sgn * v, phi};
+    out.diag.v = sgn * v;
+    out.diag.omega = sgn * v * model_.curvature(clamp(phi, -model_.limits().max_steer, model_.limits().max_steer));
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  // In the driving frame the leading axle is ahead: the front axle when
+  // driving forwards, the rear axle when reversing.
+  Vec2<S> leading_axle(const Pose2<S>& drive, bool fwd) const noexcept {
+    const S L = model_.wheelbase();
+    if constexpr (std::is_same<Model, BiSteer<S>>::value) {
+      return to_world(drive, Vec2<S>{L / S(2), S(0)});
+    } else {
+      return to_world(drive, Vec2<S>{fwd ? L : S(0), S(0)});
+    }
+  }
+  Vec2<S> trailing_axle(const Pose2<S>& drive, bool fwd) const noexcept {
+    const S L = model_.wheelbase();
+    if constexpr (std::is_same<Model, BiSteer<S>>::value) {
+      return to_world(drive, Vec2<S>{-L / S(2), S(0)});
+    } else {
+      return to_world(drive, Vec2<S>{fwd ? S(0) : -L, S(0)});
+    }
+  }
+
+  static typename Pid<S>::Params steering_pid(const Model& m, typename Pid<S>::Params p) noexcept {
+    p.out_min = std::max(p.out_min, -m.limits().max_steer);
+    p.out_max = std::min(p.out_max, m.limits().max_steer);
+    return p;
+  }
+
+  Model model_;
+  Params p_;
+  Pid<S> pid_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,234 @@
+// pathctl - InputScaling: path following in chained form (De Luca, Oriolo
+// and Samson 1998; thesis section 6.4.1, eqs. 6.1-6.17) for Unicycle,
+// Bicycle (Ackermann) and BiSteer.
+//
+// Path coordinates: s (arc length of the projection), d (signed distance,
+// positive left), theta_e = theta - theta_path, c = c(s), c' = dc/ds.
+//
+// Unicycle (eqs. 6.2-6.9). Chained coordinates (eq. 6.4)
+//   x1 = s, x2 = (1 - d c) tan theta_e, x3 = d,
+// input transform (eq. 6.5)
+//   v = (1 - d c) / cos theta_e u1,
+//   w = u2 cos^2 theta_e / (1 - d c) + u1 (c (1 + sin^2 theta_e) + d c' sin theta_e cos theta_e / (1 - d c)),
+// and the input-scaling law u1 = s' (desired path speed),
+//   u2 = -k1 |u1| x3 - k2 u1 x2 ... written as in eq. 6.9 with |u1| on the
+// x2 term (De Luca et al.) so that u1 < 0 is stable too:
+//   u2 = -k1 u1 x3 - k2 |u1| x2,
+// giving x3'' + k2 x3' + k1 x3 = 0 in x1: k1 = k^2, k2 = 2 k (double pole).
+//
+// Ackermann / BiSteer (eqs. 6.13-6.17) with K = 1 (Ackermann) or 2
+// (bi-steer: tan phi / L becomes 2 tan phi / L, eq. 6.11):
+//   x2 = -c' d tan theta_e - c (1 - d c) (1 + sin^2 theta_e) / cos^2 theta_e
+//        + (1 - d c)^2 K tan phi / (L cos^3 theta_e),
+//   x3 = (1 - d c) tan theta_e,  x4 = d,
+//   v = (1 - d c) / cos theta_e u1,  phi' = alpha2 (u2 - alpha1 u1)      (eq. 6.15)
+//   alpha1 = dx2/ds + dx2/dd (1 - d c) tan theta_e
+//            + dx2/dtheta_e (K tan phi (1 - d c) / (L cos theta_e) - c),
+//   alpha2 = L cos^3 theta_e cos^2 phi / (K (1 - d c)^2)                   (eq. 6.16)
+//   u2 = -k1 |u1| x4 - k2 u1 x3 - k3 |u1| x2,  k1 = k^3, k2 = 3 k^2, k3 = 3 k  (eq. 6.17)
+// alpha1 and alpha2 are derived again from eq. 6.14 (the original code
+// marked its version wrong): alpha1 u1 is the part of x2' that does not
+// depend on phi', with s' = u1, d' = u1 (1 - d c) tan theta_e and
+// theta_e' = u1 (K tan phi (1 - d c) / (L cos theta_e) - c); the partial
+// derivatives of x2 are taken by forward automatic differentiation of x2
+// itself, with c(s) and c'(s) carried as functions of s (c'' by a central
+// difference of the path's c'). The tests check eq. 6.3 by differencing the
+// chained coordinates along closed-loop trajectories.
+//
+// The command is the steering rate phi' (eq. 6.12); the controller state
+// integrates it to the steering angle the Bicycle/BiSteer command carries,
+// starting from the measured angle. Reverse sub-paths need no special case:
+// with the path tangent as reference, theta_e ~ pi gives v < 0 for u1 > 0
+// and the law with |u1| is stable for the real vehicle.
+//
+// Guards (Status::singular and the safe command, stop and hold the
+// steering): |1 - d c| < 0.05 (the robot at the centre of curvature),
+// |cos theta_e| < 0.1, |cos phi| < 0.05.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/detail/jet.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/model/unicycle.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/cruise.hpp"
+
+namespace pathctl {
+
+namespace detail {
+
+/// Chained coordinates of the unicycle (eq. 6.4): {x1, x2, x3}.
+template <class T>
+inline std::array<T, 3> chained_unicycle(const T& s, const T& d, const T& th, const T& c) noexcept {
+  using std::tan;
+  return {s, (T(1) - d * c) * tan(th), d};
+}
+
+/// Unicycle inputs from chained inputs (eq. 6.5): {v, w}.
+template <class S>
+inline std::array<S, 2> unicycle_inputs(S u1, S u2, S d, S th, S c, S dc) noexcept {
+  const S g = S(1) - d * c, ct = std::cos(th), st = std::sin(th);
+  return {g / ct * u1, u2 * ct * ct / g + u1 * (c * (S(1) + st * st) + d * dc * st * ct / g)};
+}
+
+/// x2 of eq. 6.14 for curvature factor K (1 Ackermann, 2 bi-steer). c and
+/// dc are the curvature and its derivative at s (jets carry d/ds).
+template <class T, class S>
+inline T chained_car_x2(const T& d, const T& th, const T& phi, const T& c, const T& dc, S L, S K) noexcept {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const T g = T(S(1)) - d * c;
+  const T ct = cos(th), st = sin(th);
+  return -dc * d * tan(th) - c * g * (T(S(1)) + st * st) / (ct * ct) + g * g * T(K) * tan(phi) / (T(L) * ct * ct * ct);
+}
+
+/// alpha1 and alpha2 of eq. 6.16 (derived again from eq. 6.14).
+template <class S>
+inline std::array<S, 2> chained_car_alphas(S d, S th, S phi, S c, S dc, S ddc, S L, S K) noexcept {
+  // Jet over (s, d, theta_e): c(s) and c'(s) carry their s-derivatives.
+  using J = Jet<S, 3>;
+  const J jd = J::variable(d, 1), jt = J::variable(th, 2);
+  const J jc = J::make(c, {dc, S(0), S(0)});
+  const J jdc = J::make(dc, {ddc, S(0), S(0)});
+  const J x2 = chained_car_x2<J, S>(jd, jt, J(phi), jc, jdc, L, K);
+  const S g = S(1) - d * c, ct = std::cos(th);
+  const S alpha1 = x2.d[0] + x2.d[1] * g * std::tan(th) + x2.d[2] * (K * std::tan(phi) * g / (L * ct) - c);
+  const S cp = std::cos(phi);
+  const S alpha2 = L * ct * ct * ct * cp * cp / (K * g * g);
+  return {alpha1, alpha2};
+}
+
+}  // namespace detail
+
+template <class Model>
+class InputScaling {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+  static_assert(steered || std::is_same<Model, Unicycle<S>>::value,
+                "InputScaling drives Unicycle, Bicycle and BiSteer models");
+
+  /// Output: the native command, plus the steering rate for steered models.
+  struct Output : pathctl::Output<Command, S> {
+    S steer_rate{0};  ///< commanded steering rate phi' [rad/s] (steered models)
+    S u1{0};          ///< chained input u1 = s' [m/s]
+    S u2{0};          ///< chained input u2
+  };
+
+  struct Params {
+    /// Pole location k [1/m]: gains k1 = k^2, k2 = 2k (unicycle) or
+    /// k1 = k^3, k2 = 3 k^2, k3 = 3k (steered models), poles at -k in x1.
+    S k{S(3.0)};
+    Cruise<S> cruise{};   ///< desired path speed u1, goal approach
+    ProjectionParams<S> projection{};
+
+    bool valid() const noexcept { return is_finite(k) && k > S(0) && cruise.valid(); }
+  };
+
+  struct State {
+    ProjectionHint<S> hint{};
+    S steer_cmd{0};        ///< integrated steering angle [rad]
+    bool started{false};
+  };
+
+  explicit InputScaling(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    auto safe = [&](Status s) {
+      Output o;
+      static_cast<pathctl::Output<Command, S>&>(o) = detail::safe_output(model_, x, s);
+      return o;
+    };
+    if (!valid_) return safe(Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return safe(Status::invalid_input);
+    if (path.empty()) return safe(Status::empty_path);
+    const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
+    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+      static_cast<pathctl::Output<Command, S>&>(out) = detail::safe_output(model_, x, Status::goal_reached);
+      out.diag.remaining = S(0);
+      return out;
+    }
+    // Path coordinates against the path tangent (no flip: see the header).
+    const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
+    const S th = angle_diff(obs.pose.theta, pr.theta);
+    const S g = S(1) - d * c, ct = std::cos(th);
+    if (std::abs(g) < S(0.05) || std::abs(ct) < S(0.1)) {
+      Output o = safe(Status::singular);
+      o.diag = out.diag;
+      return o;
+    }
+    // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
+    // stays within the model's speed limit.
+    S u1 = p_.cruise(model_.max_speed(), out.diag.remaining, c);
+    u1 = std::min(u1, model_.max_speed() * std::abs(ct) / std::abs(g));
+    const S k = p_.k;
+    if constexpr (!steered) {
+      const auto xc = detail::chained_unicycle(pr.s, d, th, c);
+      const S u2 = -k * k * u1 * xc[2] - S(2) * k * std::abs(u1) * xc[1];
+      const auto vw = detail::unicycle_inputs(u1, u2, d, th, c, dc);
+      out.command = {vw[0], vw[1]};
+      out.diag.v = vw[0];
+      out.diag.omega = vw[1];
+      out.u1 = u1;
+      out.u2 = u2;
+    } else {
+      const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
+      const S L = model_.wheelbase();
+      const S phi = obs.steering;
+      if (std::abs(std::cos(phi)) < S(0.05)) {
+        Output o = safe(Status::singular);
+        o.diag = out.diag;
+        return o;
+      }
+      // c'' by a central difference of c' along the path.
+      const S h = S(0.05);
+      const S ddc = (path.at(pr.s + h, pr.segment).dkappa - path.at(pr.s - h, pr.segment).dkappa) / (S(2) * h);
+      const S x2 = detail::chained_car_x2<S, S>(d, th, phi, c, dc, L, K);
+      const S x3 = g * std::tan(th), x4 = d;
+      const S u2 = -k * k * k * std::abs(u1) * x4 - S(3) * k * k * u1 * x3 - S(3) * k * std::abs(u1) * x2;  // eq. 6.17
+      const auto al = detail::chained_car_alphas(d, th, phi, c, dc, ddc, L, K);
+      S rate = al[1] * (u2 - al[0] * u1);  // eq. 6.15
+      rate = clamp(rate, -model_.limits().max_steer_rate, model_.limits().max_steer_rate);
+      if (!st.started) {
+        st.steer_cmd = phi;
+        st.started = true;
+      }
+      st.steer_cmd = clamp(st.steer_cmd + rate * obs.dt, -model_.limits().max_steer, model_.limits().max_steer);
+      const S v = g / ct * u1;
+      out.command = {v, st.steer_cmd};
+      out.steer_rate = rate;
+      out.diag.v = v;
+      out.diag.omega = v * model_.curvature(phi);
+      out.u1 = u1;
+      out.u2 = u2;
+    }
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    if (!all_finite(out.steer_rate, out.u1, out.u2)) {
+      Output o = safe(Status::numerical_error);
+      return o;
+    }
+    return out;
+  }
+
+ private:
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,86 @@
+// pathctl - Pid: the scalar PID primitive shared by AckermannPid, OrthExp
+// and Ofc.
+//
+// u = kp e + ki integral(e) + kd D, with
+//  * derivative on the measurement (D = -d measurement / dt, no kick when
+//    the setpoint jumps) or on the error, through a first-order low-pass
+//    filter with time constant tau_d (0 = unfiltered), discretised exactly;
+//  * anti-windup by conditional integration: the integral only grows when
+//    the output is not saturated or when the error drives it back, and is
+//    clamped to [i_min, i_max];
+//  * output limits [out_min, out_max].
+// The state is explicit and caller-owned; the first update initialises the
+// derivative memory (no derivative kick on start).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/core/scalar.hpp"
+
+namespace pathctl {
+
+template <class S>
+class Pid {
+ public:
+  struct Params {
+    S kp{S(1)};   ///< proportional gain
+    S ki{S(0)};   ///< integral gain [1/s]
+    S kd{S(0)};   ///< derivative gain [s]
+    S tau_d{S(0)};   ///< derivative filter time constant [s], >= 0
+    S out_min{-S(1e9)};  ///< output lower limit
+    S out_max{S(1e9)};   ///< output upper limit
+    S i_min{-S(1e9)};    ///< integral (of e) lower limit
+    S i_max{S(1e9)};     ///< integral (of e) upper limit
+    bool derivative_on_measurement{true};  ///< D from the measurement (else from the error)
+
+    bool valid() const noexcept {
+      return all_finite(kp, ki, kd, tau_d, out_min, out_max, i_min, i_max) && ki >= S(0) && kd >= S(0) &&
+             tau_d >= S(0) && out_min < out_max && i_min <= i_max;
+    }
+  };
+  struct State {
+    S integral{0};      ///< integral of the error
+    S prev{0};          ///< previous measurement (or error)
+    S d_filtered{0};    ///< filtered derivative
+    bool initialized{false};
+  };
+
+  explicit Pid(Params p = Params{}) noexcept : p_(p) {}
+  const Params& params() const noexcept { return p_; }
+
+  /// One update with setpoint and measurement over dt [s] (> 0). Returns the
+  /// saturated output; non-finite input returns 0 and leaves the state.
+  S operator()(S setpoint, S measurement, S dt, State& st) const noexcept {
+    return update(setpoint - measurement, measurement, dt, st);
+  }
+
+  /// One update from an error that the caller computed (for example a
+  /// wrapped angle difference) and the measurement used for the derivative.
+  S update(S error, S measurement, S dt, State& st) const noexcept {
+    if (!all_finite(error, measurement, dt) || !(dt > S(0))) return S(0);
+    const S src = p_.derivative_on_measurement ? measurement : error;
+    if (!st.initialized) {
+      st.prev = src;
+      st.d_filtered = S(0);
+      st.initialized = true;
+    }
+    const S raw = (src - st.prev) / dt * (p_.derivative_on_measurement ? S(-1) : S(1));
+    st.prev = src;
+    const S a = p_.tau_d > S(0) ? S(1) - std::exp(-dt / p_.tau_d) : S(1);
+    st.d_filtered += a * (raw - st.d_filtered);
+    const S unsat_no_i = p_.kp * error + p_.kd * st.d_filtered;
+    // Conditional integration: tentatively integrate, keep it only if the
+    // output is unsaturated or the error reduces the saturation.
+    const S i_new = clamp(st.integral + error * dt, p_.i_min, p_.i_max);
+    const S u_new = unsat_no_i + p_.ki * i_new;
+    const bool high = u_new > p_.out_max, low = u_new < p_.out_min;
+    if (!(high && error > S(0)) && !(low && error < S(0))) st.integral = i_new;
+    return clamp(unsat_no_i + p_.ki * st.integral, p_.out_min, p_.out_max);
+  }
+
+ private:
+  Params p_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,111 @@
+// pathctl - Stanley (Thrun et al. 2006, Hoffmann et al. 2007; thesis
+// section 6.4.3, eq. 6.21) for Bicycle (Ackermann) and BiSteer.
+//
+// Eq. 6.21, phi = theta_e + atan(k e / v), in pathctl's signs (theta_e =
+// theta - theta_path and e positive left of the path, so both terms steer
+// against the error):
+//   phi = -theta_e - atan(k e_f / (k_soft + |v|)),
+// e_f the cross-track error of the front-axle centre (as in the original
+// Stanley work; for BiSteer the front axle is L/2 ahead of the centre, and
+// the rear wheels steer by -phi), k_soft a softening speed so the term stays
+// finite at v = 0. The steering is saturated by the model.
+// Reverse sub-paths: the error is taken at the rear axle, the law runs on
+// the robot seen backwards (heading + pi), and the steering angle is negated
+// (the front wheels trail when reversing; the curvature of the flipped robot
+// is minus the real one).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/cruise.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class Stanley {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static_assert(std::is_same<Command, SteerCommand<S>>::value, "Stanley drives Bicycle or BiSteer models");
+
+  struct Params {
+    S k{S(2.0)};          ///< cross-track gain k [1/s] (1-3 in the original implementation)
+    S k_soft{S(0.5)};     ///< softening speed [m/s], > 0
+    S k_heading{S(1.0)};  ///< weight of the heading term [-] (1 in eq. 6.21)
+    Cruise<S> cruise{};   ///< speed, lateral-acceleration limit, goal
+    ProjectionParams<S> projection{};
+
+    bool valid() const noexcept {
+      return all_finite(k, k_soft, k_heading) && k > S(0) && k_soft > S(0) && k_heading > S(0) && cruise.valid();
+    }
+  };
+
+  struct State {
+    ProjectionHint<S> axle{};   ///< projection of the steering axle
+    ProjectionHint<S> robot{};  ///< projection of the reference point (progress)
+  };
+
+  explicit Stanley(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Direction dir = path.direction();
+    const bool fwd = dir == Direction::forward;
+    // The axle that leads in the direction of travel.
+    const Vec2<S> axle = fwd ? front_axle(x) : rear_axle(x);
+    const Projection<S> pa = path.project(axle, st.axle, p_.projection);
+    const Projection<S> pr = path.project(obs.pose.position(), st.robot, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
+    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+    const S theta_e = angle_diff(drive.theta, pa.theta);
+    S v = p_.cruise(model_.max_speed(), out.diag.remaining, pa.kappa);
+    const S phi_drive = -p_.k_heading * theta_e - std::atan(p_.k * pa.lateral / (p_.k_soft + v));  // eq. 6.21
+    const S phi = fwd ? phi_drive : -phi_drive;
+    out.command = {fwd ? v : -v, phi};
+    out.diag.v = out.command.v;
+    out.diag.omega = out.command.v * model_.curvature(clamp(phi, -model_.limits().max_steer, model_.limits().max_steer));
+    out.status = (pa.reacquired || pr.reacquired) ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  // Front-axle centre: L ahead of the rear-axle reference (Bicycle), L/2
+  // ahead of the centre (BiSteer); rear axle: the reference itself or L/2
+  // behind.
+  Vec2<S> front_axle(const typename Model::State& x) const noexcept { return model_.front_axle(x); }
+  Vec2<S> rear_axle(const typename Model::State& x) const noexcept {
+    if constexpr (std::is_same<Model, BiSteer<S>>::value) {
+      return model_.rear_axle(x);
+    } else {
+      return x.pose.position();
+    }
+  }
+
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

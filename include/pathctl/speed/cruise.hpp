@@ -1,0 +1,37 @@
+// pathctl - Cruise: the longitudinal policy of the geometric laws (pure
+// pursuit, Stanley, input scaling, Ackermann PID): a desired speed, capped by
+// the model's limit, by a lateral-acceleration limit in curves, and by the
+// goal approach.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/speed/goal.hpp"
+
+namespace pathctl {
+
+template <class S>
+struct Cruise {
+  S speed{S(1.0)};              ///< desired speed [m/s], > 0
+  S max_lateral_accel{S(0)};    ///< v <= sqrt(a / |kappa|) when > 0 [m/s^2]; 0 disables
+  GoalApproach<S> goal{};       ///< stop at the end of the path
+
+  bool valid() const noexcept {
+    return is_finite(speed) && speed > S(0) && is_finite(max_lateral_accel) && max_lateral_accel >= S(0) &&
+           goal.valid();
+  }
+  /// Speed [m/s] in [0, min(speed, v_limit)] for the remaining length [m]
+  /// and the curvature [1/m] the robot is driving.
+  S operator()(S v_limit, S remaining, S kappa) const noexcept {
+    const S v_max = std::min(speed, v_limit);
+    S v = std::min(v_max, goal.limit(remaining, v_max));
+    if (max_lateral_accel > S(0) && std::abs(kappa) > tiny<S>()) {
+      v = std::min(v, std::sqrt(max_lateral_accel / std::abs(kappa)));
+    }
+    return v;
+  }
+};
+
+}  // namespace pathctl

@@ -1,0 +1,386 @@
+// Tests for the car-like and unicycle laws of thesis section 6.4:
+// InputScaling (eqs. 6.1-6.17), Stanley (eq. 6.21), AckermannPid (eq. 6.22)
+// and the Pid primitive.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "test_support.hpp"
+
+using namespace pathctl;
+using pathctl_test::Rng;
+
+namespace {
+
+// A path given by its curvature c(s) = c0 + c1 s + c2 s^2 whose projection
+// is an oracle: the test integrates the robot in path coordinates and tells
+// the path where the robot is, so the controller sees exact (s, d, theta_e,
+// c, c', c'') and the chained form can be checked to rounding.
+struct OraclePath {
+  double c0, c1, c2, len{1e3};
+  Projection<double> truth{};
+  Direction dir{Direction::forward};
+  bool empty() const { return false; }
+  double length() const { return len; }
+  Direction direction() const { return dir; }
+  double kappa(double s) const { return c0 + c1 * s + c2 * s * s; }
+  double dkappa(double s) const { return c1 + 2 * c2 * s; }
+  double heading(double s) const { return c0 * s + c1 * s * s / 2 + c2 * s * s * s / 3; }
+  PathPoint<double> at(double s, Index = 0) const {
+    PathPoint<double> p;
+    p.s = s;
+    p.theta = heading(s);
+    p.kappa = kappa(s);
+    p.dkappa = dkappa(s);
+    return p;
+  }
+  Projection<double> project(const Vec2<double>&, ProjectionHint<double>&, const ProjectionParams<double>&) const {
+    return truth;
+  }
+};
+
+// Path-coordinate state of a unicycle (s, d, th) or a car (s, d, th, phi).
+struct PState {
+  double s, d, th, phi;
+};
+
+// Eq. 6.2 / 6.13 right-hand side with speed v, yaw rate w (unicycle) or
+// steering rate r (car, curvature factor K, wheelbase L).
+PState rhs(const OraclePath& p, const PState& x, double v, double w_or_r, bool car, double K, double L) {
+  const double c = p.kappa(x.s), g = 1 - x.d * c;
+  const double sd = v * std::cos(x.th) / g;
+  const double w = car ? v * K * std::tan(x.phi) / L : w_or_r;
+  return {sd, v * std::sin(x.th), w - c * sd, car ? w_or_r : 0.0};
+}
+
+PState rk4(const OraclePath& p, PState x, double v, double u, bool car, double K, double L, double h) {
+  auto add = [](PState a, PState b, double k) { return PState{a.s + k * b.s, a.d + k * b.d, a.th + k * b.th, a.phi + k * b.phi}; };
+  const PState k1 = rhs(p, x, v, u, car, K, L);
+  const PState k2 = rhs(p, add(x, k1, h / 2), v, u, car, K, L);
+  const PState k3 = rhs(p, add(x, k2, h / 2), v, u, car, K, L);
+  const PState k4 = rhs(p, add(x, k3, h), v, u, car, K, L);
+  PState out = x;
+  out.s += h / 6 * (k1.s + 2 * k2.s + 2 * k3.s + k4.s);
+  out.d += h / 6 * (k1.d + 2 * k2.d + 2 * k3.d + k4.d);
+  out.th += h / 6 * (k1.th + 2 * k2.th + 2 * k3.th + k4.th);
+  out.phi += h / 6 * (k1.phi + 2 * k2.phi + 2 * k3.phi + k4.phi);
+  return out;
+}
+
+// Chained coordinates (x1, x2, x3[, x4]).
+std::array<double, 4> chained(const OraclePath& p, const PState& x, bool car, double K, double L) {
+  const double c = p.kappa(x.s), g = 1 - x.d * c;
+  if (!car) return {x.s, g * std::tan(x.th), x.d, 0};
+  return {x.s, detail::chained_car_x2<double, double>(x.d, x.th, x.phi, c, p.dkappa(x.s), L, K), g * std::tan(x.th), x.d};
+}
+
+template <class Model>
+void check_chained_form(const Model& model, bool car, double K, std::uint64_t salt) {
+  Rng rng(salt);
+  const double L = car ? 0.5 : 1.0;
+  int checks = 0;
+  for (int run = 0; run < pathctl_test::count(6); ++run) {
+    OraclePath path{rng.uniform(-0.3, 0.3), rng.uniform(-0.02, 0.02), rng.uniform(-0.002, 0.002)};
+    typename InputScaling<Model>::Params prm;
+    prm.k = rng.uniform(1.0, 3.0);
+    prm.cruise.speed = rng.uniform(0.4, 1.5);
+    const InputScaling<Model> c(model, prm);
+    typename InputScaling<Model>::State st;
+    PState x{0, rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), car ? rng.uniform(-0.2, 0.2) : 0.0};
+    for (int k = 0; k < 800; ++k) {
+      path.truth.s = x.s;
+      path.truth.lateral = x.d;
+      path.truth.theta = path.heading(x.s);
+      path.truth.kappa = path.kappa(x.s);
+      path.truth.dkappa = path.dkappa(x.s);
+      Observation<double> o;
+      o.pose = {0, 0, wrap_angle(path.heading(x.s) + x.th)};
+      o.steering = x.phi;
+      const auto out = c(o, path, st);
+      REQUIRE(out.status == Status::ok);
+      const double v = out.diag.v;
+      const double u = car ? out.steer_rate : out.diag.omega;
+      // One-sided second-order difference of the chained coordinates under
+      // the command held constant from this state.
+      const double h = 1e-4;
+      const PState x1 = rk4(path, x, v, u, car, K, L, h), x2 = rk4(path, x1, v, u, car, K, L, h);
+      const auto c0 = chained(path, x, car, K, L), c1 = chained(path, x1, car, K, L), c2 = chained(path, x2, car, K, L);
+      std::array<double, 4> dx;
+      for (int i = 0; i < 4; ++i) dx[std::size_t(i)] = (-3 * c0[std::size_t(i)] + 4 * c1[std::size_t(i)] - c2[std::size_t(i)]) / (2 * h);
+      const double u1 = out.u1, u2 = out.u2;
+      const double tol = 1e-5 * (1 + std::abs(u2));
+      INFO("run " << run << " step " << k << " d " << x.d << " th " << x.th << " phi " << x.phi);
+      REQUIRE(dx[0] == Approx(u1).margin(tol));                // x1' = u1
+      REQUIRE(dx[1] == Approx(u2).margin(tol));                // x2' = u2
+      REQUIRE(dx[2] == Approx(c0[1] * u1).margin(tol));        // x3' = x2 u1
+      if (car) REQUIRE(dx[3] == Approx(c0[2] * u1).margin(tol));  // x4' = x3 u1
+      ++checks;
+      // Advance the closed loop by one control period with the held command.
+      for (int j = 0; j < 20; ++j) x = rk4(path, x, v, u, car, K, L, o.dt / 20);
+    }
+    // ... and the loop converged onto the path.
+    REQUIRE(std::abs(x.d) < 0.02);
+  }
+  REQUIRE(checks > 100);
+}
+
+// Start offset from the path at s = 2 m (away from the lemniscate's
+// crossing, where an offset start lies on the other branch).
+template <class Model>
+Pose2<double> offset_start(const Polyline<double>& path, double lateral, double dth, double s = 2.0) {
+  const auto q = path.at(s);
+  return {q.x - std::sin(q.theta) * lateral, q.y + std::cos(q.theta) * lateral, wrap_angle(q.theta + dth)};
+}
+
+}  // namespace
+
+TEST_CASE("InputScaling satisfies the chained form eq. 6.3 along closed-loop trajectories", "[input_scaling][chained]") {
+  typename Unicycle<double>::Limits ul;
+  ul.max_speed = ul.max_omega = ul.max_wheel_speed = 100;
+  SECTION("unicycle (eqs. 6.4, 6.5, 6.9)") { check_chained_form(Unicycle<double>({}, ul), false, 1.0, 110); }
+  typename Bicycle<double>::Limits bl;
+  bl.max_speed = 100;
+  bl.max_steer = 1.5;
+  bl.max_steer_rate = 1e4;
+  SECTION("Ackermann (eqs. 6.13-6.17, alpha1 and alpha2 of eq. 6.16)") {
+    check_chained_form(Bicycle<double>({0.5}, bl), true, 1.0, 111);
+  }
+  typename BiSteer<double>::Limits bsl;
+  bsl.max_speed = 100;
+  bsl.max_steer = 1.5;
+  bsl.max_steer_rate = 1e4;
+  SECTION("bi-steer (2 tan(phi) / l, eq. 6.11)") { check_chained_form(BiSteer<double>({0.5}, bsl), true, 2.0, 112); }
+}
+
+TEMPLATE_TEST_CASE("InputScaling guards its singularities", "[input_scaling][bad-input]", float, double) {
+  using S = TestType;
+  const auto circle = shapes::arc<S>(S(2), S(3)).value();
+  const InputScaling<Bicycle<S>> c;
+  // At the centre of curvature: 1 - d c = 0.
+  typename InputScaling<Bicycle<S>>::State st;
+  Observation<S> o;
+  o.pose = {S(0), S(2), S(0)};
+  o.steering = S(0.2);
+  auto out = c(o, circle, st);
+  REQUIRE(out.status == Status::singular);
+  REQUIRE(out.command.v == S(0));
+  REQUIRE(out.command.steer == Approx(S(0.2)));
+  // Perpendicular to the path: cos(theta_e) = 0.
+  typename InputScaling<Bicycle<S>>::State st2;
+  o.pose = {S(0), S(0.1), pi<S>() / S(2)};
+  out = c(o, circle, st2);
+  REQUIRE(out.status == Status::singular);
+  REQUIRE(std::isfinite(out.command.steer));
+  // Steering at +-pi/2 (cos(phi) = 0).
+  typename Bicycle<S>::Limits lim;
+  lim.max_steer = S(1.5);
+  const InputScaling<Bicycle<S>> c2(Bicycle<S>({}, lim), {});
+  typename InputScaling<Bicycle<S>>::State st3;
+  o.pose = {S(0), S(0.05), S(0)};
+  o.steering = pi<S>() / S(2);
+  REQUIRE(c2(o, circle, st3).status == Status::singular);
+  typename InputScaling<Bicycle<S>>::Params bad;
+  bad.k = S(0);
+  REQUIRE_FALSE(InputScaling<Bicycle<S>>(Bicycle<S>{}, bad).valid());
+}
+
+TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and reverse", "[car_like][closed-loop]") {
+  const auto lem = shapes::lemniscate<double>(40.0, 1).value();
+  shapes::ShapeOptions<double> ro;
+  ro.direction = Direction::reverse;
+  const auto rev = shapes::sine<double>(0.8, 10.0, 20.0, ro).value();
+  typename Bicycle<double>::Limits lim;
+  lim.max_speed = 5;
+  lim.max_steer = 0.6;
+  lim.max_steer_rate = 3;
+  const Bicycle<double> car({0.5}, lim);
+  typename BiSteer<double>::Limits blim;
+  blim.max_speed = 5;
+  blim.max_steer = 0.6;
+  blim.max_steer_rate = 3;
+  const BiSteer<double> bis({0.5}, blim);
+  Rng rng(113);
+  for (int i = 0; i < pathctl_test::count(6); ++i) {
+    const double off = rng.uniform(-0.5, 0.5), dth = rng.uniform(-0.4, 0.4);
+    for (double v : {0.5, 3.0}) {
+      INFO("case " << i << " v " << v << " offset " << off);
+      {
+        Stanley<Bicycle<double>>::Params p;
+        p.cruise.speed = v;
+        const auto r = pathctl_test::run_nominal(Stanley<Bicycle<double>>(car, p), car, lem,
+                                                 car.make_state(offset_start<Bicycle<double>>(lem, off, dth)), 8.0);
+        REQUIRE(r.goal);
+        REQUIRE(r.max_err_settled < 0.12);  // rear-axle offset of a front-axle law in curves
+      }
+      {
+        Stanley<BiSteer<double>>::Params p;
+        p.cruise.speed = v;
+        const auto r = pathctl_test::run_nominal(Stanley<BiSteer<double>>(bis, p), bis, lem,
+                                                 bis.make_state(offset_start<BiSteer<double>>(lem, off, dth)), 8.0);
+        REQUIRE(r.goal);
+        REQUIRE(r.max_err_settled < 0.06);
+      }
+      {
+        InputScaling<Bicycle<double>>::Params p;
+        p.cruise.speed = v;
+        const auto r = pathctl_test::run_nominal(InputScaling<Bicycle<double>>(car, p), car, lem,
+                                                 car.make_state(offset_start<Bicycle<double>>(lem, off, dth)), 8.0);
+        REQUIRE(r.goal);
+        REQUIRE(r.max_err_settled < 0.03);
+      }
+      {
+        AckermannPid<Bicycle<double>>::Params p;
+        p.cruise.speed = v;
+        p.dead_time = 0;  // the ideal model has no actuation delay to predict
+        const auto r = pathctl_test::run_nominal(AckermannPid<Bicycle<double>>(car, p), car, lem,
+                                                 car.make_state(offset_start<Bicycle<double>>(lem, off, dth)), 8.0);
+        REQUIRE(r.goal);
+        REQUIRE(r.max_err_settled < 0.1);
+      }
+    }
+    // Reverse (sine driven backwards) at 0.5 m/s.
+    const Pose2<double> rs = offset_start<Bicycle<double>>(rev, off * 0.5, 0, 0.0);
+    const Pose2<double> back{rs.x, rs.y, wrap_angle(rs.theta + 3.14159265358979 + dth * 0.5)};
+    {
+      Stanley<Bicycle<double>>::Params p;
+      p.cruise.speed = 0.5;
+      const auto r = pathctl_test::run_nominal(Stanley<Bicycle<double>>(car, p), car, rev, car.make_state(back), 5.0);
+      REQUIRE(r.goal);
+      REQUIRE(r.max_v <= 1e-9);
+      REQUIRE(r.max_err_settled < 0.1);  // reversing, the steered wheels trail
+    }
+    {
+      InputScaling<Bicycle<double>>::Params p;
+      p.cruise.speed = 0.5;
+      const auto r = pathctl_test::run_nominal(InputScaling<Bicycle<double>>(car, p), car, rev, car.make_state(back), 5.0);
+      REQUIRE(r.goal);
+      REQUIRE(r.max_v <= 1e-9);
+      REQUIRE(r.max_err_settled < 0.03);
+    }
+    {
+      AckermannPid<Bicycle<double>>::Params p;
+      p.cruise.speed = 0.5;
+      p.dead_time = 0;
+      const auto r = pathctl_test::run_nominal(AckermannPid<Bicycle<double>>(car, p), car, rev, car.make_state(back), 5.0);
+      REQUIRE(r.goal);
+      REQUIRE(r.max_v <= 1e-9);
+      REQUIRE(r.max_err_settled < 0.1);
+    }
+    {
+      InputScaling<Unicycle<double>>::Params p;
+      p.cruise.speed = 0.5;
+      const Unicycle<double> uni;
+      const auto r = pathctl_test::run_nominal(InputScaling<Unicycle<double>>(uni, p), uni, rev, uni.make_state(back), 5.0);
+      REQUIRE(r.goal);
+      REQUIRE(r.max_v <= 1e-9);
+      REQUIRE(r.max_err_settled < 0.03);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("Stanley stays finite at v = 0 and saturates the steering", "[stanley][bad-input]", float, double) {
+  using S = TestType;
+  const auto path = shapes::line<S>(S(10)).value();
+  const Bicycle<S> m;
+  typename Stanley<Bicycle<S>>::Params p;
+  const Stanley<Bicycle<S>> c(m, p);
+  typename Stanley<Bicycle<S>>::State st;
+  Observation<S> o;
+  o.pose = {S(1), S(3), S(2)};  // far left, heading away
+  const auto out = c(o, path, st);
+  REQUIRE(std::isfinite(out.command.steer));
+  REQUIRE(std::abs(out.command.steer) <= m.limits().max_steer);
+  // The softened term: with v = 0 the cross-track term is atan(k e / k_soft).
+  typename Stanley<Bicycle<S>>::Params zero = p;
+  zero.cruise.goal.min_speed = S(0);
+  typename Stanley<Bicycle<S>>::State st2;
+  Observation<S> near_goal;
+  near_goal.pose = {S(9.96), S(0.02), S(0)};
+  const auto g = Stanley<Bicycle<S>>(m, zero)(near_goal, path, st2);
+  REQUIRE(std::isfinite(g.command.steer));
+  typename Stanley<Bicycle<S>>::Params bad = p;
+  bad.k_soft = S(0);
+  REQUIRE_FALSE(Stanley<Bicycle<S>>(m, bad).valid());
+}
+
+TEST_CASE("AckermannPid advances waypoints and handles the path end", "[ackermann_pid]") {
+  const auto path = shapes::line<double>(3.2).value();
+  const Bicycle<double> m;
+  AckermannPid<Bicycle<double>>::Params p;
+  p.cruise.speed = 0.5;
+  const AckermannPid<Bicycle<double>> c(m, p);
+  AckermannPid<Bicycle<double>>::State st;
+  auto x = m.make_state({0, 0.1, 0});
+  double last = -1;
+  bool goal = false;
+  for (int k = 0; k < 2000 && !goal; ++k) {
+    Observation<double> o;
+    o.pose = x.pose;
+    o.steering = x.steer;
+    const auto out = c(o, path, st);
+    REQUIRE(st.s_next >= last);        // never moves backwards
+    REQUIRE(st.s_next <= path.length() + 1e-9);
+    REQUIRE((std::fmod(st.s_next + 1e-9, 0.5) < 1e-6 || std::abs(st.s_next - path.length()) < 1e-9));
+    last = st.s_next;
+    goal = out.status == Status::goal_reached;
+    x = m.integrate(x, out.command, o.dt);
+  }
+  REQUIRE(goal);
+  REQUIRE(last == Approx(path.length()));
+  REQUIRE(x.pose.x == Approx(3.2).margin(0.06));
+}
+
+TEMPLATE_TEST_CASE("Pid: gains, derivative on measurement, filter, anti-windup, limits", "[pid]", float, double) {
+  using S = TestType;
+  typename Pid<S>::Params p;
+  p.kp = S(2);
+  p.ki = S(1);
+  p.kd = S(0.5);
+  p.out_min = S(-1);
+  p.out_max = S(1);
+  const Pid<S> pid(p);
+  typename Pid<S>::State st;
+  // First call: no derivative kick.
+  REQUIRE(pid(S(0.1), S(0), S(0.1), st) == Approx(S(2) * S(0.1) + S(0.01)));
+  // Setpoint jump: derivative on measurement ignores it.
+  typename Pid<S>::State st2;
+  (void)pid(S(0), S(0), S(0.1), st2);
+  const S jump = pid(S(0.3), S(0), S(0.1), st2);
+  REQUIRE(jump == Approx(S(2) * S(0.3) + S(0.03)));
+  // Measurement rising at 1/s: D = -kd * 1.
+  typename Pid<S>::Params pd;
+  pd.kp = S(0);
+  pd.kd = S(0.5);
+  const Pid<S> dpid(pd);
+  typename Pid<S>::State st3;
+  (void)dpid(S(0), S(0), S(0.1), st3);
+  REQUIRE(dpid(S(0), S(0.1), S(0.1), st3) == Approx(S(-0.5)));
+  // Filtered derivative: first-order step response, 63 % after tau_d.
+  pd.tau_d = S(0.2);
+  const Pid<S> fpid(pd);
+  typename Pid<S>::State st4;
+  (void)fpid(S(0), S(0), S(0.01), st4);
+  S out = 0, m = 0;
+  for (int k = 0; k < 20; ++k) {
+    m += S(0.01);  // measurement ramps at 1/s
+    out = fpid(S(0), m, S(0.01), st4);
+  }
+  REQUIRE(out == Approx(S(-0.5) * (S(1) - std::exp(S(-1)))).margin(1e-3));
+  // Anti-windup: a large error saturates the output; the integral does not
+  // grow while saturated, so the output leaves saturation as soon as the
+  // error changes sign.
+  typename Pid<S>::State st5;
+  for (int k = 0; k < 500; ++k) REQUIRE(pid(S(10), S(0), S(0.01), st5) <= S(1));
+  REQUIRE(st5.integral < S(0.5));
+  const S after = pid(S(-0.2), S(0), S(0.01), st5);
+  REQUIRE(after < S(0));
+  // Non-finite input: 0, state unchanged.
+  typename Pid<S>::State st6 = st5;
+  REQUIRE(pid(std::numeric_limits<S>::quiet_NaN(), S(0), S(0.01), st6) == S(0));
+  REQUIRE(st6.integral == st5.integral);
+  typename Pid<S>::Params bad;
+  bad.out_min = S(1);
+  bad.out_max = S(-1);
+  REQUIRE_FALSE(bad.valid());
+}
