@@ -16,3 +16,5 @@ endif()
 pathctl_add_example(pathctl_compare compare.cpp)
 
 pathctl_add_example(pathctl_tune_skid tune_skid.cpp)
+
+pathctl_add_example(pathctl_chapter3 chapter3.cpp)

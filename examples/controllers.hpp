@@ -129,26 +129,46 @@ sim::ControllerEntry<Model> ackermann_pid_entry() {
           }};
 }
 
+/// OrthExp with constant speed (the original approach of Mojaev and Zell)
+/// or with the heuristic longitudinal control of eq. 3.10 (the thesis's
+/// proposal). Omni robots look at the scenario's look-at point.
+template <class Model>
+sim::ControllerEntry<Model> orth_exp_entry(bool heuristic) {
+  const char* name = heuristic ? "OrthExp+eq3.10" : "OrthExp(const v)";
+  return {name, [heuristic, name](const sim::Scenario<Model>& sc, double v) {
+            typename OrthExp<Model>::Params p;
+            p.cruise.speed = v;
+            p.heading_mode = HeadingMode::look_at;
+            p.look_at = sc.look_at;
+            const OrthExp<Model> law(sc.nominal, p);
+            if (!heuristic) return sim::AnyController<Model>(name, law);
+            return sim::AnyController<Model>(name, with_speed_policy(law, HeuristicSpeed<double>{}));
+          }};
+}
+
 /// Every controller for an Ackermann robot.
 inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_controllers() {
   return {pure_pursuit_entry<Bicycle<double>>(), stanley_entry<Bicycle<double>>(),
-          input_scaling_entry<Bicycle<double>>(), ackermann_pid_entry<Bicycle<double>>()};
+          input_scaling_entry<Bicycle<double>>(), ackermann_pid_entry<Bicycle<double>>(),
+          orth_exp_entry<Bicycle<double>>(false), orth_exp_entry<Bicycle<double>>(true)};
 }
 
 /// Every controller for a bi-steerable robot.
 inline std::vector<sim::ControllerEntry<BiSteer<double>>> bi_steer_controllers() {
   return {pure_pursuit_entry<BiSteer<double>>(), stanley_entry<BiSteer<double>>(),
-          input_scaling_entry<BiSteer<double>>(), ackermann_pid_entry<BiSteer<double>>()};
+          input_scaling_entry<BiSteer<double>>(), ackermann_pid_entry<BiSteer<double>>(),
+          orth_exp_entry<BiSteer<double>>(false), orth_exp_entry<BiSteer<double>>(true)};
 }
 
 /// Every controller for an omnidirectional robot.
 inline std::vector<sim::ControllerEntry<Omni<double>>> omni_controllers() {
-  return {pure_pursuit_entry<Omni<double>>()};
+  return {orth_exp_entry<Omni<double>>(false), orth_exp_entry<Omni<double>>(true), pure_pursuit_entry<Omni<double>>()};
 }
 
 /// Every controller for a unicycle / differential drive.
 inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers() {
   return {slpinl_entry<Unicycle<double>>(), input_scaling_entry<Unicycle<double>>(),
+          orth_exp_entry<Unicycle<double>>(false), orth_exp_entry<Unicycle<double>>(true),
           pure_pursuit_entry<Unicycle<double>>()};
 }
 

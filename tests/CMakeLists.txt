@@ -58,3 +58,6 @@ add_test(NAME misspelled_parameter_does_not_compile
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target pathctl_misspelled_param)
 set_tests_properties(misspelled_parameter_does_not_compile PROPERTIES WILL_FAIL TRUE)
 pathctl_add_test(test_car_like control/test_car_like.cpp)
+pathctl_add_test(test_speed speed/test_policies.cpp)
+pathctl_add_test(test_obstacles plan/test_obstacle_set.cpp)
+pathctl_add_test(test_generic control/test_generic.cpp)

@@ -32,6 +32,20 @@
   template class pathctl::InputScaling<pathctl::Bicycle<S>>; \
   template class pathctl::InputScaling<pathctl::BiSteer<S>>; \
   template class pathctl::AckermannPid<pathctl::Bicycle<S>>; \
+  template class pathctl::ObstacleSet<S>;                    \
+  template class pathctl::OrthExp<pathctl::Omni<S>>;         \
+  template class pathctl::OrthExp<pathctl::Unicycle<S>>;     \
+  template class pathctl::OrthExp<pathctl::SkidSteer<S>>;    \
+  template class pathctl::OrthExp<pathctl::Bicycle<S>>;      \
+  template class pathctl::OrthExp<pathctl::BiSteer<S>>;      \
+  template class pathctl::Ofc<pathctl::Unicycle<S>>;         \
+  template class pathctl::Ofc<pathctl::Bicycle<S>>;          \
+  template class pathctl::Dwa<pathctl::Unicycle<S>>;         \
+  template class pathctl::Dwa<pathctl::SkidSteer<S>>;        \
+  template class pathctl::Dwa<pathctl::Bicycle<S>>;          \
+  template class pathctl::PotentialField<pathctl::SkidSteer<S>>; \
+  template class pathctl::PotentialField<pathctl::Omni<S>>;  \
+  template class pathctl::PotentialField<pathctl::Bicycle<S>>; \
   template class pathctl::sim::Plant<pathctl::Unicycle<S>>;  \
   template class pathctl::sim::Plant<pathctl::SkidSteer<S>>; \
   template class pathctl::sim::Plant<pathctl::Bicycle<S>>;   \
@@ -101,6 +115,27 @@ void pathctl_instantiate_steps() {
   use_law<float, pathctl::InputScaling, pathctl::BiSteer<float>>();
   use_law<float, pathctl::AckermannPid, pathctl::Bicycle<float>>();
   use_law<double, pathctl::AckermannPid, pathctl::Bicycle<double>>();
+  use_law<float, pathctl::OrthExp, pathctl::Omni<float>>();
+  use_law<double, pathctl::OrthExp, pathctl::BiSteer<double>>();
+  use_law<float, pathctl::OrthExp, pathctl::Unicycle<float>>();
+  use_law<float, pathctl::Ofc, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::Ofc, pathctl::Bicycle<double>>();
+  use_law<float, pathctl::Dwa, pathctl::SkidSteer<float>>();
+  use_law<double, pathctl::Dwa, pathctl::Bicycle<double>>();
+  use_law<float, pathctl::PotentialField, pathctl::Omni<float>>();
+  use_law<double, pathctl::PotentialField, pathctl::Bicycle<double>>();
+  {
+    auto law = pathctl::with_speed_policy(pathctl::OrthExp<pathctl::Omni<float>>{}, pathctl::HeuristicSpeed<float>{});
+    decltype(law)::State st;
+    const auto path = pathctl::shapes::line<float>(5.0f).value();
+    (void)law(pathctl::Observation<float>{}, path, st);
+    auto both = pathctl::with_speed_policy(pathctl::Hbz<pathctl::SkidSteer<double>>{},
+                                           pathctl::Compose<pathctl::SpeedLimit<double>, pathctl::GoalPolicy<double>,
+                                                            pathctl::ObstaclePolicy<double>>{});
+    decltype(both)::State st2;
+    const auto p2 = pathctl::shapes::line<double>(5.0).value();
+    (void)both(pathctl::Observation<double>{}, p2, st2);
+  }
   use_sim<float>();
   use_sim<double>();
 }

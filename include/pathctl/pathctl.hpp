@@ -20,19 +20,28 @@
 
 #include "pathctl/estimate/icr_ekf.hpp"
 
+#include "pathctl/plan/footprint.hpp"
+#include "pathctl/plan/obstacle_set.hpp"
+
 #include "pathctl/speed/cruise.hpp"
 #include "pathctl/speed/goal.hpp"
 #include "pathctl/speed/hbz_speed.hpp"
+#include "pathctl/speed/heuristic.hpp"
 #include "pathctl/speed/obstacle_factor.hpp"
+#include "pathctl/speed/policy.hpp"
 
 #include "pathctl/control/ackermann_pid.hpp"
 #include "pathctl/control/common.hpp"
+#include "pathctl/control/dwa.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/control/hbz_dynamic.hpp"
 #include "pathctl/control/hbz_follow.hpp"
 #include "pathctl/control/input_scaling.hpp"
+#include "pathctl/control/ofc.hpp"
+#include "pathctl/control/orth_exp.hpp"
 #include "pathctl/control/pbr.hpp"
 #include "pathctl/control/pid.hpp"
+#include "pathctl/control/potential_field.hpp"
 #include "pathctl/control/pure_pursuit.hpp"
 #include "pathctl/control/slpinl.hpp"
 #include "pathctl/control/stanley.hpp"

@@ -334,7 +334,7 @@ TEST_CASE("Scenarios have the thesis's lengths and valid plants", "[sim][scenari
   REQUIRE(u.make_plant().ok());
   REQUIRE(u.obstacles.size() == 1);
   // The planted obstacle is outside the apex of the curve, clear of the path.
-  REQUIRE(u.route.front().project_global(u.obstacles.front().center).distance == Approx(0.55).margin(1e-3));
+  REQUIRE(u.route.front().project_global(u.obstacles.front().center).distance == Approx(0.6).margin(1e-3));
 }
 
 TEST_CASE("A comparison reports every run and writes pictures", "[sim][comparison]") {

@@ -21,6 +21,9 @@
 
 namespace pathctl {
 
+template <class S>
+class ObstacleSet;  // plan/obstacle_set.hpp
+
 /// The nearest obstacle as seen from the robot.
 template <class S>
 struct ObstacleObservation {
@@ -55,6 +58,9 @@ struct Observation {
   ObstacleObservation<S> obstacle{};  ///< nearest obstacle, if any
   TargetObservation<S> target{};      ///< followed target, if any
   WheelObservation<S> wheels{};       ///< measured wheel/tread speeds, if any
+  /// Obstacle points in the world frame (built index), for laws that need
+  /// more than the nearest obstacle (Dwa, the local planner); may be null.
+  const ObstacleSet<S>* obstacles{nullptr};
 };
 
 /// Diagnostics of one control step. All values are finite.

@@ -19,6 +19,7 @@
 #include "pathctl/control/common.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/plan/footprint.hpp"
+#include "pathctl/plan/obstacle_set.hpp"
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/world.hpp"
 
@@ -118,6 +119,8 @@ struct RunConfig {
   std::vector<Obstacle<S>> obstacles;  ///< static obstacles of the world
   Footprint<S> footprint{};  ///< robot footprint for clearance and collisions
   S sensor_range{S(10)};     ///< obstacles farther than this are not observed [m]
+  S scan_spacing{S(0.05)};   ///< spacing of the simulated scan points on obstacle outlines [m]
+  std::size_t max_scan_points{20000};  ///< capacity of the simulated scan
   /// Followed target at time t (for following controllers); empty: none.
   std::function<TargetObservation<S>(S t)> target;
 };
@@ -142,6 +145,14 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
   S route_length = S(0);
   for (const auto& p : route) route_length += p.length();
 
+  // Simulated scan of the obstacle outlines, rebuilt every period.
+  ObstacleSet<S> scan;
+  std::vector<Vec2<S>> scan_pts;
+  if (!cfg.obstacles.empty()) {
+    scan.reserve(cfg.max_scan_points);
+    scan_pts.reserve(cfg.max_scan_points);
+  }
+
   std::size_t sub = 0;
   typename Controller::State state{};
   ProjectionHint<S> ref_hint;
@@ -158,7 +169,14 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
     const S t = plant.time();
     Observation<S> obs = plant.observe();
     const Pose2<S> truth = plant.true_state().pose;
-    if (!cfg.obstacles.empty()) obs.obstacle = nearest_obstacle(cfg.obstacles, truth, cfg.sensor_range);
+    if (!cfg.obstacles.empty()) {
+      obs.obstacle = nearest_obstacle(cfg.obstacles, truth, cfg.sensor_range);
+      scan_points(cfg.obstacles, truth.position(), cfg.sensor_range, cfg.scan_spacing, scan_pts);
+      scan.clear();
+      for (const auto& p : scan_pts) scan.add(p);
+      scan.build();
+      obs.obstacles = &scan;
+    }
     if (cfg.target) obs.target = cfg.target(t);
     const auto out = controller(obs, route[sub], state);
 

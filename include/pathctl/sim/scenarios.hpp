@@ -277,10 +277,13 @@ Scenario<SkidSteer<S>> rmp440_large() {
 
 /// The chapter 3 U-curve with an obstacle planted next to the curve
 /// (Figures 3.2, 3.6, 3.7). The thesis gives no dimensions: straights of
-/// 4 m, a half circle of radius 1.2 m, a 0.3 m box centred 0.55 m outside
-/// the apex (hit when the robot deviates by more than about 0.25 m outwards).
-/// Actuator lags: speed 0.2 s, steering 0.1 s (the thesis: "the actuators
-/// are slow, and have a certain delay"); one-period delay.
+/// 4 m, a half circle of radius 1.2 m, a 0.3 m box 0.6 m outside the curve
+/// 45 deg past the apex, its inner face 0.45 m from the path (hit when the
+/// robot swings out by more than 0.45 m minus its half extent: about 0.2 m
+/// for Arnie facing the box, 0.29 m for Gloin).
+/// Actuators, chosen to be "slow, with a certain delay" as the thesis says of
+/// Gloin: speed lag 0.3 s, steering lag 0.3 s, steering rate 0.8 rad/s,
+/// two-period delay; Arnie's wheels lag 0.15 s with a one-period delay.
 template <class Model>
 Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
   using S = typename Model::Scalar;
@@ -289,15 +292,23 @@ Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scal
   sc.description = "U-curve (4 m straights, r 1.2 m) with an obstacle outside the apex";
   const S straight = S(4), radius = S(1.2);
   sc.route = detail::one(shapes::u_curve<S>(straight, radius));
-  const Vec2<S> apex{straight + radius, radius};
-  sc.obstacles.push_back(Obstacle<S>::box(apex + Vec2<S>{S(0.55), S(0)}, S(0.3), S(0.3)));
+  // On the exit side of the half circle (45 deg past the apex), where a
+  // robot that runs wide with lagging actuators swings out.
+  const S a = pi<S>() / S(4);
+  const Vec2<S> centre{straight, radius}, normal{std::cos(a), std::sin(a)};
+  sc.obstacles.push_back(Obstacle<S>::box(centre + normal * (radius + S(0.6)), S(0.3), S(0.3), a));
   sc.look_at = sc.obstacles.back().center;
   sc.plant.truth = robot;
-  sc.plant.tau.fill(S(0.2));
-  if constexpr (Model::Command::channels == 2 && std::is_same<typename Model::Command, SteerCommand<S>>::value) {
-    sc.plant.tau[1] = S(0.1);
+  if constexpr (std::is_same<typename Model::Command, SteerCommand<S>>::value) {
+    typename Model::Limits l = robot.limits();
+    l.max_steer_rate = std::min(l.max_steer_rate, S(0.8));
+    sc.plant.truth = Model(robot.params(), l);
+    sc.plant.tau.fill(S(0.3));
+    sc.plant.delay_periods = 2;
+  } else {
+    sc.plant.tau.fill(S(0.15));
+    sc.plant.delay_periods = 1;
   }
-  sc.plant.delay_periods = 1;
   sc.nominal = robot;
   sc.footprint = footprint;
   sc.start = {S(0), S(0), S(0)};

@@ -1,0 +1,106 @@
+// Benchmarks of the generic laws: OrthExp per model (alone and with the
+// heuristic speed of eq. 3.10), Ofc, PotentialField and Dwa (9 x 21 window
+// samples, 4 m rollouts every 0.1 m) among 2000 obstacle points.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "baseline.hpp"
+#include "pathctl/pathctl.hpp"
+
+using namespace pathctl;
+
+BENCHMARK(BM_BaselineKernel);
+
+namespace {
+const Polyline<double>& path30() {
+  static const Polyline<double> p = shapes::lemniscate<double>(30.0, 40).value();
+  return p;
+}
+// 2000 points on 40 circles scattered 2-6 m off the lemniscate.
+const ObstacleSet<double>& obstacles() {
+  static const ObstacleSet<double> set = [] {
+    ObstacleSet<double> s;
+    s.reserve(4000);
+    for (int c = 0; c < 40; ++c) {
+      const auto q = path30().at(0.7 * c);
+      const double off = 2.0 + 4.0 * std::fmod(0.37 * c, 1.0);
+      const Vec2<double> ctr{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off};
+      for (int k = 0; k < 50; ++k) {
+        const double a = 6.283185307179586 * k / 50;
+        s.add({ctr.x + 0.3 * std::cos(a), ctr.y + 0.3 * std::sin(a)});
+      }
+    }
+    s.build();
+    return s;
+  }();
+  return set;
+}
+}  // namespace
+
+template <class Controller, class Model>
+static void run(benchmark::State& state, const Controller& c, bool with_obstacles, bool use_path = true) {
+  static const Polyline<double> none;
+  const Model m;
+  typename Controller::State st;
+  const auto q0 = path30().at(2.0);
+  auto x = m.make_state({q0.x, q0.y, q0.theta});
+  double t = 0;
+  for (auto _ : state) {
+    Observation<double> o;
+    o.pose = x.pose;
+    o.steering = steering_of(x);
+    o.target = {true, {x.pose.x + 2 * std::cos(t), x.pose.y + 2 * std::sin(t), 0}, 0.5};
+    if (with_obstacles) o.obstacles = &obstacles();
+    const auto out = c(o, use_path ? path30() : none, st);
+    benchmark::DoNotOptimize(out);
+    x = m.integrate(x, out.command, o.dt);
+    t += 0.01;
+    if (out.status == Status::goal_reached) {
+      st = {};
+      x = m.make_state({q0.x, q0.y, q0.theta});
+    }
+  }
+}
+
+template <class Model>
+static void BM_OrthExpStep(benchmark::State& s) { run<OrthExp<Model>, Model>(s, OrthExp<Model>{}, false); }
+BENCHMARK_TEMPLATE(BM_OrthExpStep, Omni<double>);
+BENCHMARK_TEMPLATE(BM_OrthExpStep, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_OrthExpStep, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_OrthExpStep, BiSteer<double>);
+
+static void BM_OrthExpWithHeuristicSpeed(benchmark::State& s) {
+  const auto c = with_speed_policy(OrthExp<Omni<double>>{}, HeuristicSpeed<double>{});
+  run<std::decay_t<decltype(c)>, Omni<double>>(s, c, false);
+}
+BENCHMARK(BM_OrthExpWithHeuristicSpeed);
+
+// Object following of a target circling the robot (no path: target mode).
+static void BM_OfcStep(benchmark::State& s) {
+  run<Ofc<Unicycle<double>>, Unicycle<double>>(s, Ofc<Unicycle<double>>{}, false, false);
+}
+BENCHMARK(BM_OfcStep);
+
+static void BM_PotentialFieldStep(benchmark::State& s) {
+  run<PotentialField<Unicycle<double>>, Unicycle<double>>(s, PotentialField<Unicycle<double>>{}, true);
+}
+BENCHMARK(BM_PotentialFieldStep);
+
+// DWA: 9 x 21 = 189 samples, each rolled out up to 4 m every 0.1 m (two
+// passes), among 2000 obstacle points.
+static void BM_DwaStep_9x21(benchmark::State& s) { run<Dwa<Unicycle<double>>, Unicycle<double>>(s, Dwa<Unicycle<double>>{}, true); }
+BENCHMARK(BM_DwaStep_9x21);
+
+static void BM_ObstacleSetRebuild2000(benchmark::State& state) {
+  ObstacleSet<double> s;
+  s.reserve(4000);
+  const auto& src = obstacles();
+  for (auto _ : state) {
+    s.clear();
+    for (std::size_t i = 0; i < src.size(); ++i) s.add(src.point(i));
+    s.build();
+    benchmark::DoNotOptimize(s.size());
+  }
+}
+BENCHMARK(BM_ObstacleSetRebuild2000);

@@ -1,0 +1,201 @@
+// pathctl - Dwa: the dynamic window approach (Fox, Burgard and Thrun 1997;
+// thesis section 5.6, eqs. 5.7-5.14) as a path follower: it aims at a point
+// ahead on the path and avoids the obstacle points of the observation.
+//
+// Each step:
+//  * dynamic window (eq. 5.12): v in [v_c - a_v T, v_c + a_v T], w in
+//    [w_c - a_w T, w_c + a_w T] around the current velocity (the previous
+//    command, or the measured twist), intersected with the limits (V_s);
+//  * each of n_v x n_w samples is rolled out on its circular arc (eqs.
+//    5.7-5.10, exact); dist(v, w) is the free arc length of a disc of the
+//    footprint's bounding radius;
+//  * admissible (eq. 5.11): v <= sqrt(2 dist b_v) and |w| <= sqrt(2 dist b_w);
+//  * objective (eq. 5.14) G = alpha heading + beta dist + gamma velocity over
+//    the admissible set V_r (eq. 5.13), each term normalised to [0, 1] over
+//    V_r (the role of sigma): heading = 1 - |bearing of the aim point from the
+//    pose predicted after `heading_time`| / pi, dist = min(dist, dist_max) /
+//    dist_max, velocity = v / v_max.
+// Steered models only sample yaw rates they can drive: |w| <= |v| k_max.
+// No admissible sample: stop, Status::blocked.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/detail/arc_clearance.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/plan/footprint.hpp"
+#include "pathctl/plan/obstacle_set.hpp"
+#include "pathctl/speed/goal.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class Dwa {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+
+  struct Params {
+    S v_max{S(2.5)};          ///< speed limit of V_s [m/s] (capped at the model's)
+    S omega_max{S(1.5)};      ///< yaw-rate limit of V_s [rad/s]
+    S accel_v{S(2.0)};        ///< a_v of the window [m/s^2]
+    S accel_w{S(3.0)};        ///< a_w of the window [rad/s^2]
+    S brake_v{S(2.0)};        ///< b_v of eq. 5.11 [m/s^2]
+    S brake_w{S(3.0)};        ///< b_w of eq. 5.11 [rad/s^2]
+    S window_time{S(0.25)};   ///< T of the window [s] (at least the control period)
+    int samples_v{9};         ///< n_v
+    int samples_w{21};        ///< n_w
+    S horizon{S(4.0)};        ///< rollout length for dist [m]
+    S rollout_step{S(0.1)};   ///< sample spacing along the arcs [m]
+    S heading_time{S(1.0)};   ///< prediction time of the heading term [s]
+    S dist_max{S(3.0)};       ///< dist normalisation [m]
+    S alpha{S(0.3)};          ///< heading weight
+    S beta{S(0.2)};           ///< clearance weight
+    S gamma{S(0.3)};          ///< velocity weight
+    S aim_distance{S(2.0)};   ///< aim point this far ahead on the path [m]
+    Footprint<S> footprint{}; ///< robot; its bounding radius is the disc radius
+    S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
+    bool use_measured_velocity{false};  ///< centre the window on the measured twist
+    GoalApproach<S> goal{};
+    ProjectionParams<S> projection{};
+
+    bool valid() const noexcept {
+      return all_finite(v_max, omega_max, accel_v, accel_w, brake_v, brake_w, window_time, horizon, rollout_step,
+                        heading_time, dist_max, alpha, beta, gamma, aim_distance) &&
+             v_max > S(0) && omega_max > S(0) && accel_v > S(0) && accel_w > S(0) && brake_v > S(0) &&
+             brake_w > S(0) && window_time > S(0) && samples_v >= 2 && samples_w >= 3 && samples_v <= 101 &&
+             samples_w <= 201 && horizon > S(0) && rollout_step > S(0) && heading_time > S(0) && dist_max > S(0) &&
+             alpha >= S(0) && beta >= S(0) && gamma >= S(0) && alpha + beta + gamma > S(0) && aim_distance > S(0) &&
+             footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) && goal.valid();
+    }
+  };
+
+  struct State {
+    ProjectionHint<S> hint{};
+    Index segment{Polyline<S>::npos};
+    S v{0};      ///< previous command [m/s]
+    S w{0};      ///< previous yaw-rate command [rad/s]
+    S last_dist{0};  ///< dist(v, w) of the chosen sample [m] (for tests and logs)
+  };
+
+  explicit Dwa(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
+    if (p_.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      st.v = st.w = S(0);
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
+    st.segment = aim.segment;
+    const S v_lim = std::min({p_.v_max, model_.max_speed(), p_.goal.limit(out.diag.remaining, p_.v_max)});
+    const S w_lim = p_.omega_max;
+    const S vc = p_.use_measured_velocity ? obs.twist.vx : st.v;
+    const S wc = p_.use_measured_velocity ? obs.twist.omega : st.w;
+    const S T = std::max(p_.window_time, obs.dt);
+    const S v_lo = clamp(vc - p_.accel_v * T, S(0), v_lim), v_hi = clamp(vc + p_.accel_v * T, S(0), v_lim);
+    const S w_lo = clamp(wc - p_.accel_w * T, -w_lim, w_lim), w_hi = clamp(wc + p_.accel_w * T, -w_lim, w_lim);
+    const S radius = p_.footprint.bounding_radius() + p_.safety_margin;
+    const S k_max = max_curvature();
+
+    // First pass: admissible samples and the ranges of the three terms.
+    struct Sample {
+      S v, w, heading, dist;
+      bool ok;
+    };
+    S h_min = std::numeric_limits<S>::max(), h_max = -h_min, d_min = h_min, d_max = -h_min;
+    S best_score = -std::numeric_limits<S>::max();
+    Sample best{S(0), S(0), S(0), S(0), false};
+    // Two passes over the samples instead of storing them: the first finds
+    // the normalisation ranges, the second the best score. No allocation.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int i = 0; i < p_.samples_v; ++i) {
+        const S v = v_lo + (v_hi - v_lo) * to_scalar<S>(i) / to_scalar<S>(p_.samples_v - 1);
+        for (int j = 0; j < p_.samples_w; ++j) {
+          const S w = w_lo + (w_hi - w_lo) * to_scalar<S>(j) / to_scalar<S>(p_.samples_w - 1);
+          if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) continue;
+          const S dist =
+              detail::free_distance_on_arc(obs.obstacles, obs.pose, v, w, radius, p_.horizon, p_.rollout_step);
+          // Eq. 5.11: the robot can stop before the obstacle.
+          if (v > std::sqrt(S(2) * dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * dist * p_.brake_w)) continue;
+          const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);
+          const S bearing = angle_diff(std::atan2(aim.y - pred.y, aim.x - pred.x), pred.theta);
+          const S heading = S(1) - std::abs(bearing) / pi<S>();
+          const S dnorm = std::min(dist, p_.dist_max) / p_.dist_max;
+          if (pass == 0) {
+            h_min = std::min(h_min, heading);
+            h_max = std::max(h_max, heading);
+            d_min = std::min(d_min, dnorm);
+            d_max = std::max(d_max, dnorm);
+          } else {
+            const S hn = h_max > h_min ? (heading - h_min) / (h_max - h_min) : S(1);
+            const S dn = d_max > d_min ? (dnorm - d_min) / (d_max - d_min) : S(1);
+            const S vn = v / std::max(v_lim, tiny<S>());
+            const S g = p_.alpha * hn + p_.beta * dn + p_.gamma * vn;  // eq. 5.14
+            if (g > best_score) {
+              best_score = g;
+              best = {v, w, heading, dist, true};
+            }
+          }
+        }
+      }
+    }
+    // Nothing admissible, or only standing still in contact: blocked.
+    if (!best.ok || (best.v < tiny<S>() && best.dist < tiny<S>())) {
+      st.v = st.w = S(0);
+      out.command = model_.stop(x);
+      out.status = Status::blocked;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    st.v = best.v;
+    st.w = best.w;
+    st.last_dist = best.dist;
+    out.command = command_for(best.v, best.w, x);
+    out.diag.v = best.v;
+    out.diag.omega = best.w;
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  S max_curvature() const noexcept {
+    if constexpr (steered) return model_.max_curvature();
+    return std::numeric_limits<S>::max();
+  }
+  Command command_for(S v, S w, const typename Model::State& x) const noexcept {
+    if constexpr (steered) {
+      return v > tiny<S>() ? model_.from_curvature(v, w / v, x) : model_.stop(x);
+    } else {
+      return model_.from_body(v, w, x);
+    }
+  }
+
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,148 @@
+// pathctl - Ofc: the object-following controller of thesis section 6.4.5
+// (Olmedo et al. 2014, Leigh et al. 2015).
+//
+// A goal point G is fixed in the robot frame; M is the followed object in
+// the robot frame (Observation::target), or, in path mode, the point
+// `path_lookahead` metres ahead of the projection on the path. r = M - G.
+// One PID turns the angle error into the yaw rate, one PID the distance
+// error into the speed. The thesis names "the angle of r" and "the magnitude
+// of r"; taken literally the angle of r flips by pi when the object is
+// closer than G, and |r| cannot tell too close from too far, so pathctl uses
+//   angle error    = bearing(M) - bearing(G)        (r's direction seen from O)
+//   distance error = (M - G) . G / |G|              (signed, positive: too far)
+// plus the object's speed as a feed-forward of the speed (optional). The
+// speed is kept >= 0 (no reversing towards a person) unless allowed.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/control/pid.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/cruise.hpp"
+
+namespace pathctl {
+
+template <class Model>
+class Ofc {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+
+  /// What the controller follows.
+  enum class Mode { target, path };
+
+  struct Params {
+    Mode mode{Mode::target};
+    Vec2<S> goal{S(1.5), S(0)};     ///< G in the robot frame [m], |G| > 0
+    typename Pid<S>::Params angle_pid{angle_defaults()};     ///< yaw rate from the angle error
+    typename Pid<S>::Params distance_pid{distance_defaults()};  ///< speed from the distance error
+    bool target_speed_feedforward{true};  ///< add the object's speed to the speed
+    bool allow_reverse{false};
+    S path_lookahead{S(1.5)};       ///< path mode: target this far ahead [m]
+    Cruise<S> cruise{};             ///< path mode: speed and goal approach
+    S max_speed{S(2.0)};            ///< [m/s]
+    S max_omega{S(1.5)};            ///< [rad/s]
+    ProjectionParams<S> projection{};
+
+    static typename Pid<S>::Params angle_defaults() noexcept {
+      typename Pid<S>::Params p;
+      p.kp = S(2.0);
+      p.kd = S(0.1);
+      p.tau_d = S(0.05);
+      return p;
+    }
+    static typename Pid<S>::Params distance_defaults() noexcept {
+      typename Pid<S>::Params p;
+      p.kp = S(1.0);
+      p.ki = S(0.2);
+      p.i_min = S(-2);
+      p.i_max = S(2);
+      return p;
+    }
+    bool valid() const noexcept {
+      return all_finite(goal.x, goal.y, path_lookahead, max_speed, max_omega) && goal.norm() > S(1e-3) &&
+             path_lookahead > S(0) && max_speed > S(0) && max_omega > S(0) && angle_pid.valid() &&
+             distance_pid.valid() && cruise.valid();
+    }
+  };
+
+  struct State {
+    typename Pid<S>::State angle{}, dist{};
+    ProjectionHint<S> hint{};
+    Index segment{Polyline<S>::npos};
+  };
+
+  explicit Ofc(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    Output out;
+    Vec2<S> M{};
+    S object_speed = S(0);
+    if (p_.mode == Mode::target) {
+      if (!obs.target.valid || !obs.target.pose.is_finite() || !is_finite(obs.target.speed)) {
+        return detail::safe_output(model_, x, Status::not_found);
+      }
+      M = to_body(obs.pose, obs.target.pose.position());
+      object_speed = obs.target.speed;
+      if (!path.empty()) {
+        const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+        detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
+      }
+    } else {
+      if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+      const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+      detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
+      if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+        out.command = model_.stop(x);
+        out.status = Status::goal_reached;
+        detail::finalize(model_, x, out);
+        return out;
+      }
+      const PathPoint<S> t = path.at(std::min(pr.s + p_.path_lookahead, path.length()), st.segment);
+      st.segment = t.segment;
+      M = to_body(obs.pose, t.position());
+      object_speed = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
+    }
+    const S e_angle = angle_diff(std::atan2(M.y, M.x), std::atan2(p_.goal.y, p_.goal.x));
+    const Vec2<S> gdir = p_.goal * (S(1) / p_.goal.norm());
+    const S e_dist = (M - p_.goal).dot(gdir);
+    const S w = clamp(pid_angle().update(e_angle, -e_angle, obs.dt, st.angle), -p_.max_omega, p_.max_omega);
+    S v = (p_.target_speed_feedforward || p_.mode == Mode::path ? object_speed : S(0));
+    if (p_.mode == Mode::target) v += pid_dist().update(e_dist, -e_dist, obs.dt, st.dist);
+    v = clamp(v, p_.allow_reverse ? -p_.max_speed : S(0), std::min(p_.max_speed, model_.max_speed()));
+    if constexpr (steered) {
+      out.command = std::abs(v) > tiny<S>() ? model_.from_curvature(v, w / v, x) : model_.stop(x);
+    } else {
+      out.command = model_.from_body(v, w, x);
+    }
+    out.diag.v = v;
+    out.diag.omega = w;
+    out.status = Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  Pid<S> pid_angle() const noexcept { return Pid<S>(p_.angle_pid); }
+  Pid<S> pid_dist() const noexcept { return Pid<S>(p_.distance_pid); }
+
+  Model model_;
+  Params p_;
+  bool valid_;
+};
+
+}  // namespace pathctl

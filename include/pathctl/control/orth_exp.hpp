@@ -1,0 +1,177 @@
+// pathctl - OrthExp: the orthogonal-exponential approach (Mojaev and Zell
+// 2004, Li et al. 2007; thesis section 3.2 and 3.4, eqs. 3.1-3.4 and 3.11)
+// for every model.
+//
+// The robot approaches the path along the exponential x_n = x_n0 exp(-k x_t)
+// (eq. 3.1) in the frame of its orthogonal projection, i.e. in the
+// direction phi_c = atan(-k x_n) (eq. 3.2) relative to the path tangent
+// theta_t, with speed v (eq. 3.3 / 3.11; constant v_n in the original
+// approach, eq. 3.10 when wrapped with HeuristicSpeed). In the robot frame
+// the direction error is R_phi_c = phi_c + theta_t - theta (section 3.4).
+//  * Omni: translate in world direction alpha = phi_c + theta_t (eq. 3.4) and
+//    turn independently: w = k1 (e_theta + k2 e_theta'), e_theta = theta_d -
+//    theta, towards a fixed heading, along the path, or at a look-at point.
+//  * Unicycle / SkidSteer: w = Kp R_phi_c + Kd d(R_phi_c)/dt (PD, Mojaev and
+//    Zell; the robot-frame angle so that the error vanishes on the path).
+//  * Bicycle / BiSteer: steering = PID(R_phi_c) (Kp = 1, Ki = Kd = 0 in the
+//    experiments); bi-steer is symmetric, phi_r = -phi_f, and the PID output
+//    is the total steering phi = phi_f - phi_r, so phi_f = phi / 2.
+// Reverse sub-paths run the law for the robot seen backwards (non-omni
+// models) and negate the speed (and, for steered models, the steering); an
+// omni robot translates along the path either way and turns its heading
+// reference around.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "pathctl/control/common.hpp"
+#include "pathctl/control/pid.hpp"
+#include "pathctl/model/bicycle.hpp"
+#include "pathctl/model/omni.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/speed/cruise.hpp"
+
+namespace pathctl {
+
+/// Heading reference of an omnidirectional robot.
+enum class HeadingMode {
+  fixed,       ///< a fixed world heading
+  along_path,  ///< the path tangent
+  look_at,     ///< towards a world point (the thesis's look-at point)
+};
+
+template <class Model>
+class OrthExp {
+ public:
+  using S = typename Model::Scalar;
+  using Command = typename Model::Command;
+  using Output = pathctl::Output<Command, S>;
+  static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+
+  struct Params {
+    S k{S(2.0)};            ///< convergence of the exponential, eq. 3.1 [1/m]
+    Cruise<S> cruise{};     ///< v_n (constant, the original approach), goal approach
+    // Unicycle / skid-steer PD on the robot-frame angle.
+    S kp{S(2.0)};           ///< [1/s]
+    S kd{S(0.1)};           ///< [-]
+    // Steered models: PID on the robot-frame angle (Kp = 1 in the thesis).
+    typename Pid<S>::Params steer_pid{steer_defaults()};
+    // Omni heading control: w = k1 (e + k2 e').
+    HeadingMode heading_mode{HeadingMode::along_path};
+    S heading{S(0)};        ///< fixed heading [rad]
+    Vec2<S> look_at{};      ///< look-at point [m]
+    S k1{S(2.0)};           ///< [1/s]
+    S k2{S(0.1)};           ///< [s]
+    ProjectionParams<S> projection{};
+
+    static typename Pid<S>::Params steer_defaults() noexcept {
+      typename Pid<S>::Params p;
+      p.kp = S(1);
+      return p;
+    }
+    bool valid() const noexcept {
+      return all_finite(k, kp, kd, heading, look_at.x, look_at.y, k1, k2) && k > S(0) && kp > S(0) && kd >= S(0) &&
+             k1 > S(0) && k2 >= S(0) && cruise.valid() && steer_pid.valid();
+    }
+  };
+
+  struct State {
+    ProjectionHint<S> hint{};
+    typename Pid<S>::State pid{};
+    S prev_error{0};
+    bool started{false};
+  };
+
+  explicit OrthExp(Model model = Model{}, Params params = Params{}) noexcept
+      : model_(model), p_(params), pid_(limited(model, params.steer_pid)), valid_(model.valid() && params.valid()) {}
+
+  const Params& params() const noexcept { return p_; }
+  const Model& model() const noexcept { return model_; }
+  bool valid() const noexcept { return valid_; }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
+    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Direction dir = path.direction();
+    const bool fwd = dir == Direction::forward;
+    const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
+    Output out;
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
+    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
+      out.command = model_.stop(x);
+      out.status = Status::goal_reached;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    const S phi_c = std::atan(-p_.k * pr.lateral);  // eq. 3.2
+    const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
+    const S sgn = fwd ? S(1) : S(-1);
+    if constexpr (omni) {
+      // Eq. 3.4: move in world direction phi_c + theta_t (the path tangent is
+      // the direction of travel; "reverse" only turns the heading reference
+      // around), turn independently.
+      const S alpha = phi_c + pr.theta;
+      const S theta_d = p_.heading_mode == HeadingMode::fixed
+                            ? p_.heading
+                            : (p_.heading_mode == HeadingMode::along_path
+                                   ? (fwd ? pr.theta : pr.theta + pi<S>())
+                                   : std::atan2(p_.look_at.y - obs.pose.y, p_.look_at.x - obs.pose.x));
+      const S e = angle_diff(theta_d, obs.pose.theta);
+      const S e_dot = st.started ? angle_diff(e, st.prev_error) / obs.dt : S(0);
+      st.prev_error = e;
+      st.started = true;
+      const S w = p_.k1 * (e + p_.k2 * e_dot);
+      out.command = model_.from_world_direction(v, alpha, w, x);
+      out.diag.v = v;
+      out.diag.omega = w;
+    } else {
+      // Robot-frame angle R_phi_c = phi_c + theta_t - theta (driving frame).
+      const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
+      const S e = angle_diff(phi_c + pr.theta, drive.theta);
+      if constexpr (steered) {
+        S phi = pid_.update(e, -e, obs.dt, st.pid);
+        if constexpr (std::is_same<Model, BiSteer<S>>::value) phi /= S(2);  // phi = phi_f - phi_r = 2 phi_f
+        if (!fwd) phi = -phi;
+        out.command = {sgn * v, phi};
+        out.diag.v = sgn * v;
+        out.diag.omega = sgn * v * model_.curvature(clamp(phi, -model_.limits().max_steer, model_.limits().max_steer));
+      } else {
+        const S e_dot = st.started ? angle_diff(e, st.prev_error) / obs.dt : S(0);
+        st.prev_error = e;
+        st.started = true;
+        const S w = p_.kp * e + p_.kd * e_dot;  // PD (Mojaev and Zell)
+        out.command = model_.from_body(sgn * v, w, x);
+        out.diag.v = sgn * v;
+        out.diag.omega = w;
+      }
+    }
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  static typename Pid<S>::Params limited(const Model& m, typename Pid<S>::Params p) noexcept {
+    if constexpr (steered) {
+      const S lim = std::is_same<Model, BiSteer<S>>::value ? S(2) * m.limits().max_steer : m.limits().max_steer;
+      p.out_min = std::max(p.out_min, -lim);
+      p.out_max = std::min(p.out_max, lim);
+    } else {
+      (void)m;
+    }
+    return p;
+  }
+
+  Model model_;
+  Params p_;
+  Pid<S> pid_;
+  bool valid_;
+};
+
+}  // namespace pathctl

@@ -1,0 +1,249 @@
+// Tests for the generic laws: OrthExp (eqs. 3.1-3.4, 3.11), Ofc (section
+// 6.4.5), Dwa (eqs. 5.7-5.14) and PotentialField (eqs. 5.5-5.6).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "test_support.hpp"
+
+using namespace pathctl;
+using pathctl_test::Rng;
+
+namespace {
+template <class Model>
+void orth_exp_converges(const Model& m, std::uint64_t salt, double bound) {
+  const auto lem = shapes::lemniscate<double>(30.0, 1).value();
+  Rng rng(salt);
+  for (int i = 0; i < pathctl_test::count(8); ++i) {
+    typename OrthExp<Model>::Params p;
+    p.cruise.speed = rng.uniform(0.3, 1.0);
+    const auto q = lem.at(2.0);
+    const double off = rng.uniform(-0.6, 0.6);
+    const Pose2<double> x0{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off,
+                           q.theta + rng.uniform(-0.5, 0.5)};
+    const auto r = pathctl_test::run_nominal(OrthExp<Model>(m, p), m, lem, m.make_state(x0), 8.0);
+    INFO(Model::name << " case " << i);
+    REQUIRE(r.goal);
+    REQUIRE(r.max_err_settled < bound);
+  }
+}
+}  // namespace
+
+TEST_CASE("OrthExp converges on every model", "[orth_exp][closed-loop]") {
+  orth_exp_converges(Omni<double>{}, 150, 0.03);
+  orth_exp_converges(Unicycle<double>{}, 151, 0.12);
+  orth_exp_converges(SkidSteer<double>{IcrParams<double>::differential(0.5)}, 152, 0.12);
+  // Steered models: P on the robot-frame angle leaves an offset in curves
+  // (no curvature feed-forward in the law): about L / (k R).
+  orth_exp_converges(Bicycle<double>{}, 153, 0.15);
+  orth_exp_converges(BiSteer<double>{}, 154, 0.15);
+}
+
+TEST_CASE("OrthExp omni heading modes", "[orth_exp]") {
+  const auto line = shapes::line<double>(10).value();
+  for (HeadingMode mode : {HeadingMode::fixed, HeadingMode::along_path, HeadingMode::look_at}) {
+    OrthExp<Omni<double>>::Params p;
+    p.heading_mode = mode;
+    p.heading = 1.0;
+    p.look_at = {5, 5};
+    const Omni<double> m;
+    const OrthExp<Omni<double>> c(m, p);
+    OrthExp<Omni<double>>::State st;
+    auto x = m.make_state({0, 0.5, -0.5});
+    for (int k = 0; k < 300; ++k) {
+      Observation<double> o;
+      o.pose = x.pose;
+      x = m.integrate(x, c(o, line, st).command, o.dt);
+    }
+    const double want = mode == HeadingMode::fixed ? 1.0
+                        : mode == HeadingMode::along_path ? 0.0
+                                                          : std::atan2(5 - x.pose.y, 5 - x.pose.x);
+    // The look-at bearing turns as the robot drives; the PD trails it.
+    REQUIRE(angle_diff(x.pose.theta, want) == Approx(0).margin(mode == HeadingMode::look_at ? 0.15 : 0.02));
+    REQUIRE(std::abs(x.pose.y) < 0.05);  // translation converged independently of the heading
+  }
+}
+
+TEST_CASE("Ofc keeps its goal offset to a target moving on a circle", "[ofc][closed-loop]") {
+  for (int model = 0; model < 2; ++model) {
+    Ofc<Unicycle<double>>::Params p;
+    p.goal = {1.5, 0.0};
+    const Unicycle<double> m;
+    const Ofc<Unicycle<double>> c(m, p);
+    Ofc<Unicycle<double>>::State st;
+    auto x = m.make_state({3.0, -1.5, 1.6});
+    const double R = 4.0, w = 0.15 * (model == 0 ? 1 : -1);  // target speed 0.6 m/s
+    double worst = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const double t = 0.02 * k;
+      const double a = w * t;
+      Observation<double> o;
+      o.pose = x.pose;
+      o.target = {true, {R * std::cos(a), R * std::sin(a), a + (w > 0 ? 1.5708 : -1.5708)}, R * std::abs(w)};
+      const Polyline<double> none;
+      const auto out = c(o, none, st);
+      REQUIRE(out.status == Status::ok);
+      if (t > 30) {
+        const Vec2<double> M = to_body(x.pose, o.target.pose.position());
+        worst = std::max(worst, distance(M, p.goal));
+      }
+      x = m.integrate(x, out.command, 0.02);
+    }
+    INFO("worst offset error " << worst);
+    REQUIRE(worst < 0.15);
+  }
+  // No target: a safe stop with a clear status.
+  const Ofc<Unicycle<double>> c;
+  Ofc<Unicycle<double>>::State st;
+  const auto out = c(Observation<double>{}, Polyline<double>{}, st);
+  REQUIRE(out.status == Status::not_found);
+  REQUIRE(out.command.v == 0.0);
+}
+
+TEST_CASE("Ofc follows a path by placing the target ahead on it", "[ofc][closed-loop]") {
+  Ofc<Unicycle<double>>::Params p;
+  p.mode = Ofc<Unicycle<double>>::Mode::path;
+  p.cruise.speed = 0.8;
+  const Unicycle<double> m;
+  const auto path = shapes::oval<double>(6, 3, 1).value();
+  const auto r = pathctl_test::run_nominal(Ofc<Unicycle<double>>(m, p), m, path, m.make_state({0, 0.3, 0.2}), 4.0);
+  REQUIRE(r.goal);
+  REQUIRE(r.max_err_settled < 0.2);  // pure-pursuit-like corner cutting with a 1.5 m look-ahead
+}
+
+namespace {
+// A random world of circular obstacles scanned into a point set.
+void random_world(Rng& rng, ObstacleSet<double>& set, int n) {
+  set.clear();
+  for (int i = 0; i < n; ++i) {
+    const Vec2<double> c{rng.uniform(1.0, 15.0), rng.uniform(-3.0, 3.0)};
+    const double r = rng.uniform(0.1, 0.6);
+    for (int k = 0; k < 24; ++k) {
+      const double a = 6.283185307179586 * k / 24;
+      set.add({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+    }
+  }
+  set.build();
+}
+}  // namespace
+
+TEST_CASE("Dwa and PotentialField never exceed the braking-distance speed", "[dwa][potential_field][property]") {
+  const auto path = shapes::line<double>(20).value();
+  Rng rng(160);
+  ObstacleSet<double> set;
+  set.reserve(4000);
+  Dwa<Unicycle<double>>::Params dp;
+  dp.footprint.length = dp.footprint.width = 0.4;
+  PotentialField<Unicycle<double>>::Params pp;
+  pp.footprint = dp.footprint;
+  typename Unicycle<double>::Limits lim;
+  lim.max_speed = 2.5;
+  lim.max_wheel_speed = 3.5;
+  const Unicycle<double> m({}, lim);
+  const Dwa<Unicycle<double>> dwa(m, dp);
+  const PotentialField<Unicycle<double>> pf(m, pp);
+  int dwa_blocked = 0, steps = 0;
+  for (int world = 0; world < pathctl_test::count(10); ++world) {
+    random_world(rng, set, rng.integer(3, 25));
+    Dwa<Unicycle<double>>::State ds;
+    PotentialField<Unicycle<double>>::State ps;
+    auto xd = m.make_state({0, rng.uniform(-0.3, 0.3), 0});
+    auto xp = xd;
+    for (int k = 0; k < 600; ++k) {
+      Observation<double> o;
+      o.obstacles = &set;
+      o.pose = xd.pose;
+      const auto a = dwa(o, path, ds);
+      if (a.status == Status::blocked) ++dwa_blocked;
+      ++steps;
+      // eq. 5.11 for the command actually sent
+      const double dist = detail::free_distance_on_arc(&set, xd.pose, a.command.v, a.command.omega,
+                                                       dp.footprint.bounding_radius(), dp.horizon, dp.rollout_step);
+      REQUIRE(a.command.v <= std::sqrt(2 * dist * dp.brake_v) + 1e-9);
+      xd = m.integrate(xd, a.command, o.dt);
+      o.pose = xp.pose;
+      const auto b = pf(o, path, ps);
+      const double distp = detail::free_distance_on_arc(&set, xp.pose, b.command.v, b.command.omega,
+                                                        pp.footprint.bounding_radius(), pp.horizon, 0.1);
+      REQUIRE(b.command.v <= std::sqrt(2 * distp * pp.brake) + 1e-9);
+      xp = m.integrate(xp, b.command, o.dt);
+      // Neither drives into an obstacle point.
+      REQUIRE_FALSE(set.any_within(xd.pose.position(), 0.1));
+      REQUIRE_FALSE(set.any_within(xp.pose.position(), 0.1));
+    }
+  }
+  INFO("DWA blocked steps " << dwa_blocked << " of " << steps);
+  REQUIRE(dwa_blocked < steps);
+}
+
+TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dwa][potential_field][closed-loop]") {
+  const auto path = shapes::line<double>(15).value();
+  ObstacleSet<double> set;
+  set.reserve(100);
+  for (int k = 0; k < 24; ++k) {
+    const double a = 6.283185307179586 * k / 24;
+    set.add({7 + 0.3 * std::cos(a), 0.1 + 0.3 * std::sin(a)});
+  }
+  set.build();
+  const Unicycle<double> m;
+  Dwa<Unicycle<double>>::Params dp;
+  dp.footprint.length = dp.footprint.width = 0.4;
+  PotentialField<Unicycle<double>>::Params pp;
+  pp.footprint = dp.footprint;
+  for (int which = 0; which < 2; ++which) {
+    auto x = m.make_state({0, 0, 0});
+    Dwa<Unicycle<double>>::State ds;
+    PotentialField<Unicycle<double>>::State ps;
+    bool goal = false;
+    double closest = 1e9;
+    for (int k = 0; k < 4000 && !goal; ++k) {
+      Observation<double> o;
+      o.pose = x.pose;
+      o.obstacles = &set;
+      const auto out = which == 0 ? Dwa<Unicycle<double>>(m, dp)(o, path, ds) : PotentialField<Unicycle<double>>(m, pp)(o, path, ps);
+      goal = out.status == Status::goal_reached;
+      closest = std::min(closest, set.distance(x.pose.position()));
+      x = m.integrate(x, out.command, o.dt);
+    }
+    INFO((which == 0 ? "DWA" : "PF") << " closest " << closest);
+    REQUIRE(goal);
+    REQUIRE(closest > 0.2);  // the disc radius is 0.28: no contact with the centre inside 0.2
+  }
+}
+
+TEST_CASE("Generic laws reject bad input", "[generic][bad-input]") {
+  const auto path = shapes::line<double>(5).value();
+  Observation<double> bad;
+  bad.pose.y = std::numeric_limits<double>::infinity();
+  OrthExp<Bicycle<double>>::State s1;
+  REQUIRE(OrthExp<Bicycle<double>>{}(bad, path, s1).status == Status::invalid_input);
+  Dwa<SkidSteer<double>>::State s2;
+  REQUIRE(Dwa<SkidSteer<double>>{}(bad, path, s2).status == Status::invalid_input);
+  PotentialField<Omni<double>>::State s3;
+  REQUIRE(PotentialField<Omni<double>>{}(bad, path, s3).status == Status::invalid_input);
+  Ofc<Bicycle<double>>::State s4;
+  REQUIRE(Ofc<Bicycle<double>>{}(bad, path, s4).status == Status::invalid_input);
+  Dwa<Unicycle<double>>::Params dp;
+  dp.samples_w = 1;
+  REQUIRE_FALSE(Dwa<Unicycle<double>>(Unicycle<double>{}, dp).valid());
+  PotentialField<Unicycle<double>>::Params pp;
+  pp.rho0 = -1;
+  REQUIRE_FALSE(PotentialField<Unicycle<double>>(Unicycle<double>{}, pp).valid());
+  OrthExp<Omni<double>>::Params op;
+  op.k = 0;
+  REQUIRE_FALSE(OrthExp<Omni<double>>(Omni<double>{}, op).valid());
+  // Dwa boxed in: every sample collides, so it stops with Status::blocked.
+  ObstacleSet<double> wall;
+  wall.reserve(1000);
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j)
+      if (std::max(std::abs(i), std::abs(j)) == 20) wall.add({0.02 * i, 0.02 * j});
+  wall.build();
+  Observation<double> boxed;
+  boxed.obstacles = &wall;
+  Dwa<Unicycle<double>>::State s5;
+  const auto out = Dwa<Unicycle<double>>{}(boxed, path, s5);
+  REQUIRE(out.status == Status::blocked);
+  REQUIRE(out.command.v == 0.0);
+}

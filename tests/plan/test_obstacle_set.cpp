@@ -1,0 +1,84 @@
+// Tests for plan/obstacle_set.hpp and plan/footprint.hpp.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "test_support.hpp"
+
+using namespace pathctl;
+using pathctl_test::Rng;
+
+TEMPLATE_TEST_CASE("ObstacleSet nearest and radius queries agree with brute force", "[obstacles][property]", float, double) {
+  using S = TestType;
+  Rng rng(140);
+  ObstacleSet<S> set;
+  set.reserve(5000, 1024, S(0.3));
+  for (int c = 0; c < pathctl_test::count(20); ++c) {
+    set.clear();
+    const int n = rng.integer(1, 3000);
+    const S spread = rng.uniform<S>(S(1), S(200));
+    std::vector<Vec2<S>> pts;
+    for (int i = 0; i < n; ++i) {
+      const Vec2<S> p{rng.uniform<S>(-spread, spread), rng.uniform<S>(-spread, spread)};
+      pts.push_back(p);
+      REQUIRE(set.add(p));
+    }
+    set.build();
+    for (int k = 0; k < 50; ++k) {
+      const Vec2<S> q{rng.uniform<S>(-2 * spread, 2 * spread), rng.uniform<S>(-2 * spread, 2 * spread)};
+      double best = 1e300;
+      for (const auto& p : pts) best = std::min(best, double(distance(p, q)));
+      REQUIRE(double(set.distance(q)) == Approx(best).margin(pathctl_test::tol<S>(1e-9, 1e-3) * (1 + best)));
+      const S r = rng.uniform<S>(S(0), spread / 4);
+      int brute = 0, fast = 0;
+      for (const auto& p : pts) brute += distance(p, q) <= r ? 1 : 0;
+      set.for_each_within(q, r, [&](std::size_t) { ++fast; });
+      REQUIRE(fast == brute);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("ObstacleSet rejects NaN, drops overflow, does not allocate after reserve", "[obstacles][bad-input]", float, double) {
+  using S = TestType;
+  ObstacleSet<S> set;
+  set.reserve(3);
+  REQUIRE_FALSE(set.add({std::numeric_limits<S>::quiet_NaN(), S(0)}));
+  REQUIRE(set.rejected() == 1);
+  REQUIRE(set.add({S(0), S(0)}));
+  REQUIRE(set.add({S(1), S(0)}));
+  REQUIRE(set.add({S(2), S(0)}));
+  REQUIRE_FALSE(set.add({S(3), S(0)}));
+  REQUIRE(set.overflow() == 1);
+  set.build();
+  REQUIRE(set.size() == 3);
+  REQUIRE(set.nearest({S(1.2), S(0.1)}) == 1);
+  REQUIRE(set.nearest({std::numeric_limits<S>::quiet_NaN(), S(0)}) == ObstacleSet<S>::npos);
+  ObstacleSet<S> empty;
+  empty.reserve(10);
+  empty.build();
+  REQUIRE(empty.distance({S(0), S(0)}) == std::numeric_limits<S>::max());
+  REQUIRE_FALSE(empty.any_within({S(0), S(0)}, S(100)));
+}
+
+TEMPLATE_TEST_CASE("Footprint clearance and collisions", "[obstacles][footprint]", float, double) {
+  using S = TestType;
+  Footprint<S> fp;
+  fp.length = S(1);
+  fp.width = S(0.5);
+  fp.margin = S(0.1);
+  fp.front_margin_per_speed = S(0.5);
+  const Pose2<S> pose{S(0), S(0), pi<S>() / S(2)};  // facing +y
+  // A point 1 m ahead: 0.5 + 0.1 = 0.6 to the front face at rest.
+  REQUIRE(fp.signed_distance(pose, {S(0), S(1)}) == Approx(S(0.4)));
+  // At 1 m/s the front margin grows by 0.5 m.
+  REQUIRE(fp.signed_distance(pose, {S(0), S(1)}, S(1)) == Approx(S(-0.1)));
+  REQUIRE(fp.signed_distance(pose, {S(0), S(0)}) == Approx(S(-0.35)));  // inside: depth to the nearest side
+  ObstacleSet<S> set;
+  set.reserve(10);
+  set.add({S(0), S(1)});
+  set.build();
+  REQUIRE_FALSE(set.collides(fp, pose));
+  REQUIRE(set.collides(fp, pose, S(1)));
+  REQUIRE(set.clearance(fp, pose) == Approx(S(0.4)));
+}

@@ -1,0 +1,139 @@
+// Tests for speed/: the heuristic longitudinal control (eqs. 3.6-3.10), the
+// obstacle factor (eq. 5.2), goal approach, speed limit, composition, and the
+// WithSpeedPolicy wrapper.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "test_support.hpp"
+
+using namespace pathctl;
+using pathctl_test::Rng;
+
+TEMPLATE_TEST_CASE("Heuristic speed terms: exact values, monotone, bounded in (0, 1]", "[speed][heuristic]", float, double) {
+  using S = TestType;
+  const HeuristicSpeed<S> h;
+  // Exact values (eqs. 3.6-3.9).
+  REQUIRE(h.curvature_factor(S(2)) == Approx(std::exp(S(-0.1))));
+  REQUIRE(h.omega_factor(S(-1)) == Approx(std::exp(S(-0.5))));
+  REQUIRE(h.obstacle_factor({true, S(1), S(0)}) == Approx(std::exp(S(-0.3))));
+  REQUIRE(h.obstacle_factor({true, S(1), pi<S>() / S(3)}) == Approx(std::exp(S(-0.15))));
+  REQUIRE(h.obstacle_factor({true, S(1), pi<S>()}) == S(1));       // behind: no slowdown
+  REQUIRE(h.obstacle_factor({true, S(2.5), S(0)}) == S(1));        // out of range
+  REQUIRE(h.obstacle_factor({false, S(0.1), S(0)}) == S(1));
+  REQUIRE(h.goal_factor(S(2)) == Approx(std::exp(S(-0.2))));
+  REQUIRE(h.goal_factor(S(0.01)) == Approx(std::exp(S(-3))));       // capped
+  Rng rng(130);
+  for (int i = 0; i < pathctl_test::count(500); ++i) {
+    const S a = rng.uniform<S>(S(0), S(10)), b = a + rng.uniform<S>(S(0.001), S(5));
+    // More curvature, more yaw rate: slower. Farther obstacle / goal: faster.
+    REQUIRE(h.curvature_factor(b) <= h.curvature_factor(a));
+    REQUIRE(h.omega_factor(b) <= h.omega_factor(a));
+    const S da = rng.uniform<S>(S(0.05), S(1.9)), db = std::min(da + rng.uniform<S>(S(0.01), S(1)), S(1.99));
+    REQUIRE(h.obstacle_factor({true, db, S(0.2)}) >= h.obstacle_factor({true, da, S(0.2)}));
+    REQUIRE(h.goal_factor(b) >= h.goal_factor(a));
+    for (S f : {h.curvature_factor(a), h.omega_factor(a), h.obstacle_factor({true, da, S(0.3)}), h.goal_factor(a)}) {
+      REQUIRE(f > S(0));
+      REQUIRE(f <= S(1));
+    }
+  }
+  REQUIRE_FALSE(HeuristicSpeed<S>{S(-1)}.valid());
+}
+
+TEMPLATE_TEST_CASE("Eq. 3.10 on a path: curvature sum independent of the path's sampling", "[speed][heuristic]", float, double) {
+  using S = TestType;
+  shapes::ShapeOptions<S> coarse, fine;
+  coarse.spacing = S(0.2);
+  fine.spacing = S(0.01);
+  const auto a = shapes::arc<S>(S(2), S(3), coarse).value();
+  const auto b = shapes::arc<S>(S(2), S(3), fine).value();
+  const HeuristicSpeed<S> h;
+  // six samples at 0.1 m over 0.5 m, each |k| = 0.5
+  REQUIRE(h.curvature_sum(a, S(1)) == Approx(S(3)).epsilon(1e-3));
+  REQUIRE(h.curvature_sum(b, S(1)) == Approx(S(3)).epsilon(1e-3));
+  Diagnostics<S> d;
+  d.s = S(1);
+  d.remaining = a.length() - S(1);
+  d.omega = S(0.5);
+  Observation<S> o;
+  typename HeuristicSpeed<S>::State st;
+  const S f = h(o, a, d, st);
+  REQUIRE(f == Approx(std::exp(-(S(0.05) * S(3) + S(0.5) * S(0.5) + S(0.4) / d.remaining))).epsilon(1e-3));
+}
+
+TEMPLATE_TEST_CASE("Goal approach, speed limit, obstacle policy and composition", "[speed][policy]", float, double) {
+  using S = TestType;
+  const auto path = shapes::line<S>(S(10)).value();
+  Observation<S> o;
+  Diagnostics<S> d;
+  d.v = S(2);
+  d.remaining = S(5);
+  GoalPolicy<S> g;
+  typename GoalPolicy<S>::State gs;
+  REQUIRE(g(o, path, d, gs) == S(1));  // sqrt(2 * 1 * 4.95) > 2
+  d.remaining = S(0.5);
+  REQUIRE(g(o, path, d, gs) * S(2) == Approx(std::sqrt(S(2) * S(0.45))));
+  d.remaining = S(0.01);
+  REQUIRE(g(o, path, d, gs) == S(0));  // stops exactly at the end
+  SpeedLimit<S> lim;
+  lim.max_speed = S(1.5);
+  lim.fraction = S(0.9);
+  typename SpeedLimit<S>::State ls;
+  d.v = S(2);
+  REQUIRE(lim(o, path, d, ls) == Approx(S(0.75)));
+  d.v = S(1);
+  REQUIRE(lim(o, path, d, ls) == Approx(S(0.9)));
+  const Compose<SpeedLimit<S>, GoalPolicy<S>, ObstaclePolicy<S>> all(lim, g, ObstaclePolicy<S>{});
+  typename decltype(all)::State cs;
+  Rng rng(131);
+  for (int i = 0; i < pathctl_test::count(300); ++i) {
+    d.v = rng.uniform<S>(S(-3), S(3));
+    d.remaining = rng.uniform<S>(S(0), S(10));
+    o.obstacle = {i % 2 == 0, rng.uniform<S>(S(0), S(3)), rng.uniform<S>(-3, 3)};
+    const S f = all(o, path, d, cs);
+    REQUIRE(f >= S(0));
+    REQUIRE(f <= S(1));
+    REQUIRE(std::isfinite(f));
+  }
+  // A NaN factor becomes 0, never raises speed.
+  REQUIRE(detail::unit_factor(std::numeric_limits<S>::quiet_NaN()) == S(0));
+  REQUIRE(detail::unit_factor(S(7)) == S(1));
+}
+
+TEMPLATE_TEST_CASE("WithSpeedPolicy scales every model's command and keeps its curvature", "[speed][policy]", float, double) {
+  using S = TestType;
+  const auto path = shapes::arc<S>(S(3), S(2)).value();
+  SpeedLimit<S> half;
+  half.fraction = S(0.5);
+  auto check = [&](auto law, const auto& model) {
+    using Law = decltype(law);
+    auto wrapped = with_speed_policy(law, half);
+    typename Law::State s1;
+    typename decltype(wrapped)::State s2;
+    Observation<S> o;
+    o.pose = {S(0.1), S(0.1), S(0.1)};
+    const auto a = law(o, path, s1);
+    const auto b = wrapped(o, path, s2);
+    REQUIRE(b.status == a.status);
+    const Twist2<S> ta = model.body_twist(model.make_state(o.pose), a.command);
+    const Twist2<S> tb = model.body_twist(model.make_state(o.pose), b.command);
+    REQUIRE(tb.vx == Approx(ta.vx * S(0.5)).margin(1e-5));
+    if (std::abs(ta.vx) > S(0.01)) REQUIRE(tb.omega / tb.vx == Approx(ta.omega / ta.vx).epsilon(1e-4));
+  };
+  check(PurePursuit<Unicycle<S>>{}, Unicycle<S>{});
+  check(Hbz<SkidSteer<S>>{}, SkidSteer<S>{});
+  check(Stanley<Bicycle<S>>{}, Bicycle<S>{});
+  check(OrthExp<Omni<S>>{}, Omni<S>{});
+  // The wrapped controller keeps the contract on bad input.
+  auto w = with_speed_policy(PurePursuit<Bicycle<S>>{}, HeuristicSpeed<S>{});
+  typename decltype(w)::State st;
+  Observation<S> bad;
+  bad.dt = S(0);
+  REQUIRE(w(bad, path, st).status == Status::invalid_input);
+  auto broken = with_speed_policy(PurePursuit<Bicycle<S>>{}, HeuristicSpeed<S>{S(-1)});
+  typename decltype(broken)::State st2;
+  const auto r = broken(Observation<S>{}, path, st2);
+  REQUIRE(r.status == Status::invalid_params);
+  REQUIRE(r.command.v == S(0));
+}
