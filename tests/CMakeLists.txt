@@ -60,4 +60,7 @@ set_tests_properties(misspelled_parameter_does_not_compile PROPERTIES WILL_FAIL 
 pathctl_add_test(test_car_like control/test_car_like.cpp)
 pathctl_add_test(test_speed speed/test_policies.cpp)
 pathctl_add_test(test_obstacles plan/test_obstacle_set.cpp)
+pathctl_add_test(test_local_planner plan/test_local_planner.cpp)
+pathctl_add_test(test_global_planners plan/test_global_planners.cpp)
+pathctl_add_test(test_planned_follower plan/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)

@@ -46,6 +46,15 @@
   template class pathctl::PotentialField<pathctl::SkidSteer<S>>; \
   template class pathctl::PotentialField<pathctl::Omni<S>>;  \
   template class pathctl::PotentialField<pathctl::Bicycle<S>>; \
+  template class pathctl::LocalPlanner<pathctl::Bicycle<S>>; \
+  template class pathctl::LocalPlanner<pathctl::SkidSteer<S>>; \
+  template class pathctl::LocalPlanner<pathctl::Unicycle<S>>; \
+  template class pathctl::PlannedFollower<pathctl::LocalPlanner<pathctl::SkidSteer<S>>, pathctl::Hbz<pathctl::SkidSteer<S>>>; \
+  template class pathctl::PlannedFollower<pathctl::LocalPlanner<pathctl::Bicycle<S>>, pathctl::Stanley<pathctl::Bicycle<S>>>; \
+  template class pathctl::OccupancyGrid<S>;                  \
+  template class pathctl::KinematicAStar<S>;                 \
+  template struct pathctl::StaticSegment<S>;                 \
+  template class pathctl::TargetFollower<pathctl::SkidSteer<S>>; \
   template class pathctl::sim::Plant<pathctl::Unicycle<S>>;  \
   template class pathctl::sim::Plant<pathctl::SkidSteer<S>>; \
   template class pathctl::sim::Plant<pathctl::Bicycle<S>>;   \
@@ -135,6 +144,25 @@ void pathctl_instantiate_steps() {
     decltype(both)::State st2;
     const auto p2 = pathctl::shapes::line<double>(5.0).value();
     (void)both(pathctl::Observation<double>{}, p2, st2);
+  }
+  {
+    // Planners: plan() and the composed steps.
+    const auto path = pathctl::shapes::line<float>(5.0f).value();
+    pathctl::ObstacleSet<float> set;
+    pathctl::LocalPlanner<pathctl::Bicycle<float>>::Workspace ws;
+    (void)pathctl::LocalPlanner<pathctl::Bicycle<float>>{}.plan(pathctl::Pose2<float>{}, 1.0f, path, set, ws);
+    using PF = pathctl::PlannedFollower<pathctl::LocalPlanner<pathctl::SkidSteer<double>>, pathctl::Hbz<pathctl::SkidSteer<double>>>;
+    PF::State pst;
+    const auto p2 = pathctl::shapes::line<double>(5.0).value();
+    (void)PF(pathctl::LocalPlanner<pathctl::SkidSteer<double>>{}, pathctl::Hbz<pathctl::SkidSteer<double>>{})(
+        pathctl::Observation<double>{}, p2, pst);
+    using TF = pathctl::TargetFollower<pathctl::SkidSteer<float>>;
+    TF::State tst;
+    (void)TF(pathctl::LocalPlanner<pathctl::SkidSteer<float>>{}, pathctl::HbzFollow<pathctl::SkidSteer<float>>{})(
+        pathctl::Observation<float>{}, path, tst);
+    auto grid = pathctl::OccupancyGrid<float>::create(10, 10, 0.1f).value();
+    (void)pathctl::KinematicAStar<float>{}.plan(grid, pathctl::Pose2<float>{0.2f, 0.2f, 0}, pathctl::Pose2<float>{0.8f, 0.2f, 0});
+    (void)pathctl::static_plan<float>(pathctl::Pose2<float>{}, {pathctl::StaticSegment<float>::straight(1.0f)});
   }
   use_sim<float>();
   use_sim<double>();

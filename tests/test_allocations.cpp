@@ -127,3 +127,56 @@ TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double)
   // PBR runs its EKF (Eigen, fixed size) every step.
   REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
 }
+
+TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][planner]", float, double) {
+  using S = TestType;
+  const auto global = shapes::oval<S>(S(10), S(5), 1).value();
+  ObstacleSet<S> set;
+  set.reserve(2000);
+  for (int i = 0; i < 2000; ++i) {
+    const PathPoint<S> q = global.at(global.length() * S(i) / S(2000));
+    const S side = (i % 2 ? S(1) : S(-1)) * (S(1.6) + S(0.001) * S(i % 97));
+    set.add({q.x - side * std::sin(q.theta), q.y + side * std::cos(q.theta)});
+  }
+  set.build();
+  LocalPlanner<SkidSteer<S>> planner;
+  typename LocalPlanner<SkidSteer<S>>::Workspace ws;
+  const PathPoint<S> p0 = global.at(S(1));
+  REQUIRE(planner.plan(Pose2<S>{p0.x, p0.y, p0.theta}, S(1), global, set, ws) != Status::invalid_params);
+  g_allocations = 0;
+  g_counting = true;
+  int planned = 0;
+  for (int k = 0; k < 50; ++k) {
+    const PathPoint<S> q = global.at(S(0.5) * S(k) + S(1));
+    const Status st = planner.plan(Pose2<S>{q.x, q.y + S(0.05), q.theta}, S(0.5) + S(0.04) * S(k), global, set, ws);
+    planned += (st == Status::ok || st == Status::fallback) ? 1 : 0;
+    // Rebuilding the obstacle set each cycle does not allocate either.
+    set.build();
+  }
+  g_counting = false;
+  REQUIRE(g_allocations.load() == 0);
+  REQUIRE(planned > 40);
+
+  // The composed controller: steps (with replans every 0.2 s) after the first.
+  using Composite = PlannedFollower<LocalPlanner<SkidSteer<S>>, HbzFollow<SkidSteer<S>>>;
+  Composite c(planner, HbzFollow<SkidSteer<S>>{});
+  typename Composite::State st;
+  SkidSteer<S> m;
+  auto x = m.make_state(Pose2<S>{p0.x, p0.y, p0.theta});
+  long allocs = 0;
+  for (int k = 0; k < 300; ++k) {
+    Observation<S> o;
+    o.pose = x.pose;
+    o.obstacles = &set;
+    if (k == 1) {
+      g_allocations = 0;
+      g_counting = true;
+    }
+    const auto out = c(o, global, st);
+    x = m.integrate(x, out.command, o.dt);
+  }
+  g_counting = false;
+  allocs = g_allocations.load();
+  REQUIRE(allocs == 0);
+  REQUIRE(st.replans > 10);
+}

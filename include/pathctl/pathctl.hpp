@@ -21,7 +21,12 @@
 #include "pathctl/estimate/icr_ekf.hpp"
 
 #include "pathctl/plan/footprint.hpp"
+#include "pathctl/plan/grid_planner.hpp"
+#include "pathctl/plan/local_planner.hpp"
 #include "pathctl/plan/obstacle_set.hpp"
+#include "pathctl/plan/planned_follower.hpp"
+#include "pathctl/plan/static_planner.hpp"
+#include "pathctl/plan/target_follower.hpp"
 
 #include "pathctl/speed/cruise.hpp"
 #include "pathctl/speed/goal.hpp"

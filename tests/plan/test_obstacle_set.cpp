@@ -82,3 +82,47 @@ TEMPLATE_TEST_CASE("Footprint clearance and collisions", "[obstacles][footprint]
   REQUIRE(set.collides(fp, pose, S(1)));
   REQUIRE(set.clearance(fp, pose) == Approx(S(0.4)));
 }
+
+TEMPLATE_TEST_CASE("ObstacleSet collides() agrees with the brute-force footprint test", "[obstacles][property]", float, double) {
+  using S = TestType;
+  Rng rng(141);
+  ObstacleSet<S> set;
+  set.reserve(6000, 2048, S(0.2));
+  int hits = 0, misses = 0;
+  for (int c = 0; c < pathctl_test::count(30); ++c) {
+    set.clear();
+    std::vector<Vec2<S>> pts;
+    const int n = rng.integer(1, 5000);
+    for (int i = 0; i < n; ++i) {
+      // Clusters, so that some cells are dense.
+      const S cx = S(rng.integer(-3, 3)), cy = S(rng.integer(-3, 3));
+      const Vec2<S> p{cx + rng.normal<S>(S(0.3)), cy + rng.normal<S>(S(0.3))};
+      pts.push_back(p);
+      set.add(p);
+    }
+    set.build();
+    for (int k = 0; k < 200; ++k) {
+      Footprint<S> f;
+      f.length = rng.uniform<S>(S(0.1), S(2));
+      f.width = rng.uniform<S>(S(0.1), S(1.5));
+      f.center_offset = rng.uniform<S>(S(-0.5), S(0.5));
+      f.margin = rng.uniform<S>(S(0), S(0.4));
+      f.front_margin_per_speed = rng.uniform<S>(S(0), S(0.3));
+      const Pose2<S> pose{rng.uniform<S>(S(-5), S(5)), rng.uniform<S>(S(-5), S(5)), rng.uniform<S>(S(-4), S(4))};
+      const S speed = rng.uniform<S>(S(0), S(3));
+      bool brute = false;
+      S closest = std::numeric_limits<S>::max();
+      for (const auto& p : pts) {
+        const S d = f.signed_distance(pose, p, speed);
+        closest = std::min(closest, std::abs(d));
+        brute = brute || d <= S(0);
+      }
+      // Points within rounding of the outline may go either way.
+      if (closest < pathctl_test::tol<S>(1e-9, 1e-4)) continue;
+      REQUIRE(set.collides(f, pose, speed) == brute);
+      (brute ? hits : misses) += 1;
+    }
+  }
+  REQUIRE(hits > 100);
+  REQUIRE(misses > 100);
+}

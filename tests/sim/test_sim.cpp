@@ -366,3 +366,66 @@ TEST_CASE("A comparison reports every run and writes pictures", "[sim][compariso
     std::remove(f.c_str());
   }
 }
+
+TEST_CASE("Plant terrain changes switch the true model at their time", "[sim][plant]") {
+  using S = double;
+  sim::PlantParams<SkidSteer<S>> pp;
+  pp.truth = sim::robots::summit_xl(IcrParams<S>::grass());
+  pp.changes = {{1.0, sim::robots::summit_xl(IcrParams<S>::gravel())}};
+  auto plant = sim::Plant<SkidSteer<S>>::create(pp, pp.truth.make_state({}), 0.02).value();
+  const TreadSpeeds<S> cmd{0.5, 1.5};
+  for (int k = 0; k < 40; ++k) plant.step(cmd);
+  const S w_grass = plant.true_twist().omega;
+  REQUIRE(plant.truth().params().y_icr_l == Approx(IcrParams<S>::grass().y_icr_l));
+  for (int k = 0; k < 40; ++k) plant.step(cmd);
+  const S w_gravel = plant.true_twist().omega;
+  REQUIRE(plant.truth().params().y_icr_l == Approx(IcrParams<S>::gravel().y_icr_l));
+  // Same treads, other ICR: another yaw rate (omega = (v_r - v_l) / (y_l - y_r) scaled by alpha).
+  const auto expect = [&](const IcrParams<S>& p) {
+    return sim::robots::summit_xl(p).body_twist(SkidSteer<S>::State{}, cmd).omega;
+  };
+  REQUIRE(w_grass == Approx(expect(IcrParams<S>::grass())).epsilon(1e-6));
+  REQUIRE(w_gravel == Approx(expect(IcrParams<S>::gravel())).epsilon(1e-6));
+  REQUIRE(std::abs(w_grass - w_gravel) > 1e-3);
+  // Out-of-order change times are rejected with a message.
+  pp.changes.push_back({0.5, pp.truth});
+  REQUIRE(pp.check().code == Status::invalid_params);
+}
+
+TEST_CASE("Moving obstacles are scanned and counted as collisions; the target's body is not scanned", "[sim][runner]") {
+  using S = double;
+  const auto path = shapes::line<S>(20.0).value();
+  sim::PlantParams<Unicycle<S>> pp;
+  auto plant = sim::Plant<Unicycle<S>>::create(pp, pp.truth.make_state({}), 0.02).value();
+  sim::RunConfig<S> cfg;
+  cfg.max_time = 30;
+  // A pedestrian crossing the line at x = 6 when a 1 m/s robot gets there.
+  cfg.moving_obstacles = [](S t, std::vector<sim::Obstacle<S>>& out) {
+    out.push_back(sim::Obstacle<S>::circle({6.0, 1.0 * (t - 6.0)}, 0.3));
+  };
+  std::size_t max_scan = 0;
+  struct Probe {
+    PurePursuit<Unicycle<S>> pp;
+    std::size_t* max_scan;
+    using State = PurePursuit<Unicycle<S>>::State;
+    using Output = PurePursuit<Unicycle<S>>::Output;
+    Output operator()(const Observation<S>& o, const Polyline<S>& p, State& st) const {
+      if (o.obstacles) *max_scan = std::max(*max_scan, o.obstacles->size());
+      return pp(o, p, st);
+    }
+  };
+  PurePursuit<Unicycle<S>>::Params ppar;
+  ppar.cruise.speed = 1.0;
+  const Probe probe{PurePursuit<Unicycle<S>>(Unicycle<S>{}, ppar), &max_scan};
+  const auto r = sim::run(probe, plant, path, cfg);
+  REQUIRE(max_scan > 0);
+  REQUIRE(r.metrics.collisions == 1);
+  // As the target's body it still collides but is not in the scan.
+  cfg.target_body = cfg.moving_obstacles;
+  cfg.moving_obstacles = nullptr;
+  max_scan = 0;
+  auto plant2 = sim::Plant<Unicycle<S>>::create(pp, pp.truth.make_state({}), 0.02).value();
+  const auto r2 = sim::run(probe, plant2, path, cfg);
+  REQUIRE(max_scan == 0);
+  REQUIRE(r2.metrics.collisions == 1);
+}

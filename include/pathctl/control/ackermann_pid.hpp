@@ -75,6 +75,8 @@ class AckermannPid {
       : model_(model), p_(params), pid_(steering_pid(model, params.pid)), valid_(model.valid() && params.valid()) {}
 
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
+  const Model& model() const noexcept { return model_; }
   bool valid() const noexcept { return valid_; }
 
   template <class Path>

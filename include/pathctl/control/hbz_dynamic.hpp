@@ -93,6 +93,8 @@ class HbzDynamic {
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
+  const Model& model() const noexcept { return model_; }
   bool valid() const noexcept { return valid_; }
 
   template <class Path>

@@ -18,7 +18,9 @@
 //    error; pathctl inverts the small-error branch, V_m = v_x (1 + |y c|) /
 //    alpha, capped at the tread limit, so that the scheme returns v_x;
 //  * the robot never overtakes: v_x >= 0, and it stops when its own arc
-//    length comes within `min_gap` of the target's.
+//    length comes within `min_gap` of the target's;
+//  * a target ahead of the path's end (e.g. a short local path of the
+//    planner) has s_p = path length + its distance from the end.
 // The previous step's yaw rate is used in eq. 5.4 (w is computed after v).
 #pragma once
 
@@ -66,6 +68,7 @@ class HbzFollow {
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   const Params& params() const noexcept { return p_; }
+  const Model& model() const noexcept { return model_; }
   bool valid() const noexcept { return valid_; }
 
   /// One step with the desired distance of the parameters.
@@ -109,7 +112,16 @@ class HbzFollow {
     const S l_dot = st.started ? (desired - st.distance_prev) / obs.dt : S(0);
     st.distance_prev = desired;
     st.started = true;
-    const S s_p = path.project(obs.target.pose.position(), st.target_hint, hp.projection).s;
+    // A target beyond the path's end (a short local path) counts the
+    // straight distance from the end on top of the path length.
+    const Projection<S> tp = path.project(obs.target.pose.position(), st.target_hint, hp.projection);
+    S s_p = tp.s;
+    if (path.length() - tp.s < S(1e-6)) {
+      const auto end = path.at(path.length());
+      const Vec2<S> d = obs.target.pose.position() - end.position();
+      const S ahead = d.x * std::cos(end.theta) + d.y * std::sin(end.theta);
+      if (ahead > S(0)) s_p += std::hypot(d.x, d.y);
+    }
     const S e_p = (s_p - st.target.s) - desired;
     const S gap = s_p - (st.target.s + e.x_e);  // robot's own arc length behind the target
     // Eq. 5.4 with the previous yaw rate and a guarded cos th_e.

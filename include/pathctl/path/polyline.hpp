@@ -143,9 +143,9 @@ class Polyline {
       samples.push_back({w.x, w.y, S(0), S(0), S(0)});
     }
     Polyline p;
-    Error e = p.assign(samples, options, /*exact_geometry=*/false);
-    if (e.code != Status::ok) {
-      return e;
+    const Status st = p.assign(samples.data(), samples.size(), options, /*exact_geometry=*/false);
+    if (st != Status::ok) {
+      return build_error(st, samples.size(), options);
     }
     return p;
   }
@@ -163,11 +163,37 @@ class Polyline {
       }
     }
     Polyline p;
-    Error e = p.assign(samples, options, /*exact_geometry=*/true);
-    if (e.code != Status::ok) {
-      return e;
+    const Status st = p.assign(samples.data(), samples.size(), options, /*exact_geometry=*/true);
+    if (st != Status::ok) {
+      return build_error(st, samples.size(), options);
     }
     return p;
+  }
+
+  /// Rebuild this path in place from samples with exact geometry (as
+  /// create_from_samples, no validation message). Does not allocate when the
+  /// path already holds, or reserve() made room for, that many samples; for
+  /// planners that produce a new path every cycle. On failure the path is
+  /// left empty and the status says why (empty_path, degenerate_path,
+  /// invalid_input for non-finite samples).
+  Status rebuild(const PathSample<S>* samples, Index n, const PolylineOptions<S>& options = {}) noexcept {
+    for (Index i = 0; i < n; ++i) {
+      const auto& w = samples[i];
+      if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
+        v_.clear();
+        seg_.clear();
+        boxes_.clear();
+        return Status::invalid_input;
+      }
+    }
+    return assign(samples, n, options, /*exact_geometry=*/true);
+  }
+
+  /// Make room for n vertices so that rebuild() does not allocate.
+  void reserve(Index n) {
+    v_.reserve(n);
+    seg_.reserve(n);
+    boxes_.reserve(n / kChunk + 2);
   }
 
   /// Number of vertices (0 for an empty path).
@@ -308,28 +334,35 @@ class Polyline {
   };
   static constexpr Index kChunk = 32;
 
-  Error assign(const std::vector<PathSample<S>>& in, const PolylineOptions<S>& opt,
-                bool exact_geometry) {
+  static Error build_error(Status st, Index given, const PolylineOptions<S>& opt) {
+    if (st == Status::empty_path) return make_error(st, "no waypoints given");
+    return make_error(st, "fewer than two distinct points (" + std::to_string(given) + " given, all within " +
+                              std::to_string(opt.min_spacing) + " m of their predecessor)");
+  }
+
+  Status assign(const PathSample<S>* in, Index count, const PolylineOptions<S>& opt, bool exact_geometry) {
     direction_ = opt.direction;
     v_.clear();
-    v_.reserve(in.size());
+    v_.reserve(count);
     const S min_d2 = sq(std::max(opt.min_spacing, S(0)));
-    for (const auto& w : in) {
+    for (Index k = 0; k < count; ++k) {
+      const auto& w = in[k];
       if (!v_.empty() && sq(w.x - v_.back().x) + sq(w.y - v_.back().y) <= min_d2) {
         continue;  // drop consecutive (near-)duplicates
       }
       v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
     }
-    if (in.empty()) {
+    if (count == 0) {
       v_.clear();
-      return make_error(Status::empty_path, "no waypoints given");
+      seg_.clear();
+      boxes_.clear();
+      return Status::empty_path;
     }
     if (v_.size() < 2) {
       v_.clear();
-      return make_error(Status::degenerate_path,
-                        "fewer than two distinct points (" + std::to_string(in.size()) +
-                            " given, all within " + std::to_string(opt.min_spacing) +
-                            " m of their predecessor)");
+      seg_.clear();
+      boxes_.clear();
+      return Status::degenerate_path;
     }
     const Index n = v_.size();
     seg_.resize(n - 1);
@@ -352,7 +385,7 @@ class Polyline {
       max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(a.kappa));
     }
     build_boxes();
-    return Error{Status::ok, {}};
+    return Status::ok;
   }
 
   // Heading, curvature and its derivative from positions only.

@@ -122,31 +122,40 @@ class ObstacleSet {
     // Start at the first ring that touches the grid; stop past its far side.
     const long r0 = std::max({0L, -cx, cx - gx, -cy, cy - gy});
     const long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
-    auto consider = [&](std::size_t i) {
+    auto consider_point = [&](std::size_t i) {
       const S d2 = (pts_[i] - q).squared_norm();
       if (d2 < best_d2) {
         best_d2 = d2;
         best = i;
       }
     };
+    // A cell is searched only when its box is nearer than the best so far.
+    auto consider_cell = [&](long ix, long iy) {
+      const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+      if (start_[cell] == start_[cell + 1]) return;
+      const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
+      const S dx = std::max({ax - q.x, q.x - (ax + cell_), S(0)});
+      const S dy = std::max({ay - q.y, q.y - (ay + cell_), S(0)});
+      if (dx * dx + dy * dy < best_d2) visit_cell(ix, iy, consider_point);
+    };
     for (long r = r0; r <= r1; ++r) {
       // Cells of ring r are at least (r - 1) cell edges from q.
       const S ring_min = S(std::max(0L, r - 1)) * cell_;
       if (ring_min * ring_min > best_d2) break;
       if (r == 0) {
-        visit_cell(cx, cy, consider);
+        visit_cell(cx, cy, consider_point);
         continue;
       }
       // Only the part of the ring inside the grid is visited.
       const long xa = std::max(cx - r, 0L), xb = std::min(cx + r, gx);
       const long ya = std::max(cy - r + 1, 0L), yb = std::min(cy + r - 1, gy);
       for (long ix = xa; ix <= xb; ++ix) {  // bottom and top rows
-        visit_cell(ix, cy - r, consider);
-        visit_cell(ix, cy + r, consider);
+        if (cy - r >= 0) consider_cell(ix, cy - r);
+        if (cy + r <= gy) consider_cell(ix, cy + r);
       }
       for (long iy = ya; iy <= yb; ++iy) {  // left and right columns
-        visit_cell(cx - r, iy, consider);
-        visit_cell(cx + r, iy, consider);
+        if (cx - r >= 0) consider_cell(cx - r, iy);
+        if (cx + r <= gx) consider_cell(cx + r, iy);
       }
     }
     if (distance_out) *distance_out = best == npos ? std::numeric_limits<S>::max() : std::sqrt(best_d2);
@@ -198,9 +207,40 @@ class ObstacleSet {
     return best;
   }
 
-  /// True when a point lies inside the footprint at `pose`.
+  /// True when a point lies inside (or on) the footprint at `pose`.
+  /// Cost grows with the number of cells the rectangle covers, not with the
+  /// number of points: a non-empty cell entirely inside the rectangle is a
+  /// hit without looking at its points, and only cells on the rectangle's
+  /// outline are searched point by point (stopping at the first hit).
   bool collides(const Footprint<S>& fp, const Pose2<S>& pose, S speed = S(0)) const noexcept {
-    return clearance(fp, pose, speed, S(0)) <= S(0);
+    if (!built_ || pts_.empty() || !pose.is_finite()) return false;
+    const auto b = fp.bounds(speed);
+    const S c = std::cos(pose.theta), s = std::sin(pose.theta);
+    // Rectangle centre and half sizes in the world / body frame.
+    const S bx = (b[0] + b[1]) / S(2), by = (b[2] + b[3]) / S(2);
+    const S hx = (b[1] - b[0]) / S(2), hy = (b[3] - b[2]) / S(2);
+    const Vec2<S> ctr{pose.x + c * bx - s * by, pose.y + s * bx + c * by};
+    const S ex = std::abs(c) * hx + std::abs(s) * hy, ey = std::abs(s) * hx + std::abs(c) * hy;  // AABB half sizes
+    auto inside = [&](const Vec2<S>& p) {
+      const S dx = p.x - ctr.x, dy = p.y - ctr.y;
+      return std::abs(c * dx + s * dy) <= hx && std::abs(-s * dx + c * dy) <= hy;
+    };
+    const long x0 = std::max(0L, cell_coord(ctr.x - ex, x0_)), x1 = std::min(static_cast<long>(nx_) - 1, cell_coord(ctr.x + ex, x0_));
+    const long y0 = std::max(0L, cell_coord(ctr.y - ey, y0_)), y1 = std::min(static_cast<long>(ny_) - 1, cell_coord(ctr.y + ey, y0_));
+    for (long iy = y0; iy <= y1; ++iy) {
+      for (long ix = x0; ix <= x1; ++ix) {
+        const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+        if (start_[cell] == start_[cell + 1]) continue;
+        const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
+        const int corners_in = int(inside({ax, ay})) + int(inside({ax + cell_, ay})) + int(inside({ax, ay + cell_})) +
+                               int(inside({ax + cell_, ay + cell_}));
+        if (corners_in == 4) return true;  // the rectangle is convex: the whole cell is inside
+        for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) {
+          if (inside(pts_[order_[k]])) return true;
+        }
+      }
+    }
+    return false;
   }
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);

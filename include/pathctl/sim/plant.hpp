@@ -52,6 +52,13 @@ struct PoseJump {
   Pose2<S> offset{};
 };
 
+/// From `time` [s] on, the plant's true model is `truth` (a terrain change).
+template <class Model>
+struct TruthChange {
+  typename Model::Scalar time{0};
+  Model truth{};
+};
+
 /// Everything that makes a plant differ from its nominal model.
 template <class Model>
 struct PlantParams {
@@ -70,6 +77,7 @@ struct PlantParams {
   std::vector<PoseJump<S>> jumps;  ///< localization jumps
   S slip_x{0};                   ///< SkidSteer slip: x_icr growth per m/s^2 [s^2]
   S slip_y{0};                   ///< SkidSteer slip: relative y_icr growth per m/s^2 [s^2/m]
+  std::vector<TruthChange<Model>> changes;  ///< terrain changes in time order (the last one started applies)
 
   /// Set the same lag for every channel.
   PlantParams& with_lag(S t) {
@@ -101,6 +109,13 @@ struct PlantParams {
       if (!(all_finite(j.start, j.duration) && j.offset.is_finite() && j.duration >= S(0))) {
         return make_error(Status::invalid_params, "PlantParams: pose jumps must be finite, duration >= 0");
       }
+    }
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      if (!is_finite(changes[i].time) || (i > 0 && changes[i].time < changes[i - 1].time)) {
+        return make_error(Status::invalid_params, "PlantParams: change times must be finite and in order");
+      }
+      Error ce = changes[i].truth.check();
+      if (ce.code != Status::ok) return ce;
     }
     return Error{Status::ok, {}};
   }
@@ -199,6 +214,8 @@ class Plant {
   /// Control period [s].
   S dt() const noexcept { return dt_; }
   const PlantParams<Model>& params() const noexcept { return params_; }
+  /// The true model now (params().truth or the latest terrain change).
+  const Model& truth() const { return current_truth(); }
 
   /// An observation for a controller from the current measurement.
   Observation<S> observe() const noexcept {
@@ -212,18 +229,27 @@ class Plant {
   }
 
  private:
+  const Model& current_truth() const {
+    const Model* m = &params_.truth;
+    for (const auto& c : params_.changes) {
+      if (time_ >= c.time) m = &c.truth;
+    }
+    return *m;
+  }
+
   Model effective_model() const {
+    const Model& truth = current_truth();
     if constexpr (std::is_same<Model, SkidSteer<S>>::value) {
       if (params_.slip_x > S(0) || params_.slip_y > S(0)) {
         const S a = std::abs(last_twist_.vx * last_twist_.omega);
-        IcrParams<S> p = params_.truth.params();
+        IcrParams<S> p = truth.params();
         p.x_icr += params_.slip_x * a;
         p.y_icr_l *= S(1) + params_.slip_y * a;
         p.y_icr_r *= S(1) + params_.slip_y * a;
-        return Model(p, params_.truth.limits());
+        return Model(p, truth.limits());
       }
     }
-    return params_.truth;
+    return truth;
   }
 
   S gauss(S sigma) {

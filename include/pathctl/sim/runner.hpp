@@ -61,6 +61,8 @@ struct Metrics {
   S laps{0};             ///< distance / lap length (0 without a lap length)
   bool completed{false};   ///< the goal of the last sub-path was reached
   S min_clearance{0};    ///< smallest footprint clearance [m] (large without obstacles)
+  int stops{0};          ///< episodes of Status::blocked (the robot waits with a stop command)
+  long blocked_steps{0}; ///< control steps with Status::blocked
   int collisions{0};     ///< times the footprint entered contact with an obstacle
   int nan_count{0};      ///< non-finite commands returned by the controller (runs stop at the first)
   int lost_steps{0};     ///< steps with Status::lost
@@ -119,10 +121,18 @@ struct RunConfig {
   std::vector<Obstacle<S>> obstacles;  ///< static obstacles of the world
   Footprint<S> footprint{};  ///< robot footprint for clearance and collisions
   S sensor_range{S(10)};     ///< obstacles farther than this are not observed [m]
+  bool wait_when_blocked{true};  ///< Status::blocked: keep running (the command is a stop); false: end the run
   S scan_spacing{S(0.05)};   ///< spacing of the simulated scan points on obstacle outlines [m]
   std::size_t max_scan_points{20000};  ///< capacity of the simulated scan
   /// Followed target at time t (for following controllers); empty: none.
   std::function<TargetObservation<S>(S t)> target;
+  /// Moving obstacles (pedestrians, the followed person's body) at time t,
+  /// written into `out` (cleared by the runner); scanned and checked for
+  /// collisions like the static ones. Empty: none.
+  std::function<void(S t, std::vector<Obstacle<S>>& out)> moving_obstacles;
+  /// Moving obstacles that the robot's tracker labels as the target: checked
+  /// for collisions but not in the scan handed to the controller.
+  std::function<void(S t, std::vector<Obstacle<S>>& out)> target_body;
 };
 
 /// Drive `controller` on `plant` along the sub-paths of `route` until the
@@ -148,7 +158,10 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
   // Simulated scan of the obstacle outlines, rebuilt every period.
   ObstacleSet<S> scan;
   std::vector<Vec2<S>> scan_pts;
-  if (!cfg.obstacles.empty()) {
+  std::vector<Obstacle<S>> world = cfg.obstacles;  // static + moving of this step
+  std::vector<Obstacle<S>> moving, body;
+  const bool any_obstacles = !cfg.obstacles.empty() || static_cast<bool>(cfg.moving_obstacles);
+  if (any_obstacles) {
     scan.reserve(cfg.max_scan_points);
     scan_pts.reserve(cfg.max_scan_points);
   }
@@ -160,6 +173,7 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
   double sum_abs = 0, sum_sq = 0, sum = 0, sum_speed = 0;
   long n = 0;
   bool in_contact = false;
+  bool was_blocked = false;
   m.min_clearance = std::numeric_limits<S>::max();
   S best_s = S(0), stall_s = S(0), stall_t = S(0);
   const S dt = plant.dt();
@@ -169,9 +183,19 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
     const S t = plant.time();
     Observation<S> obs = plant.observe();
     const Pose2<S> truth = plant.true_state().pose;
-    if (!cfg.obstacles.empty()) {
-      obs.obstacle = nearest_obstacle(cfg.obstacles, truth, cfg.sensor_range);
-      scan_points(cfg.obstacles, truth.position(), cfg.sensor_range, cfg.scan_spacing, scan_pts);
+    if (cfg.moving_obstacles) {
+      moving.clear();
+      cfg.moving_obstacles(t, moving);
+      world.resize(cfg.obstacles.size());
+      world.insert(world.end(), moving.begin(), moving.end());
+    }
+    if (cfg.target_body) {
+      body.clear();
+      cfg.target_body(t, body);
+    }
+    if (any_obstacles) {
+      obs.obstacle = nearest_obstacle(world, truth, cfg.sensor_range);
+      scan_points(world, truth.position(), cfg.sensor_range, cfg.scan_spacing, scan_pts);
       scan.clear();
       for (const auto& p : scan_pts) scan.add(p);
       scan.build();
@@ -201,7 +225,8 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
     row.subpath = static_cast<int>(sub);
     row.status = out.status;
     row.clearance = std::numeric_limits<S>::max();
-    for (const auto& ob : cfg.obstacles) row.clearance = std::min(row.clearance, ob.clearance(cfg.footprint, truth));
+    for (const auto& ob : world) row.clearance = std::min(row.clearance, ob.clearance(cfg.footprint, truth));
+    for (const auto& ob : body) row.clearance = std::min(row.clearance, ob.clearance(cfg.footprint, truth));
     m.min_clearance = std::min(m.min_clearance, row.clearance);
     if (row.clearance <= S(0) && !in_contact) ++m.collisions;
     in_contact = row.clearance <= S(0);
@@ -230,7 +255,13 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
       m.stop_reason = "goal";
       break;
     }
-    if (!is_operational(out.status)) {
+    const bool waiting = out.status == Status::blocked && cfg.wait_when_blocked;
+    if (waiting) {
+      if (!was_blocked) ++m.stops;
+      ++m.blocked_steps;
+    }
+    was_blocked = out.status == Status::blocked;
+    if (!is_operational(out.status) && !waiting) {
       m.stop_reason = std::string("controller status ") + to_string(out.status);
       if (cfg.record_trace) res.trace.push_back(row);
       break;
