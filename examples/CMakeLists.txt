@@ -28,3 +28,26 @@ if(PATHCTL_BUILD_TESTS)
   add_test(NAME person_follow_smoke COMMAND pathctl_person_follow ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
   set_tests_properties(chapter5_smoke person_follow_smoke PROPERTIES FIXTURES_REQUIRED demo_dir)
 endif()
+
+pathctl_add_example(pathctl_icr_calibrate icr_calibrate.cpp)
+
+if(PATHCTL_BUILD_TESTS)
+  # The calibration tool: a simulated log is fitted (exit 0); bad logs give
+  # a message and a non-zero exit (the messages are checked in
+  # tests/estimate/test_icr_fit.cpp).
+  set(calib_dir ${CMAKE_CURRENT_BINARY_DIR}/calibration-smoke)
+  file(MAKE_DIRECTORY ${calib_dir})
+  file(WRITE ${calib_dir}/empty.csv "")
+  file(WRITE ${calib_dir}/one_row.csv "t,v_left,v_right,x,y,theta\n0,1,1,0,0,0\n")
+  file(WRITE ${calib_dir}/missing_column.csv "t,v_left,x,y,theta\n0,1,0,0,0\n0.02,1,0.02,0,0\n")
+  file(WRITE ${calib_dir}/constant_time.csv "t,v_left,v_right,x,y,theta\n0,1,1,0,0,0\n0,1,1,0.02,0,0\n")
+  file(WRITE ${calib_dir}/nan.csv "t,v_left,v_right,x,y,theta\n0,1,1,0,0,0\n0.02,nan,1,0.02,0,0\n")
+  foreach(bad empty one_row missing_column constant_time nan)
+    add_test(NAME icr_calibrate_rejects_${bad} COMMAND pathctl_icr_calibrate ${calib_dir}/${bad}.csv ${calib_dir})
+    set_tests_properties(icr_calibrate_rejects_${bad} PROPERTIES WILL_FAIL TRUE)
+  endforeach()
+  add_test(NAME icr_calibrate_simulate COMMAND pathctl_icr_calibrate --simulate gravel ${calib_dir}/gravel.csv --minutes 2)
+  set_tests_properties(icr_calibrate_simulate PROPERTIES FIXTURES_SETUP calib_log)
+  add_test(NAME icr_calibrate_fits_simulated_log COMMAND pathctl_icr_calibrate ${calib_dir}/gravel.csv ${calib_dir})
+  set_tests_properties(icr_calibrate_fits_simulated_log PROPERTIES FIXTURES_REQUIRED calib_log)
+endif()

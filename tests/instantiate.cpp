@@ -4,6 +4,8 @@
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
 
+#include <sstream>
+
 #define PATHCTL_INSTANTIATE_FOR(S)                          \
   template class pathctl::Result<pathctl::Polyline<S>>;     \
   template class pathctl::Polyline<S>;                      \
@@ -163,6 +165,15 @@ void pathctl_instantiate_steps() {
     auto grid = pathctl::OccupancyGrid<float>::create(10, 10, 0.1f).value();
     (void)pathctl::KinematicAStar<float>{}.plan(grid, pathctl::Pose2<float>{0.2f, 0.2f, 0}, pathctl::Pose2<float>{0.8f, 0.2f, 0});
     (void)pathctl::static_plan<float>(pathctl::Pose2<float>{}, {pathctl::StaticSegment<float>::straight(1.0f)});
+  }
+  {
+    // The ICR fit and its CSV reader, both scalars.
+    std::vector<pathctl::IcrLogSample<double>> log;
+    (void)pathctl::fit_icr(log);
+    std::vector<pathctl::IcrLogSample<float>> logf;
+    (void)pathctl::fit_icr(logf);
+    std::istringstream in("t,v_left,v_right,x,y,theta\n");
+    (void)pathctl::read_icr_log_csv<double>(in);
   }
   use_sim<float>();
   use_sim<double>();

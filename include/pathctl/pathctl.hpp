@@ -19,6 +19,7 @@
 #include "pathctl/model/unicycle.hpp"
 
 #include "pathctl/estimate/icr_ekf.hpp"
+#include "pathctl/estimate/icr_fit.hpp"
 
 #include "pathctl/plan/footprint.hpp"
 #include "pathctl/plan/grid_planner.hpp"

@@ -28,6 +28,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/detail/icr_kinematics.hpp"
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/model/skid_steer.hpp"
 
@@ -147,31 +148,8 @@ class IcrEkf {
   /// on jets so that the Jacobian comes with it. Public for tests.
   template <class T>
   static std::array<T, 3> transition(const std::array<T, 6>& x, const TreadSpeeds<S>& t, S dt) noexcept {
-    using std::abs;
-    using std::cos;
-    using std::sin;
-    const T& yr = x[3];
-    const T& yl = x[4];
-    const T& xi = x[5];
-    const T d = yr - yl;
-    const T vx = (T(t.left) * yr - T(t.right) * yl) / d;
-    const T vy = T(t.right - t.left) * xi / d;
-    const T w = T(t.left - t.right) / d;
-    const T a = w * T(dt);
-    T sa, ca;  // sin(a)/a and (1 - cos a)/a, series near 0
-    const S av = detail::value_of(a);
-    if (std::abs(av) < (sizeof(S) == 4 ? S(1e-2) : S(1e-4))) {
-      const T a2 = a * a;
-      sa = T(S(1)) - a2 / T(S(6)) + a2 * a2 / T(S(120));
-      ca = a * (T(S(0.5)) - a2 / T(S(24)) + a2 * a2 / T(S(720)));
-    } else {
-      sa = sin(a) / a;
-      ca = (T(S(1)) - cos(a)) / a;
-    }
-    const T bx = T(dt) * (vx * sa - vy * ca);
-    const T by = T(dt) * (vx * ca + vy * sa);
-    const T c = cos(x[2]), s = sin(x[2]);
-    return {x[0] + c * bx - s * by, x[1] + s * bx + c * by, x[2] + a};
+    const T one(S(1));
+    return detail::icr_step<T, S>(x[0], x[1], x[2], x[5], x[4], x[3], one, one, t.left, t.right, dt);
   }
 
  private:

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "pathctl/sim/any_controller.hpp"
+#include "pathctl/sim/calibration.hpp"
 #include "pathctl/sim/comparison.hpp"
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/runner.hpp"

@@ -1,0 +1,84 @@
+// pathctl - calibration drives for the ICR fit (estimate/icr_fit.hpp) in the
+// simulator: the manoeuvre of docs/calibration.md as a tread-speed program,
+// and the log a real robot would record while driving it (measured tread
+// speeds from the encoders, measured poses from the external reference).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "pathctl/estimate/icr_fit.hpp"
+#include "pathctl/model/skid_steer.hpp"
+#include "pathctl/sim/plant.hpp"
+
+namespace pathctl {
+namespace sim {
+
+/// Hold body speed `v` [m/s] on curvature `kappa` [1/m] for `duration` [s].
+template <class S>
+struct ManoeuvreStep {
+  S duration{0};
+  S v{0};
+  S kappa{0};
+};
+
+/// The calibration manoeuvre of docs/calibration.md, about `minutes` long:
+/// circles of radius 1, 2 and 4 m both ways, figure eights (left and right
+/// circles in turn) and straights, at 40 %, 70 % and 100 % of `v_max`
+/// [m/s]; each piece is driven long enough for the lag to settle. Scale
+/// `v_max` to the robot and the space (circles of 4 m need 9 m x 9 m).
+template <class S>
+std::vector<ManoeuvreStep<S>> calibration_manoeuvre(S v_max, S minutes = S(3)) {
+  std::vector<ManoeuvreStep<S>> out;
+  const S radii[3] = {S(1), S(2), S(4)};
+  const S speeds[3] = {S(0.4), S(0.7), S(1.0)};
+  for (S f : speeds) {
+    const S v = f * v_max;
+    for (S r : radii) {
+      // A full circle each way.
+      const S t = S(2) * pi<S>() * r / v;
+      out.push_back({t, v, S(1) / r});
+      out.push_back({t, v, -S(1) / r});
+    }
+    // Figure eight on 2 m circles, then a straight.
+    const S t8 = S(2) * pi<S>() * S(2) / v;
+    out.push_back({t8, v, S(0.5)});
+    out.push_back({t8, v, S(-0.5)});
+    out.push_back({S(3), v, S(0)});
+  }
+  // Stretch or shorten to the requested length.
+  S total = S(0);
+  for (const auto& s : out) total += s.duration;
+  const S k = minutes * S(60) / total;
+  for (auto& s : out) s.duration *= k;
+  return out;
+}
+
+/// A straight-line-only drive (for showing what the fit cannot identify).
+template <class S>
+std::vector<ManoeuvreStep<S>> straight_manoeuvre(S v_max, S minutes = S(2)) {
+  return {{minutes * S(30), S(0.5) * v_max, S(0)}, {minutes * S(30), v_max, S(0)}};
+}
+
+/// Drive `program` on `plant` with tread speeds from the nominal model
+/// `commander` (what the robot believes) and record the log: measured tread
+/// speeds and measured pose at every control period.
+template <class S>
+std::vector<IcrLogSample<S>> record_calibration_log(Plant<SkidSteer<S>>& plant, const SkidSteer<S>& commander,
+                                                   const std::vector<ManoeuvreStep<S>>& program) {
+  std::vector<IcrLogSample<S>> log;
+  const S dt = plant.dt();
+  for (const auto& step : program) {
+    const long n = static_cast<long>(std::round(step.duration / dt));
+    const TreadSpeeds<S> cmd = commander.from_curvature(step.v, step.kappa);
+    for (long k = 0; k < n; ++k) {
+      const auto& m = plant.measured();
+      log.push_back({plant.time(), m.wheels.left, m.wheels.right, m.pose});
+      plant.step(cmd);
+    }
+  }
+  return log;
+}
+
+}  // namespace sim
+}  // namespace pathctl
