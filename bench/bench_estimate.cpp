@@ -1,6 +1,7 @@
 // Benchmarks of the offline ICR fit: a 10-minute calibration log at 50 Hz
-// (30,000 samples) from the simulated Summit XL on grass, fitted with the
-// default options (2 s windows every 1 s, Huber IRLS, Eigen's LM).
+// (30,000 samples; sim::simulated_calibration_log of the Summit XL on
+// grass), fitted with the default options (2 s windows every 1 s, Huber
+// IRLS, Eigen's LM), and the online IcrEkf over the same log.
 #include <benchmark/benchmark.h>
 
 #include "baseline.hpp"
@@ -12,17 +13,8 @@ using namespace pathctl;
 BENCHMARK(BM_BaselineKernel);
 
 static const std::vector<IcrLogSample<double>>& log10min() {
-  static const std::vector<IcrLogSample<double>> log = [] {
-    sim::PlantParams<SkidSteer<double>> pp;
-    pp.truth = sim::robots::summit_xl(IcrParams<double>::grass());
-    pp.with_lag(0.15);
-    pp.pose_sigma_xy = 0.01;
-    pp.pose_sigma_theta = 0.005;
-    pp.twist_sigma_v = 0.02;
-    auto plant = sim::Plant<SkidSteer<double>>::create(pp, pp.truth.make_state({}), 0.02).value();
-    const SkidSteer<double> commander(IcrParams<double>::differential(0.6), pp.truth.limits());
-    return sim::record_calibration_log(plant, commander, sim::calibration_manoeuvre<double>(1.5, 10.0));
-  }();
+  static const std::vector<IcrLogSample<double>> log =
+      sim::simulated_calibration_log(sim::robots::summit_xl(IcrParams<double>::grass()), false, 10.0);
   return log;
 }
 

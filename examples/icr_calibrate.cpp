@@ -56,20 +56,7 @@ SkidSteer<S> robot_for(const std::string& name, const IcrParams<S>& p) {
 }
 
 std::vector<IcrLogSample<S>> simulate(const SkidSteer<S>& truth, bool straight, S minutes, std::uint64_t seed = 1) {
-  sim::PlantParams<SkidSteer<S>> pp;
-  pp.truth = truth;
-  pp.with_lag(0.15);
-  pp.delay_periods = 1;
-  pp.pose_sigma_xy = 0.01;
-  pp.pose_sigma_theta = 0.005;
-  pp.twist_sigma_v = 0.02;
-  pp.seed = seed;
-  pp.jumps.push_back({S(40), S(1), Pose2<S>{0.5, 0.3, 0}});
-  auto plant = sim::Plant<SkidSteer<S>>::create(pp, truth.make_state({}), 0.02).value();
-  const SkidSteer<S> commander(IcrParams<S>::differential(0.6), truth.limits());
-  const S v = std::min<S>(1.5, 0.8 * truth.max_speed());
-  return sim::record_calibration_log(
-      plant, commander, straight ? sim::straight_manoeuvre<S>(v, minutes) : sim::calibration_manoeuvre<S>(v, minutes));
+  return sim::simulated_calibration_log(truth, straight, minutes, seed);
 }
 
 // Dead reckoning of the log with parameters p, restarted from the measured

@@ -16,24 +16,10 @@ using S = double;
 
 namespace {
 
-// A calibration drive of `minutes` on the plant with the given truth.
+// A calibration drive of `minutes` on the plant with the given truth (the
+// conditions of sim::simulated_calibration_log).
 std::vector<IcrLogSample<S>> drive(const SkidSteer<S>& truth, bool straight, S minutes, std::uint64_t seed) {
-  sim::PlantParams<SkidSteer<S>> pp;
-  pp.truth = truth;
-  pp.with_lag(0.15);
-  pp.delay_periods = 1;
-  pp.pose_sigma_xy = 0.01;
-  pp.pose_sigma_theta = 0.005;
-  pp.twist_sigma_v = 0.02;  // encoder noise
-  pp.seed = seed;
-  pp.jumps.push_back({S(40), S(1), Pose2<S>{0.5, 0.3, 0}});  // a localisation jump of 0.58 m for 1 s
-  auto plant = sim::Plant<SkidSteer<S>>::create(pp, truth.make_state({}), 0.02).value();
-  // The robot commands with an uncalibrated differential-drive model.
-  const SkidSteer<S> commander(IcrParams<S>::differential(0.6), truth.limits());
-  const S v = std::min<S>(1.5, 0.8 * truth.max_speed());
-  return sim::record_calibration_log(plant, commander,
-                                     straight ? sim::straight_manoeuvre<S>(v, minutes)
-                                              : sim::calibration_manoeuvre<S>(v, minutes));
+  return sim::simulated_calibration_log(truth, straight, minutes, seed);
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 // speeds from the encoders, measured poses from the external reference).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "pathctl/estimate/icr_fit.hpp"
@@ -78,6 +80,33 @@ std::vector<IcrLogSample<S>> record_calibration_log(Plant<SkidSteer<S>>& plant, 
     }
   }
   return log;
+}
+
+/// The log of docs/calibration.md's evidence: `truth` driven through the
+/// calibration manoeuvre (or the straight-only one) for `minutes`, by a
+/// robot that commands with an uncalibrated differential-drive model (track
+/// 0.6 m), on a plant with tread lag 0.15 s, one period of delay, pose noise
+/// 1 cm / 0.005 rad, encoder noise 2 cm/s and a 0.58 m localisation jump of
+/// 1 s at t = 40 s; 50 Hz. The manoeuvre speed is min(1.5, 0.8 x the
+/// robot's top speed) [m/s].
+template <class S>
+std::vector<IcrLogSample<S>> simulated_calibration_log(const SkidSteer<S>& truth, bool straight_only, S minutes,
+                                                      std::uint64_t seed = 1) {
+  PlantParams<SkidSteer<S>> pp;
+  pp.truth = truth;
+  pp.with_lag(S(0.15));
+  pp.delay_periods = 1;
+  pp.pose_sigma_xy = S(0.01);
+  pp.pose_sigma_theta = S(0.005);
+  pp.twist_sigma_v = S(0.02);
+  pp.seed = seed;
+  pp.jumps.push_back({S(40), S(1), Pose2<S>{S(0.5), S(0.3), S(0)}});
+  auto plant = Plant<SkidSteer<S>>::create(pp, truth.make_state({}), S(0.02));
+  if (!plant) return {};
+  const SkidSteer<S> commander(IcrParams<S>::differential(S(0.6)), truth.limits());
+  const S v = std::min<S>(S(1.5), S(0.8) * truth.max_speed());
+  return record_calibration_log(plant.value(), commander,
+                                straight_only ? straight_manoeuvre<S>(v, minutes) : calibration_manoeuvre<S>(v, minutes));
 }
 
 }  // namespace sim
