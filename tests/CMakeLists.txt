@@ -65,3 +65,18 @@ pathctl_add_test(test_local_planner plan/test_local_planner.cpp)
 pathctl_add_test(test_global_planners plan/test_global_planners.cpp)
 pathctl_add_test(test_planned_follower plan/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)
+
+# libFuzzer targets (clang only): the calibration CSV reader and fit, and the
+# planners on arbitrary numbers. Not part of the test command; run e.g.
+#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DPATHCTL_BUILD_FUZZERS=ON
+#   cmake --build build/fuzz --target fuzz_icr_csv fuzz_planner
+#   build/fuzz/tests/fuzz_icr_csv -max_total_time=120
+option(PATHCTL_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+if(PATHCTL_BUILD_FUZZERS)
+  foreach(f fuzz_icr_csv fuzz_planner)
+    add_executable(${f} ${f}.cpp)
+    target_link_libraries(${f} PRIVATE pathctl::pathctl)
+    target_compile_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+    target_link_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()

@@ -81,6 +81,11 @@ TEST_CASE("A straight-line-only drive gives large uncertainty, not a confident a
   const double rel_yl = f.sigma[1] / std::abs(f.params.y_icr_l);
   const double rel_yr = f.sigma[2] / std::abs(f.params.y_icr_r);
   REQUIRE((f.at_bound || std::max(rel_yl, rel_yr) > 0.5));
+  // Even undetermined, the result is a valid vehicle (found by fuzzing: exp
+  // of the reparametrisation used to round y_icr_l to 0).
+  REQUIRE(f.params.y_icr_l >= 1e-3);
+  REQUIRE(f.params.y_icr_r <= -1e-3);
+  REQUIRE((f.params.alpha_l > 0 && f.params.alpha_l <= 1.5 && f.params.alpha_r > 0 && f.params.alpha_r <= 1.5));
   // And a good drive of the same robot is determined: the test can fail.
   const auto good = fit_icr(drive(truth, false, 3, pathctl_test::seed() + 7));
   REQUIRE(good);

@@ -126,3 +126,21 @@ TEMPLATE_TEST_CASE("ObstacleSet collides() agrees with the brute-force footprint
   REQUIRE(hits > 100);
   REQUIRE(misses > 100);
 }
+
+TEMPLATE_TEST_CASE("ObstacleSet survives points spread over the whole scalar range", "[obstacles][bad-input]", float, double) {
+  // Found by fuzzing: the cell count of a huge extent overflowed size_t.
+  using S = TestType;
+  const S big = std::numeric_limits<S>::max() / S(2);
+  ObstacleSet<S> set;
+  set.reserve(8, 64);
+  set.add({-big, S(0)});
+  set.add({big, S(1)});
+  set.add({S(0), S(0)});
+  set.add({S(1e30), -big});
+  set.build();
+  REQUIRE(set.size() == 4);
+  REQUIRE(set.nearest({S(0.1), S(0)}) == 2);
+  Footprint<S> f;
+  REQUIRE(set.collides(f, Pose2<S>{}, S(0)));
+  REQUIRE_FALSE(set.collides(f, Pose2<S>{S(5), S(5), S(0)}, S(0)));
+}

@@ -400,7 +400,15 @@ Result<IcrFitResult<S>> fit_icr(const std::vector<IcrLogSample<S>>& log, const I
   // Parameters and their covariance.
   std::array<S, 5> uu{};
   for (int i = 0; i < 5; ++i) uu[static_cast<std::size_t>(i)] = u(i);
-  const std::array<S, 5> q = detail_icr::from_u<S, S>(uu, opt);
+  std::array<S, 5> q = detail_icr::from_u<S, S>(uu, opt);
+  // The reparametrisation keeps the bounds in exact arithmetic; exp and the
+  // logistic can still round to 0 (or alpha_max) far out. Keep the result a
+  // valid vehicle: y_icr_l >= 1 mm, y_icr_r <= -1 mm, alpha >= 1e-3 alpha_max.
+  q[1] = std::max(q[1], S(1e-3));
+  q[2] = std::min(q[2], S(-1e-3));
+  q[3] = clamp(q[3], S(1e-3) * opt.alpha_max, opt.alpha_max);
+  q[4] = clamp(q[4], S(1e-3) * opt.alpha_max, opt.alpha_max);
+  q[0] = clamp(q[0], -opt.x_icr_bound, opt.x_icr_bound);
   res.params = {q[0], q[1], q[2], q[3], q[4]};
   residual_stats(u, res.rms_position, res.rms_heading);
   {
@@ -447,7 +455,7 @@ Result<IcrFitResult<S>> fit_icr(const std::vector<IcrLogSample<S>>& log, const I
       res.sigma[static_cast<std::size_t>(i)] = s;
     }
     // A parameter pinned at a bound is not determined by the log.
-    const bool pinned[5] = {std::abs(q[0]) > S(0.99) * opt.x_icr_bound, false, false,
+    const bool pinned[5] = {std::abs(q[0]) > S(0.99) * opt.x_icr_bound, q[1] <= S(1e-3), q[2] >= S(-1e-3),
                             q[3] > S(0.99) * opt.alpha_max || q[3] < S(0.01) * opt.alpha_max,
                             q[4] > S(0.99) * opt.alpha_max || q[4] < S(0.01) * opt.alpha_max};
     for (int i = 0; i < 5; ++i) {

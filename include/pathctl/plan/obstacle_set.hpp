@@ -76,12 +76,28 @@ class ObstacleSet {
       ymin = std::min(ymin, p.y);
       ymax = std::max(ymax, p.y);
     }
+    // Grid size in floating point first: points spread over more than the
+    // integer range (or the scalar's) must not overflow the cell counts.
+    const S ex = xmax - xmin, ey = ymax - ymin;
     cell_ = cell_pref_;
-    for (;;) {
-      nx_ = static_cast<std::size_t>((xmax - xmin) / cell_) + 1;
-      ny_ = static_cast<std::size_t>((ymax - ymin) / cell_) + 1;
-      if (nx_ * ny_ <= max_cells_) break;
-      cell_ *= S(2);
+    if (!(is_finite(ex) && is_finite(ey))) {
+      cell_ = std::numeric_limits<S>::max();
+      nx_ = ny_ = 1;
+    } else {
+      for (;;) {
+        const S fx = std::floor(ex / cell_) + S(1), fy = std::floor(ey / cell_) + S(1);
+        if (fx * fy <= S(max_cells_)) {
+          nx_ = static_cast<std::size_t>(fx);
+          ny_ = static_cast<std::size_t>(fy);
+          break;
+        }
+        cell_ *= S(2);
+        if (!is_finite(cell_)) {
+          cell_ = std::numeric_limits<S>::max();
+          nx_ = ny_ = 1;
+          break;
+        }
+      }
     }
     x0_ = xmin;
     y0_ = ymin;
