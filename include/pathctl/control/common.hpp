@@ -139,6 +139,29 @@ inline void finalize(const Model& model, const typename Model::State& x,
   }
 }
 
+/// The checks every law makes before it computes anything, in this order:
+/// its own parameters (`valid`), the observation (finite, dt > 0) and a
+/// non-empty path. Returns Status::ok or the status to report together
+/// with the safe output.
+template <class S, class Path>
+inline Status precheck(bool valid, const Observation<S>& obs, const Path& path) noexcept {
+  if (!valid) return Status::invalid_params;
+  if (check_observation(obs) != Status::ok) return Status::invalid_input;
+  if (path.empty()) return Status::empty_path;
+  return Status::ok;
+}
+
+/// The goal output: the model's stop command with Status::goal_reached and
+/// the diagnostics already in `out`, finalized. Returns `out`.
+template <class Model, class S = typename Model::Scalar>
+inline Output<typename Model::Command, S>& stop_at_goal(const Model& model, const typename Model::State& x,
+                                                         Output<typename Model::Command, S>& out) noexcept {
+  out.command = model.stop(x);
+  out.status = Status::goal_reached;
+  finalize(model, x, out);
+  return out;
+}
+
 /// Frenet errors of a pose against a projection (heading error against the
 /// direction of travel: the path heading, or its opposite when reversing).
 template <class S>

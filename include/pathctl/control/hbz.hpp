@@ -117,6 +117,23 @@ struct VirtualTarget {
   }
 };
 
+/// Diagnostics of a virtual-target law: s [m], the errors at s, the path
+/// curvature there [1/m], the length left (L - s - x_e, never negative) [m]
+/// and whether s was restarted. Returns the length left [m].
+template <class S, class Path>
+inline S fill_target_diag(Diagnostics<S>& d, const Path& path, S s, const TargetErrors<S>& e,
+                          bool reacquired) noexcept {
+  d.s = s;
+  d.x_e = e.x_e;
+  d.y_e = e.y_e;
+  d.theta_e = e.th_e;
+  d.kappa = e.p.kappa;
+  d.remaining = std::max(path.length() - s - e.x_e, S(0));
+  d.has_lyapunov = true;
+  d.reacquired = reacquired;
+  return d.remaining;
+}
+
 }  // namespace detail
 
 /// HBZ path following for SkidSteer (the law needs the ICR model).
@@ -179,9 +196,8 @@ class Hbz {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
@@ -192,16 +208,7 @@ class Hbz {
     const detail::TargetErrors<S> e =
         st.target.errors(path, obs.pose, drive, p_.projection, p_.reset_distance, reacquired);
     const S c = e.p.kappa, dc = e.p.dkappa;
-    const S remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
-
-    out.diag.s = st.target.s;
-    out.diag.x_e = e.x_e;
-    out.diag.y_e = e.y_e;
-    out.diag.theta_e = e.th_e;
-    out.diag.kappa = c;
-    out.diag.remaining = remaining;
-    out.diag.has_lyapunov = true;
-    out.diag.reacquired = reacquired;
+    const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
 
     // Goal: the robot is within the tolerance of the end along the path
     // (remaining = L - s - x_e) and near the path.

@@ -105,9 +105,8 @@ class HbzDynamic {
       static_cast<pathctl::Output<Command, S>&>(o) = detail::safe_output(model_, x, s);
       return o;
     };
-    if (!valid_) return safe(Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return safe(Status::invalid_input);
-    if (path.empty()) return safe(Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return safe(pre);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
     const IcrParams<S> icr = dir == Direction::forward ? model_.params() : flipped(model_.params());
@@ -125,17 +124,9 @@ class HbzDynamic {
     }
     const S v = p_.use_measured_velocity ? sgn * obs.twist.vx : st.v_cmd;
     const S w = p_.use_measured_velocity ? obs.twist.omega : st.w_cmd;
-    const S remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
 
     Output out;
-    out.diag.s = st.target.s;
-    out.diag.x_e = e.x_e;
-    out.diag.y_e = e.y_e;
-    out.diag.theta_e = e.th_e;
-    out.diag.kappa = c;
-    out.diag.remaining = remaining;
-    out.diag.has_lyapunov = true;
-    out.diag.reacquired = reacquired;
+    const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
     if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
       static_cast<pathctl::Output<Command, S>&>(out) = detail::safe_output(model_, x, Status::goal_reached);
       st.v_cmd = st.w_cmd = S(0);

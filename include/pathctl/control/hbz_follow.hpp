@@ -94,13 +94,7 @@ class HbzFollow {
         st.target.errors(path, obs.pose, obs.pose, hp.projection, hp.reset_distance, reacquired);
     const S c = e.p.kappa, dc = e.p.dkappa;
     Output out;
-    out.diag.s = st.target.s;
-    out.diag.x_e = e.x_e;
-    out.diag.y_e = e.y_e;
-    out.diag.theta_e = e.th_e;
-    out.diag.kappa = c;
-    out.diag.remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
-    out.diag.has_lyapunov = true;
+    detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
     if (!obs.target.valid || !obs.target.pose.is_finite() || !is_finite(obs.target.speed)) {
       // Nobody to follow: stop and hold position.
       out.command = model_.stop(x);

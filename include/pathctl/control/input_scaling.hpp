@@ -153,9 +153,8 @@ class InputScaling {
       static_cast<pathctl::Output<Command, S>&>(o) = detail::safe_output(model_, x, s);
       return o;
     };
-    if (!valid_) return safe(Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return safe(Status::invalid_input);
-    if (path.empty()) return safe(Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return safe(pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());

@@ -95,19 +95,15 @@ class OrthExp {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
     if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
     const S phi_c = std::atan(-p_.k * pr.lateral);  // eq. 3.2
     const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);

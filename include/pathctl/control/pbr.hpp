@@ -82,9 +82,8 @@ class Pbr {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     // EKF: predict with the treads of the last period, correct with the pose.
     if (!st.ekf.initialized) {

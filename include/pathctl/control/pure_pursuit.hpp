@@ -70,11 +70,8 @@ class PurePursuit {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) {
-      return detail::safe_output(model_, x, Status::invalid_input);
-    }
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     const Direction dir = path.direction();
     const Projection<S> proj = path.project(obs.pose.position(), st.hint, p_.projection);
@@ -85,10 +82,7 @@ class PurePursuit {
     // as remaining = 0) and near the path laterally; a robot far away from
     // the end is driven back to it instead.
     if (p_.cruise.goal.reached(remaining) && std::abs(proj.lateral) <= p_.lookahead_max) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
 
     S v = p_.cruise(model_.max_speed(), remaining, S(0));

@@ -72,9 +72,8 @@ class Slpinl {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
@@ -82,25 +81,14 @@ class Slpinl {
     const detail::TargetErrors<S> e =
         st.target.errors(path, obs.pose, drive, p_.projection, p_.reset_distance, reacquired);
     const S c = e.p.kappa;
-    const S remaining = std::max(path.length() - st.target.s - e.x_e, S(0));
     Output out;
-    out.diag.s = st.target.s;
-    out.diag.x_e = e.x_e;
-    out.diag.y_e = e.y_e;
-    out.diag.theta_e = e.th_e;
-    out.diag.kappa = c;
-    out.diag.remaining = remaining;
-    out.diag.has_lyapunov = true;
-    out.diag.reacquired = reacquired;
+    const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
     const S th = std::tanh(p_.k_delta * e.y_e);
     const S delta = -p_.theta_a * th;
     const S z = angle_diff(e.th_e, delta);
     out.diag.lyapunov = (sq(e.x_e) + sq(e.y_e)) / S(2) + sq(z) / (S(2) * p_.gamma);
     if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
     // Speed, eq. 4.54 (and the goal approach).
     const S v_m = std::min(p_.v_max, model_.max_speed());

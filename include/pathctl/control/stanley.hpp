@@ -62,9 +62,8 @@ class Stanley {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
-    if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    const Status pre = detail::precheck(valid_, obs, path);
+    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
     // The axle that leads in the direction of travel.
@@ -74,10 +73,7 @@ class Stanley {
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
     if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const S theta_e = angle_diff(drive.theta, pa.theta);
