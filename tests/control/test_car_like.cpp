@@ -129,8 +129,7 @@ void check_chained_form(const Model& model, bool car, double K, std::uint64_t sa
 // crossing, where an offset start lies on the other branch).
 template <class Model>
 Pose2<double> offset_start(const Polyline<double>& path, double lateral, double dth, double s = 2.0) {
-  const auto q = path.at(s);
-  return {q.x - std::sin(q.theta) * lateral, q.y + std::cos(q.theta) * lateral, wrap_angle(q.theta + dth)};
+  return pathctl_test::offset_pose(path, s, lateral, dth);
 }
 
 }  // namespace

@@ -18,10 +18,8 @@ void orth_exp_converges(const Model& m, std::uint64_t salt, double bound) {
   for (int i = 0; i < pathctl_test::count(8); ++i) {
     typename OrthExp<Model>::Params p;
     p.cruise.speed = rng.uniform(0.3, 1.0);
-    const auto q = lem.at(2.0);
     const double off = rng.uniform(-0.6, 0.6);
-    const Pose2<double> x0{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off,
-                           q.theta + rng.uniform(-0.5, 0.5)};
+    const Pose2<double> x0 = pathctl_test::offset_pose(lem, 2.0, off, rng.uniform(-0.5, 0.5));
     const auto r = pathctl_test::run_nominal(OrthExp<Model>(m, p), m, lem, m.make_state(x0), 8.0);
     INFO(Model::name << " case " << i);
     REQUIRE(r.goal);

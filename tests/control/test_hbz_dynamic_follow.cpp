@@ -88,9 +88,8 @@ TEST_CASE("HbzDynamic converges on an acceleration-input robot and V_1 does not 
   Rng rng(101);
   for (int i = 0; i < pathctl_test::count(10); ++i) {
     AccelPlant<double> plant{IcrParams<double>::grass()};
-    const auto q = path.at(0);
     const double off = rng.uniform(-0.6, 0.6);
-    plant.pose = {q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off, q.theta + rng.uniform(-0.4, 0.4)};
+    plant.pose = pathctl_test::offset_pose(path, 0.0, off, rng.uniform(-0.4, 0.4));
     plant.v = rng.uniform(0.3, 1.0);
     HbzDynamic<SkidSteer<double>>::Params p;
     p.v_max = 1.5;

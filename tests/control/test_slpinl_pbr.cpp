@@ -10,13 +10,7 @@
 using namespace pathctl;
 using pathctl_test::Rng;
 
-namespace {
-template <class S>
-Pose2<S> offset_pose(const Polyline<S>& path, S s, S lateral, S dtheta) {
-  const PathPoint<S> q = path.at(s);
-  return {q.x - std::sin(q.theta) * lateral, q.y + std::cos(q.theta) * lateral, wrap_angle(q.theta + dtheta)};
-}
-}  // namespace
+using pathctl_test::offset_pose;
 
 TEMPLATE_TEST_CASE("SLPINL converges on the nominal unicycle from random starts", "[slpinl][closed-loop]", float, double) {
   using S = TestType;

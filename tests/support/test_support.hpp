@@ -2,6 +2,7 @@
 // tolerances per scalar type, and a nominal closed loop (ideal actuators).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
@@ -117,6 +118,15 @@ LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& 
   r.mean_err_settled = n ? static_cast<S>(sum / n) : S(0);
   r.final_pose = x.pose;
   return r;
+}
+
+/// A pose beside the path: at arc length s [m], `lateral` [m] to the left
+/// of it and turned by `dtheta` [rad] from the path heading.
+template <class S>
+pathctl::Pose2<S> offset_pose(const pathctl::Polyline<S>& path, S s, S lateral, S dtheta) {
+  const pathctl::PathPoint<S> q = path.at(s);
+  return {q.x - std::sin(q.theta) * lateral, q.y + std::cos(q.theta) * lateral,
+          pathctl::wrap_angle(q.theta + dtheta)};
 }
 
 }  // namespace pathctl_test
