@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -173,6 +175,92 @@ TEST_CASE("Dwa and PotentialField never exceed the braking-distance speed", "[dw
   }
   INFO("DWA blocked steps " << dwa_blocked << " of " << steps);
   REQUIRE(dwa_blocked < steps);
+}
+
+TEST_CASE("Dwa chooses the best admissible sample of eq. 5.14 (brute force), grids inside and beyond its rollout cache",
+          "[dwa][property]") {
+  const auto path = shapes::line<double>(20).value();
+  Rng rng(161);
+  ObstacleSet<double> set;
+  set.reserve(1000);
+  using D = Dwa<Unicycle<double>>;
+  const Unicycle<double> m;
+  int checked = 0;
+  for (const auto& grid : {std::pair<int, int>{9, 21}, std::pair<int, int>{17, 31}}) {
+    D::Params dp;
+    dp.footprint.length = dp.footprint.width = 0.4;
+    dp.samples_v = grid.first;
+    dp.samples_w = grid.second;
+    const D dwa(m, dp);
+    for (int c = 0; c < pathctl_test::count(30); ++c) {
+      random_world(rng, set, rng.integer(3, 25));
+      D::State st;
+      st.v = rng.uniform(0.0, 2.0);
+      st.w = rng.uniform(-1.0, 1.0);
+      const D::State before = st;
+      Observation<double> o;
+      o.obstacles = &set;
+      o.pose = {rng.uniform(0.0, 6.0), rng.uniform(-0.5, 0.5), rng.uniform(-0.4, 0.4)};
+      const auto out = dwa(o, path, st);
+      // The oracle: every sample evaluated and scored from scratch.
+      ProjectionHint<double> hint;
+      const auto pr = path.project(o.pose.position(), hint);
+      const auto aim = path.at(std::min(pr.s + dp.aim_distance, path.length()));
+      const double v_lim = std::min({dp.v_max, m.max_speed(), dp.goal.limit(path.length() - pr.s, dp.v_max)});
+      const double T = std::max(dp.window_time, o.dt);
+      const double v_lo = clamp(before.v - dp.accel_v * T, 0.0, v_lim), v_hi = clamp(before.v + dp.accel_v * T, 0.0, v_lim);
+      const double w_lo = clamp(before.w - dp.accel_w * T, -dp.omega_max, dp.omega_max);
+      const double w_hi = clamp(before.w + dp.accel_w * T, -dp.omega_max, dp.omega_max);
+      const double radius = dp.footprint.bounding_radius() + dp.safety_margin;
+      struct Term {
+        double v, w, heading, dnorm;
+      };
+      std::vector<Term> terms;
+      for (int i = 0; i < dp.samples_v; ++i) {
+        for (int j = 0; j < dp.samples_w; ++j) {
+          const double v = v_lo + (v_hi - v_lo) * i / (dp.samples_v - 1);
+          const double w = w_lo + (w_hi - w_lo) * j / (dp.samples_w - 1);
+          const double dist = detail::free_distance_on_arc(&set, o.pose, v, w, radius, dp.horizon, dp.rollout_step);
+          if (v > std::sqrt(2 * dist * dp.brake_v) || std::abs(w) > std::sqrt(2 * dist * dp.brake_w)) continue;
+          const auto pred = integrate_twist(o.pose, Twist2<double>{v, 0.0, w}, dp.heading_time);
+          const double bearing = angle_diff(std::atan2(aim.y - pred.y, aim.x - pred.x), pred.theta);
+          terms.push_back({v, w, 1 - std::abs(bearing) / pi<double>(), std::min(dist, dp.dist_max) / dp.dist_max});
+        }
+      }
+      if (terms.empty()) {
+        REQUIRE(out.status == Status::blocked);
+        continue;
+      }
+      double h_min = 1e300, h_max = -1e300, d_min = 1e300, d_max = -1e300;
+      for (const Term& q : terms) {
+        h_min = std::min(h_min, q.heading);
+        h_max = std::max(h_max, q.heading);
+        d_min = std::min(d_min, q.dnorm);
+        d_max = std::max(d_max, q.dnorm);
+      }
+      auto score = [&](const Term& q) {
+        const double hn = h_max > h_min ? (q.heading - h_min) / (h_max - h_min) : 1.0;
+        const double dn = d_max > d_min ? (q.dnorm - d_min) / (d_max - d_min) : 1.0;
+        return dp.alpha * hn + dp.beta * dn + dp.gamma * q.v / v_lim;
+      };
+      double best = -1e300, chosen = -1e300;
+      for (const Term& q : terms) {
+        best = std::max(best, score(q));
+        if (std::abs(q.v - st.v) < 1e-12 && std::abs(q.w - st.w) < 1e-12) chosen = score(q);
+      }
+      INFO("grid " << dp.samples_v << " x " << dp.samples_w << " case " << c);
+      if (out.status == Status::blocked) {
+        // Only standing still in contact was admissible.
+        REQUIRE(st.v == 0.0);
+        continue;
+      }
+      REQUIRE(chosen > -1e300);  // the command is one of the admissible samples
+      REQUIRE(chosen >= best - 1e-9);
+      REQUIRE(out.command.v == Approx(st.v).margin(1e-12));
+      ++checked;
+    }
+  }
+  REQUIRE(checked > pathctl_test::count(30));
 }
 
 TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dwa][potential_field][closed-loop]") {

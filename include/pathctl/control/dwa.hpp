@@ -17,9 +17,14 @@
 //    dist_max, velocity = v / v_max.
 // Steered models only sample yaw rates they can drive: |w| <= |v| k_max.
 // No admissible sample: stop, Status::blocked.
+// The normalisation needs the ranges before the scores, so the samples are
+// visited twice; the rollouts of the first kCachedSamples samples are kept
+// in the caller's State between the passes (the default 9 x 21 grid fits),
+// larger grids roll out the rest again. No allocation either way.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -77,12 +82,24 @@ class Dwa {
     }
   };
 
+  /// Samples whose rollout is kept between the two passes of a step.
+  static constexpr int kCachedSamples = 256;
+
+  /// The terms of one sample: heading term, free arc length [m], and
+  /// whether it is admissible (steerable and eq. 5.11).
+  struct Rollout {
+    S heading{0};
+    S dist{0};
+    bool ok{false};
+  };
+
   struct State {
     ProjectionHint<S> hint{};
     Index segment{Polyline<S>::npos};
     S v{0};      ///< previous command [m/s]
     S w{0};      ///< previous yaw-rate command [rad/s]
     S last_dist{0};  ///< dist(v, w) of the chosen sample [m] (for tests and logs)
+    std::array<Rollout, kCachedSamples> rollouts{};  ///< scratch of one step
   };
 
   explicit Dwa(Model model = Model{}, Params params = Params{}) noexcept
@@ -102,11 +119,8 @@ class Dwa {
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
     if (p_.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
       st.v = st.w = S(0);
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
     const PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
     st.segment = aim.segment;
@@ -120,43 +134,53 @@ class Dwa {
     const S radius = p_.footprint.bounding_radius() + p_.safety_margin;
     const S k_max = max_curvature();
 
-    // First pass: admissible samples and the ranges of the three terms.
-    struct Sample {
-      S v, w, heading, dist;
+    // One sample: eqs. 5.7-5.11 and the heading term.
+    auto roll_out = [&](S v, S w) {
+      Rollout r;
+      if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) return r;
+      r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, v, w, radius, p_.horizon, p_.rollout_step);
+      // Eq. 5.11: the robot can stop before the obstacle.
+      if (v > std::sqrt(S(2) * r.dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * r.dist * p_.brake_w)) return r;
+      const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);
+      const S bearing = angle_diff(std::atan2(aim.y - pred.y, aim.x - pred.x), pred.theta);
+      r.heading = S(1) - std::abs(bearing) / pi<S>();
+      r.ok = true;
+      return r;
+    };
+
+    // First pass: the ranges of the normalised terms over the admissible
+    // samples; second pass: the best score (eq. 5.14).
+    struct Best {
+      S v, w, dist;
       bool ok;
     };
     S h_min = std::numeric_limits<S>::max(), h_max = -h_min, d_min = h_min, d_max = -h_min;
     S best_score = -std::numeric_limits<S>::max();
-    Sample best{S(0), S(0), S(0), S(0), false};
-    // Two passes over the samples instead of storing them: the first finds
-    // the normalisation ranges, the second the best score. No allocation.
+    Best best{S(0), S(0), S(0), false};
     for (int pass = 0; pass < 2; ++pass) {
       for (int i = 0; i < p_.samples_v; ++i) {
         const S v = v_lo + (v_hi - v_lo) * to_scalar<S>(i) / to_scalar<S>(p_.samples_v - 1);
         for (int j = 0; j < p_.samples_w; ++j) {
           const S w = w_lo + (w_hi - w_lo) * to_scalar<S>(j) / to_scalar<S>(p_.samples_w - 1);
-          if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) continue;
-          const S dist =
-              detail::free_distance_on_arc(obs.obstacles, obs.pose, v, w, radius, p_.horizon, p_.rollout_step);
-          // Eq. 5.11: the robot can stop before the obstacle.
-          if (v > std::sqrt(S(2) * dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * dist * p_.brake_w)) continue;
-          const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);
-          const S bearing = angle_diff(std::atan2(aim.y - pred.y, aim.x - pred.x), pred.theta);
-          const S heading = S(1) - std::abs(bearing) / pi<S>();
-          const S dnorm = std::min(dist, p_.dist_max) / p_.dist_max;
+          const int k = i * p_.samples_w + j;
+          const bool cached = k < kCachedSamples;
+          const Rollout r = pass == 1 && cached ? st.rollouts[static_cast<std::size_t>(k)] : roll_out(v, w);
+          if (pass == 0 && cached) st.rollouts[static_cast<std::size_t>(k)] = r;
+          if (!r.ok) continue;
+          const S dnorm = std::min(r.dist, p_.dist_max) / p_.dist_max;
           if (pass == 0) {
-            h_min = std::min(h_min, heading);
-            h_max = std::max(h_max, heading);
+            h_min = std::min(h_min, r.heading);
+            h_max = std::max(h_max, r.heading);
             d_min = std::min(d_min, dnorm);
             d_max = std::max(d_max, dnorm);
           } else {
-            const S hn = h_max > h_min ? (heading - h_min) / (h_max - h_min) : S(1);
+            const S hn = h_max > h_min ? (r.heading - h_min) / (h_max - h_min) : S(1);
             const S dn = d_max > d_min ? (dnorm - d_min) / (d_max - d_min) : S(1);
             const S vn = v / std::max(v_lim, tiny<S>());
             const S g = p_.alpha * hn + p_.beta * dn + p_.gamma * vn;  // eq. 5.14
             if (g > best_score) {
               best_score = g;
-              best = {v, w, heading, dist, true};
+              best = {v, w, r.dist, true};
             }
           }
         }
