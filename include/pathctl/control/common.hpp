@@ -114,6 +114,15 @@ inline Output<typename Model::Command, S> safe_output(const Model& model,
   return out;
 }
 
+/// The safe output in an output type derived from Output (a law that adds
+/// fields, e.g. accelerations): the added fields keep their defaults.
+template <class Out, class Model>
+inline Out safe_output_as(const Model& model, const typename Model::State& x, Status status) noexcept {
+  Out out;
+  static_cast<Output<typename Model::Command, typename Model::Scalar>&>(out) = safe_output(model, x, status);
+  return out;
+}
+
 template <class S>
 inline bool diagnostics_finite(const Diagnostics<S>& d) noexcept {
   return all_finite(d.s, d.x_e, d.y_e, d.theta_e, d.kappa, d.remaining, d.lyapunov, d.v, d.omega);

@@ -213,11 +213,8 @@ class Hbz {
     // Goal: the robot is within the tolerance of the end along the path
     // (remaining = L - s - x_e) and near the path.
     if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
       out.diag.lyapunov = S(0);
-      detail::finalize(model_, x, out);
-      return out;
+      return detail::stop_at_goal(model_, x, out);
     }
 
     // Speed scheme (eq. 4.33) with V of the current errors and the turn

@@ -100,13 +100,8 @@ class HbzDynamic {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    auto safe = [&](Status s) {
-      Output o;
-      static_cast<pathctl::Output<Command, S>&>(o) = detail::safe_output(model_, x, s);
-      return o;
-    };
     const Status pre = detail::precheck(valid_, obs, path);
-    if (pre != Status::ok) return safe(pre);
+    if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
     const IcrParams<S> icr = dir == Direction::forward ? model_.params() : flipped(model_.params());
@@ -128,7 +123,7 @@ class HbzDynamic {
     Output out;
     const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
     if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
-      static_cast<pathctl::Output<Command, S>&>(out) = detail::safe_output(model_, x, Status::goal_reached);
+      out = detail::safe_output_as<Output>(model_, x, Status::goal_reached);
       st.v_cmd = st.w_cmd = S(0);
       return out;
     }
@@ -191,8 +186,7 @@ class HbzDynamic {
     out.status = status;
     detail::finalize(model_, x, out);
     if (!all_finite(out.v_dot, out.omega_dot)) {
-      static_cast<pathctl::Output<Command, S>&>(out) = detail::safe_output(model_, x, Status::numerical_error);
-      out.v_dot = out.omega_dot = S(0);
+      out = detail::safe_output_as<Output>(model_, x, Status::numerical_error);
     }
     return out;
   }

@@ -148,18 +148,13 @@ class InputScaling {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    auto safe = [&](Status s) {
-      Output o;
-      static_cast<pathctl::Output<Command, S>&>(o) = detail::safe_output(model_, x, s);
-      return o;
-    };
     const Status pre = detail::precheck(valid_, obs, path);
-    if (pre != Status::ok) return safe(pre);
+    if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
     if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      static_cast<pathctl::Output<Command, S>&>(out) = detail::safe_output(model_, x, Status::goal_reached);
+      out = detail::safe_output_as<Output>(model_, x, Status::goal_reached);
       out.diag.remaining = S(0);
       return out;
     }
@@ -167,11 +162,13 @@ class InputScaling {
     const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
     const S th = angle_diff(obs.pose.theta, pr.theta);
     const S g = S(1) - d * c, ct = std::cos(th);
-    if (std::abs(g) < S(0.05) || std::abs(ct) < S(0.1)) {
-      Output o = safe(Status::singular);
+    // Singular path coordinates: stop with the errors as diagnostics.
+    auto singular = [&] {
+      Output o = detail::safe_output_as<Output>(model_, x, Status::singular);
       o.diag = out.diag;
       return o;
-    }
+    };
+    if (std::abs(g) < S(0.05) || std::abs(ct) < S(0.1)) return singular();
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
     // stays within the model's speed limit.
     S u1 = p_.cruise(model_.max_speed(), out.diag.remaining, c);
@@ -190,11 +187,7 @@ class InputScaling {
       const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
       const S L = model_.wheelbase();
       const S phi = obs.steering;
-      if (std::abs(std::cos(phi)) < S(0.05)) {
-        Output o = safe(Status::singular);
-        o.diag = out.diag;
-        return o;
-      }
+      if (std::abs(std::cos(phi)) < S(0.05)) return singular();
       // c'' by a central difference of c' along the path.
       const S h = S(0.05);
       const S ddc = (path.at(pr.s + h, pr.segment).dkappa - path.at(pr.s - h, pr.segment).dkappa) / (S(2) * h);
@@ -219,10 +212,7 @@ class InputScaling {
     }
     out.status = pr.reacquired ? Status::lost : Status::ok;
     detail::finalize(model_, x, out);
-    if (!all_finite(out.steer_rate, out.u1, out.u2)) {
-      Output o = safe(Status::numerical_error);
-      return o;
-    }
+    if (!all_finite(out.steer_rate, out.u1, out.u2)) return detail::safe_output_as<Output>(model_, x, Status::numerical_error);
     return out;
   }
 

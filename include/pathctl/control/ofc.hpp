@@ -109,10 +109,7 @@ class Ofc {
       const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
       detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
       if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-        out.command = model_.stop(x);
-        out.status = Status::goal_reached;
-        detail::finalize(model_, x, out);
-        return out;
+        return detail::stop_at_goal(model_, x, out);
       }
       const PathPoint<S> t = path.at(std::min(pr.s + p_.path_lookahead, path.length()), st.segment);
       st.segment = t.segment;

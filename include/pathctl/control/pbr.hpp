@@ -106,7 +106,8 @@ class Pbr {
     // Projection of P onto the offset path, from the robot's projection.
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     S s = pr.s;
-    PathPoint<S> pt = path.at(s, st.segment);
+    PathPoint<S> pt{};
+    pt.segment = st.segment;
     Vec2<S> off{}, tan{};
     for (int it = 0; it < 4; ++it) {
       pt = path.at(s, pt.segment);
@@ -132,10 +133,8 @@ class Pbr {
     out.diag.lyapunov = S(0);
     const S remaining = out.diag.remaining;
     if (p_.goal.reached(remaining) && pr.distance < S(1)) {
-      out.command = model_.stop(x);
-      out.status = Status::goal_reached;
+      detail::stop_at_goal(model_, x, out);
       st.last = out.command;
-      detail::finalize(model_, x, out);
       return out;
     }
     const S v_lim = model_.max_speed();
@@ -155,7 +154,6 @@ class Pbr {
     out.status = pr.reacquired ? Status::lost : Status::ok;
     detail::finalize(model_, x, out);
     st.last = out.command;
-    (void)sgn;
     return out;
   }
 
