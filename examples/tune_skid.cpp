@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "pathctl/pathctl.hpp"
@@ -55,35 +56,40 @@ int main() {
   const std::vector<double> speeds = {0.5, 1.0, 1.5, 2.0, 2.5};
   const std::vector<double> grid = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
   Best slp_low, slp_all, pbr_low, pbr_all;
+  // The cost at 0.5 m/s and the mean over all speeds of the controller
+  // that make(v) builds for commanded speed v.
+  auto sweep = [&](auto make) {
+    double low = 0, all = 0;
+    for (double v : speeds) {
+      const double e = cost(make(v), sc.max_omega);
+      if (v == 0.5) low = e;
+      all += e / double(speeds.size());
+    }
+    return std::pair<double, double>{low, all};
+  };
   for (double k1 : grid) {
     for (double k2 : grid) {
       for (double gamma : grid) {
-        double low = 0, all = 0;
-        for (double v : speeds) {
+        const auto [low, all] = sweep([&](double v) {
           Slpinl<SkidSteer<double>>::Params p;
           p.k1 = k1;
           p.k2 = k2;
           p.gamma = gamma;
           p.v_max = v;
           p.max_omega = sc.max_omega;
-          const double e = cost(Slpinl<SkidSteer<double>>(sc.nominal, p), sc.max_omega);
-          if (v == 0.5) low = e;
-          all += e / double(speeds.size());
-        }
+          return Slpinl<SkidSteer<double>>(sc.nominal, p);
+        });
         if (low < slp_low.score) slp_low = {low, k1, k2, gamma};
         if (all < slp_all.score) slp_all = {all, k1, k2, gamma};
       }
-      double low = 0, all = 0;
-      for (double v : speeds) {
+      const auto [low, all] = sweep([&](double v) {
         Pbr<SkidSteer<double>>::Params p;
         p.k1 = k1;
         p.k2 = k2;
         p.speed = v;
         p.max_omega = sc.max_omega;
-        const double e = cost(Pbr<SkidSteer<double>>(sc.nominal, p), sc.max_omega);
-        if (v == 0.5) low = e;
-        all += e / double(speeds.size());
-      }
+        return Pbr<SkidSteer<double>>(sc.nominal, p);
+      });
       if (low < pbr_low.score) pbr_low = {low, k1, k2, 0};
       if (all < pbr_all.score) pbr_all = {all, k1, k2, 0};
     }

@@ -66,9 +66,8 @@ class PlannedFollower {
 
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& global, State& st) const noexcept {
-    if (!valid()) return stop_command(obs, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return stop_command(obs, Status::invalid_input);
-    if (global.empty()) return stop_command(obs, Status::empty_path);
+    const Status pre = detail::precheck(valid(), obs, global);
+    if (pre != Status::ok) return stop_command(obs, pre);
     const Projection<S> gp = global.project(obs.pose.position(), st.global, p_.projection);
     const S remaining = std::max(global.length() - gp.s, S(0));
     if (p_.goal.reached(remaining) && gp.distance < p_.goal_distance) {
@@ -116,12 +115,8 @@ class PlannedFollower {
 
   /// A stop command of the follower's model at the observed pose, with status s.
   Output stop_command(const Observation<S>& obs, Status s) const noexcept {
-    Output out{};
     const auto& m = follower_.model();
-    const auto x = m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0));
-    out.command = m.stop(x);
-    out.status = s;
-    return out;
+    return detail::safe_output_as<Output>(m, m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0)), s);
   }
 
  private:

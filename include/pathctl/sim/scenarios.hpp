@@ -181,6 +181,21 @@ PlantParams<Model> skid_plant(const Model& truth, typename Model::Scalar lag) {
   p.substeps = 10;
   return p;
 }
+/// A scenario named `prefix` + the model's name, with `robot` as plant and
+/// controller model, lag `tau` [s] on every actuator channel and a delay of
+/// `delay` control periods.
+template <class Model>
+Scenario<Model> any_robot(const char* prefix, const Model& robot, const Footprint<typename Model::Scalar>& footprint,
+                          typename Model::Scalar tau, int delay) {
+  Scenario<Model> sc;
+  sc.name = std::string(prefix) + Model::name;
+  sc.plant.truth = robot;
+  sc.plant.tau.fill(tau);
+  sc.plant.delay_periods = delay;
+  sc.nominal = robot;
+  sc.footprint = footprint;
+  return sc;
+}
 }  // namespace detail
 
 /// The reference configuration: Summit XL on grass (plant and controller),
@@ -287,8 +302,7 @@ Scenario<SkidSteer<S>> rmp440_large() {
 template <class Model>
 Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
   using S = typename Model::Scalar;
-  Scenario<Model> sc;
-  sc.name = std::string("u_curve_") + Model::name;
+  Scenario<Model> sc = detail::any_robot("u_curve_", robot, footprint, S(0.15), 1);
   sc.description = "U-curve (4 m straights, r 1.2 m) with an obstacle outside the apex";
   const S straight = S(4), radius = S(1.2);
   sc.route = detail::one(shapes::u_curve<S>(straight, radius));
@@ -298,19 +312,13 @@ Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scal
   const Vec2<S> centre{straight, radius}, normal{std::cos(a), std::sin(a)};
   sc.obstacles.push_back(Obstacle<S>::box(centre + normal * (radius + S(0.6)), S(0.3), S(0.3), a));
   sc.look_at = sc.obstacles.back().center;
-  sc.plant.truth = robot;
   if constexpr (std::is_same<typename Model::Command, SteerCommand<S>>::value) {
     typename Model::Limits l = robot.limits();
     l.max_steer_rate = std::min(l.max_steer_rate, S(0.8));
     sc.plant.truth = Model(robot.params(), l);
     sc.plant.tau.fill(S(0.3));
     sc.plant.delay_periods = 2;
-  } else {
-    sc.plant.tau.fill(S(0.15));
-    sc.plant.delay_periods = 1;
   }
-  sc.nominal = robot;
-  sc.footprint = footprint;
   sc.start = {S(0), S(0), S(0)};
   sc.max_time = S(120);
   return sc;
@@ -322,16 +330,10 @@ Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scal
 template <class Model>
 Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::Scalar>& footprint, int laps = 2) {
   using S = typename Model::Scalar;
-  Scenario<Model> sc;
-  sc.name = std::string("lemniscate_") + Model::name;
+  Scenario<Model> sc = detail::any_robot("lemniscate_", robot, footprint, S(0.1), 1);
   sc.description = "lemniscate 22.15 m per lap, lag 0.1 s, delay 1";
   sc.lap_length = S(Reference::lemniscate_lap);
   sc.route = detail::one(shapes::lemniscate<S>(sc.lap_length, laps));
-  sc.plant.truth = robot;
-  sc.plant.tau.fill(S(0.1));
-  sc.plant.delay_periods = 1;
-  sc.nominal = robot;
-  sc.footprint = footprint;
   sc.start = {S(0), S(0), -pi<S>() / S(4)};
   return sc;
 }
@@ -342,15 +344,9 @@ Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::S
 template <class Model>
 Scenario<Model> sine(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
   using S = typename Model::Scalar;
-  Scenario<Model> sc;
-  sc.name = std::string("sine_") + Model::name;
+  Scenario<Model> sc = detail::any_robot("sine_", robot, footprint, S(0.1), 1);
   sc.description = "sine 1.5 m x 12 m, three periods";
   sc.route = detail::one(shapes::sine<S>(S(1.5), S(12), S(36)));
-  sc.plant.truth = robot;
-  sc.plant.tau.fill(S(0.1));
-  sc.plant.delay_periods = 1;
-  sc.nominal = robot;
-  sc.footprint = footprint;
   sc.start = {S(0), S(0), sc.route.empty() ? S(0) : sc.route.front().front().theta};
   return sc;
 }
