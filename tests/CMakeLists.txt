@@ -30,6 +30,12 @@ add_library(pathctl_header_check OBJECT ${_header_tus} instantiate.cpp)
 target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings)
 target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti)
 
+# The folders of include/pathctl/ form a stack (docs/concepts.md): no header
+# includes one from a folder above its own.
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DPATHCTL_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
 # The installed package works for a consumer project: install into a fresh
 # prefix, configure and build tests/package against it, run its control loop.
 add_test(NAME package_consumer
@@ -60,10 +66,10 @@ add_test(NAME misspelled_parameter_does_not_compile
 set_tests_properties(misspelled_parameter_does_not_compile PROPERTIES WILL_FAIL TRUE)
 pathctl_add_test(test_car_like control/test_car_like.cpp)
 pathctl_add_test(test_speed speed/test_policies.cpp)
-pathctl_add_test(test_obstacles plan/test_obstacle_set.cpp)
+pathctl_add_test(test_obstacles world/test_obstacle_set.cpp)
 pathctl_add_test(test_local_planner plan/test_local_planner.cpp)
 pathctl_add_test(test_global_planners plan/test_global_planners.cpp)
-pathctl_add_test(test_planned_follower plan/test_planned_follower.cpp)
+pathctl_add_test(test_planned_follower compose/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)
 
 # libFuzzer targets (clang only): the calibration CSV reader and fit, and the

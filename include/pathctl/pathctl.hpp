@@ -1,9 +1,13 @@
-// pathctl - umbrella header: includes every public module of the library.
+// pathctl - umbrella header: includes every public module of the library,
+// in the layer order of docs/concepts.md (each folder includes only the
+// folders above it, and detail/). sim/ is not included: it may allocate and
+// print; include "pathctl/sim/sim.hpp" for it.
 #pragma once
 
 #include "pathctl/version.hpp"
 
 #include "pathctl/core/angles.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
@@ -18,16 +22,13 @@
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/model/unicycle.hpp"
 
+#include "pathctl/world/clearance.hpp"
+#include "pathctl/world/footprint.hpp"
+#include "pathctl/world/obstacle_set.hpp"
+#include "pathctl/world/occupancy_grid.hpp"
+
 #include "pathctl/estimate/icr_ekf.hpp"
 #include "pathctl/estimate/icr_fit.hpp"
-
-#include "pathctl/plan/footprint.hpp"
-#include "pathctl/plan/grid_planner.hpp"
-#include "pathctl/plan/local_planner.hpp"
-#include "pathctl/plan/obstacle_set.hpp"
-#include "pathctl/plan/planned_follower.hpp"
-#include "pathctl/plan/static_planner.hpp"
-#include "pathctl/plan/target_follower.hpp"
 
 #include "pathctl/speed/cruise.hpp"
 #include "pathctl/speed/goal.hpp"
@@ -37,7 +38,6 @@
 #include "pathctl/speed/policy.hpp"
 
 #include "pathctl/control/ackermann_pid.hpp"
-#include "pathctl/control/common.hpp"
 #include "pathctl/control/dwa.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/control/hbz_dynamic.hpp"
@@ -51,3 +51,10 @@
 #include "pathctl/control/pure_pursuit.hpp"
 #include "pathctl/control/slpinl.hpp"
 #include "pathctl/control/stanley.hpp"
+
+#include "pathctl/plan/grid_planner.hpp"
+#include "pathctl/plan/local_planner.hpp"
+#include "pathctl/plan/static_planner.hpp"
+
+#include "pathctl/compose/planned_follower.hpp"
+#include "pathctl/compose/target_follower.hpp"

@@ -31,7 +31,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
+#include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/detail/hbz_law.hpp"
 #include "pathctl/detail/jet.hpp"

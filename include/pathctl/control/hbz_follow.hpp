@@ -27,7 +27,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
+#include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/detail/hbz_law.hpp"
 #include "pathctl/speed/hbz_speed.hpp"

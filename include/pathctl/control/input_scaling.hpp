@@ -50,7 +50,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/unicycle.hpp"

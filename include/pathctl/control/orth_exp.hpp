@@ -26,7 +26,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"

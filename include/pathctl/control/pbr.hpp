@@ -28,7 +28,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/estimate/icr_ekf.hpp"
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/path/polyline.hpp"

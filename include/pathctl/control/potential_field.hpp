@@ -17,13 +17,13 @@
 #include <cmath>
 #include <type_traits>
 
-#include "pathctl/control/common.hpp"
-#include "pathctl/detail/arc_clearance.hpp"
+#include "pathctl/core/contract.hpp"
+#include "pathctl/world/clearance.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
 #include "pathctl/path/polyline.hpp"
-#include "pathctl/plan/footprint.hpp"
-#include "pathctl/plan/obstacle_set.hpp"
+#include "pathctl/world/footprint.hpp"
+#include "pathctl/world/obstacle_set.hpp"
 #include "pathctl/speed/goal.hpp"
 
 namespace pathctl {

@@ -16,7 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"

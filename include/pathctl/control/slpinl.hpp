@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/path/polyline.hpp"

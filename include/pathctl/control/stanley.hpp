@@ -19,7 +19,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"

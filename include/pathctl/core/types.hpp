@@ -115,4 +115,14 @@ inline Pose2<S> integrate_twist(const Pose2<S>& p, const Twist2<S>& t, S dt) noe
   return {p.x + w.x, p.y + w.y, wrap_angle(p.theta + a)};
 }
 
+/// Which way the robot drives along a path: with its nose along the path
+/// tangent (forward) or against it (reverse).
+enum class Direction { forward, reverse };
+
+/// +1 for forward, -1 for reverse.
+template <class S>
+constexpr S direction_sign(Direction d) noexcept {
+  return d == Direction::forward ? S(1) : S(-1);
+}
+
 }  // namespace pathctl

@@ -24,16 +24,6 @@
 
 namespace pathctl {
 
-/// Which way the robot drives along a path: with its nose along the path
-/// tangent (forward) or against it (reverse).
-enum class Direction { forward, reverse };
-
-/// +1 for forward, -1 for reverse.
-template <class S>
-constexpr S direction_sign(Direction d) noexcept {
-  return d == Direction::forward ? S(1) : S(-1);
-}
-
 /// A point on a path with its differential geometry.
 template <class S>
 struct PathPoint {

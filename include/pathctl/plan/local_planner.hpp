@@ -49,8 +49,8 @@
 #include "pathctl/core/types.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/polyline.hpp"
-#include "pathctl/plan/footprint.hpp"
-#include "pathctl/plan/obstacle_set.hpp"
+#include "pathctl/world/footprint.hpp"
+#include "pathctl/world/obstacle_set.hpp"
 
 namespace pathctl {
 

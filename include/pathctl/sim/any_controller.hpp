@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/path/polyline.hpp"
 
 namespace pathctl {

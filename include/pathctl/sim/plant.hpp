@@ -34,7 +34,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
 #include "pathctl/model/skid_steer.hpp"

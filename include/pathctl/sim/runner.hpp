@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/path/polyline.hpp"
-#include "pathctl/plan/footprint.hpp"
-#include "pathctl/plan/obstacle_set.hpp"
+#include "pathctl/world/footprint.hpp"
+#include "pathctl/world/obstacle_set.hpp"
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/world.hpp"
 

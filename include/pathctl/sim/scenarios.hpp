@@ -14,7 +14,7 @@
 #include "pathctl/model/omni.hpp"
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/path/shapes.hpp"
-#include "pathctl/plan/footprint.hpp"
+#include "pathctl/world/footprint.hpp"
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/world.hpp"

@@ -9,9 +9,9 @@
 #include <limits>
 #include <vector>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/types.hpp"
-#include "pathctl/plan/footprint.hpp"
+#include "pathctl/world/footprint.hpp"
 
 namespace pathctl {
 namespace sim {

@@ -20,7 +20,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
+#include "pathctl/path/polyline.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/speed/policy.hpp"
 

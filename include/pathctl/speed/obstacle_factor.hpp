@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
 
 namespace pathctl {

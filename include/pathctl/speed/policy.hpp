@@ -20,7 +20,7 @@
 #include <tuple>
 #include <utility>
 
-#include "pathctl/control/common.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"

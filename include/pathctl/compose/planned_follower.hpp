@@ -1,0 +1,130 @@
+// pathctl - PlannedFollower: a local planner and a path follower composed
+// into one controller (thesis section 5.2: global path -> local planner ->
+// path-following control).
+//
+// Every `replan_period` seconds (and whenever there is no plan) the planner
+// plans from the measured pose along the global path among the
+// observation's obstacle points; the follower then follows the local path.
+// The controller reports the progress along the *global* path and returns
+// goal_reached at its end, blocked (with a stop) when the planner finds no
+// valid motion, and fallback while it drives a non-restructured tree path.
+// The workspace is allocated on the first step; replans do not allocate.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "pathctl/core/contract.hpp"
+#include "pathctl/path/polyline.hpp"
+#include "pathctl/plan/local_planner.hpp"
+#include "pathctl/world/obstacle_set.hpp"
+#include "pathctl/speed/goal.hpp"
+
+namespace pathctl {
+
+template <class Planner, class Follower>
+class PlannedFollower {
+ public:
+  using S = typename Follower::S;
+  using Output = typename Follower::Output;
+
+  struct Params {
+    S replan_period{S(0.2)};  ///< [s] (5 Hz)
+    GoalApproach<S> goal{};   ///< end of the global path
+    S goal_distance{S(2)};    ///< the goal counts as reached only this close to the global path [m]
+    /// A goal inside an obstacle within the planning horizon (planner status
+    /// not_found) stops the robot; false: drive the partial path that stops
+    /// short of it (target following, where the goal is a person).
+    bool stop_at_blocked_goal{true};
+    ProjectionParams<S> projection{};
+    bool valid() const noexcept { return all_finite(replan_period, goal_distance) && replan_period > S(0) && goal_distance > S(0) && goal.valid(); }
+  };
+
+  struct State {
+    typename Planner::Workspace ws{};
+    typename Follower::State follower{};
+    ProjectionHint<S> global{};
+    S since_plan{0};
+    bool have_plan{false};
+    Status plan_status{Status::not_found};
+    int replans{0};
+
+    /// Call when the global path was replaced: forget its projection and
+    /// replan at the next step (the workspace is kept).
+    void path_changed() noexcept {
+      global = ProjectionHint<S>{};
+      have_plan = false;
+    }
+  };
+
+  PlannedFollower(Planner planner, Follower follower, Params params = Params{})
+      : planner_(std::move(planner)), follower_(std::move(follower)), p_(params) {}
+
+  const Planner& planner() const noexcept { return planner_; }
+  const Follower& follower() const noexcept { return follower_; }
+  bool valid() const noexcept { return planner_.valid() && follower_.valid() && p_.valid(); }
+
+  template <class Path>
+  Output operator()(const Observation<S>& obs, const Path& global, State& st) const noexcept {
+    const Status pre = detail::precheck(valid(), obs, global);
+    if (pre != Status::ok) return stop_command(obs, pre);
+    const Projection<S> gp = global.project(obs.pose.position(), st.global, p_.projection);
+    const S remaining = std::max(global.length() - gp.s, S(0));
+    if (p_.goal.reached(remaining) && gp.distance < p_.goal_distance) {
+      Output out = stop_command(obs, Status::goal_reached);
+      detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
+      return out;
+    }
+    st.since_plan += obs.dt;
+    if (!st.have_plan || st.since_plan >= p_.replan_period) {
+      const ObstacleSet<S>& obstacles = obs.obstacles ? *obs.obstacles : none_;
+      const S speed = std::hypot(obs.twist.vx, obs.twist.vy);
+      st.plan_status = planner_.plan(obs.pose, speed, global, obstacles, st.ws, &st.global);
+      ++st.replans;
+      st.since_plan = S(0);
+      if (st.plan_status == Status::not_found && !p_.stop_at_blocked_goal) st.plan_status = Status::fallback;
+      if (st.plan_status == Status::ok || st.plan_status == Status::fallback) {
+        st.have_plan = true;
+        st.follower = typename Follower::State{};
+      } else {
+        st.have_plan = false;
+      }
+    }
+    if (!st.have_plan) {
+      Output out = stop_command(obs, st.plan_status == Status::blocked ? Status::blocked : st.plan_status);
+      detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
+      return out;
+    }
+    Output out = follower_(obs, st.ws.path, st.follower);
+    if (out.status == Status::goal_reached) {
+      // The local path ran out before a replan: plan again next step.
+      st.have_plan = false;
+      out.status = Status::ok;
+    }
+    // Progress is measured on the global path.
+    const S v = out.diag.v, w = out.diag.omega, lyap = out.diag.lyapunov;
+    const bool has = out.diag.has_lyapunov;
+    detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
+    out.diag.v = v;
+    out.diag.omega = w;
+    out.diag.lyapunov = lyap;
+    out.diag.has_lyapunov = has;
+    if (out.status == Status::ok && st.plan_status == Status::fallback) out.status = Status::fallback;
+    return out;
+  }
+
+  /// A stop command of the follower's model at the observed pose, with status s.
+  Output stop_command(const Observation<S>& obs, Status s) const noexcept {
+    const auto& m = follower_.model();
+    return detail::safe_output_as<Output>(m, m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0)), s);
+  }
+
+ private:
+  Planner planner_;
+  Follower follower_;
+  Params p_;
+  ObstacleSet<S> none_{};  ///< used when the observation has no obstacle points
+};
+
+}  // namespace pathctl

@@ -1,0 +1,199 @@
+// pathctl - the controller contract (core: below every law, policy,
+// planner and composition; it needs only the core types).
+//
+// A controller C<Model> is a function object:
+//
+//   C::Output out = controller(observation, path, state);  // const, noexcept
+//
+// It holds only its immutable Params and the Model. Everything that evolves
+// (projection hint, virtual target, integrators, filters, estimators) lives
+// in C::State, owned by the caller. A step never allocates, throws or prints,
+// and never returns a non-finite number: bad input gives a Status other than
+// ok and the model's safe command (stop, hold steering).
+#pragma once
+
+#include <cmath>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/status.hpp"
+#include "pathctl/core/types.hpp"
+
+namespace pathctl {
+
+template <class S>
+class ObstacleSet;  // world/obstacle_set.hpp
+
+/// The nearest obstacle as seen from the robot.
+template <class S>
+struct ObstacleObservation {
+  bool valid{false};  ///< false when no obstacle is known
+  S range{0};         ///< distance from the robot's reference point [m]
+  S bearing{0};       ///< direction in the body frame, CCW from +x [rad]
+};
+
+/// A followed target (person, robot).
+template <class S>
+struct TargetObservation {
+  bool valid{false};  ///< false when no target is tracked
+  Pose2<S> pose{};    ///< target pose in the world frame [m, m, rad]
+  S speed{0};         ///< target speed along its heading [m/s]
+};
+
+/// Measured wheel or tread ground speeds (differential and skid-steer drives).
+template <class S>
+struct WheelObservation {
+  bool valid{false};  ///< false when the robot does not report them
+  S left{0};          ///< left wheel/tread speed [m/s]
+  S right{0};         ///< right wheel/tread speed [m/s]
+};
+
+/// What a controller sees each cycle.
+template <class S>
+struct Observation {
+  Pose2<S> pose{};    ///< measured pose of the model's reference point [m, m, rad]
+  Twist2<S> twist{};  ///< measured body twist [m/s, m/s, rad/s]
+  S steering{0};      ///< measured front steering angle, car-like models [rad]
+  S dt{S(0.02)};      ///< time since the previous call [s], > 0
+  ObstacleObservation<S> obstacle{};  ///< nearest obstacle, if any
+  TargetObservation<S> target{};      ///< followed target, if any
+  WheelObservation<S> wheels{};       ///< measured wheel/tread speeds, if any
+  /// Obstacle points in the world frame (built index), for laws that need
+  /// more than the nearest obstacle (Dwa, the local planner); may be null.
+  const ObstacleSet<S>* obstacles{nullptr};
+};
+
+/// Diagnostics of one control step. All values are finite.
+template <class S>
+struct Diagnostics {
+  S s{0};          ///< arc length of the reference point on the path [m]
+  S x_e{0};        ///< along-track error in the path frame [m]
+  S y_e{0};        ///< lateral error, positive left of the path [m]
+  S theta_e{0};    ///< heading error wrap(theta - theta_path) [rad]
+  S kappa{0};      ///< path curvature at s [1/m]
+  S remaining{0};  ///< path length left after s [m]
+  S lyapunov{0};   ///< Lyapunov value where the law has one, else 0
+  bool has_lyapunov{false};  ///< true when `lyapunov` is meaningful
+  S v{0};          ///< commanded forward speed of the reference point [m/s]
+  S omega{0};      ///< commanded yaw rate [rad/s]
+  bool reacquired{false};  ///< the projection fell back to a global search
+};
+
+/// Result of a control step: the model's native command, a Status and
+/// diagnostics.
+template <class Command, class S>
+struct Output {
+  Command command{};        ///< native command, already saturated by the model
+  Status status{Status::ok};  ///< ok, goal_reached, or why the command is a safe stop
+  Diagnostics<S> diag{};    ///< errors and internal values of this step
+};
+
+namespace detail {
+
+/// Validate an observation: finite pose, twist and steering, dt > 0.
+template <class S>
+inline Status check_observation(const Observation<S>& o) noexcept {
+  if (!o.pose.is_finite() || !o.twist.is_finite() || !is_finite(o.steering) ||
+      (o.wheels.valid && !all_finite(o.wheels.left, o.wheels.right))) {
+    return Status::invalid_input;
+  }
+  if (!(is_finite(o.dt) && o.dt > S(0))) {
+    return Status::invalid_input;
+  }
+  return Status::ok;
+}
+
+/// The safe output: the model's stop command and the given status.
+template <class Model, class S = typename Model::Scalar>
+inline Output<typename Model::Command, S> safe_output(const Model& model,
+                                                       const typename Model::State& x,
+                                                       Status status) noexcept {
+  Output<typename Model::Command, S> out;
+  out.command = model.stop(x);
+  out.status = status;
+  return out;
+}
+
+/// The safe output in an output type derived from Output (a law that adds
+/// fields, e.g. accelerations): the added fields keep their defaults.
+template <class Out, class Model>
+inline Out safe_output_as(const Model& model, const typename Model::State& x, Status status) noexcept {
+  Out out;
+  static_cast<Output<typename Model::Command, typename Model::Scalar>&>(out) = safe_output(model, x, status);
+  return out;
+}
+
+template <class S>
+inline bool diagnostics_finite(const Diagnostics<S>& d) noexcept {
+  return all_finite(d.s, d.x_e, d.y_e, d.theta_e, d.kappa, d.remaining, d.lyapunov, d.v, d.omega);
+}
+
+template <class Command>
+inline bool command_finite(const Command& c) noexcept {
+  for (auto v : c.to_array()) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+/// Saturate the command with the model and enforce the no-non-finite rule:
+/// if anything is not finite, replace the output by the safe output with
+/// Status::numerical_error (keeping finite diagnostics where possible).
+template <class Model, class S = typename Model::Scalar>
+inline void finalize(const Model& model, const typename Model::State& x,
+                     Output<typename Model::Command, S>& out) noexcept {
+  out.command = model.saturate(out.command, x);
+  if (!command_finite(out.command) || !diagnostics_finite(out.diag)) {
+    out = safe_output(model, x, Status::numerical_error);
+  }
+}
+
+/// The checks every law makes before it computes anything, in this order:
+/// its own parameters (`valid`), the observation (finite, dt > 0) and a
+/// non-empty path. Returns Status::ok or the status to report together
+/// with the safe output.
+template <class S, class Path>
+inline Status precheck(bool valid, const Observation<S>& obs, const Path& path) noexcept {
+  if (!valid) return Status::invalid_params;
+  if (check_observation(obs) != Status::ok) return Status::invalid_input;
+  if (path.empty()) return Status::empty_path;
+  return Status::ok;
+}
+
+/// The goal output: the model's stop command with Status::goal_reached and
+/// the diagnostics already in `out`, finalized. Returns `out`.
+template <class Model, class S = typename Model::Scalar>
+inline Output<typename Model::Command, S>& stop_at_goal(const Model& model, const typename Model::State& x,
+                                                         Output<typename Model::Command, S>& out) noexcept {
+  out.command = model.stop(x);
+  out.status = Status::goal_reached;
+  finalize(model, x, out);
+  return out;
+}
+
+/// Frenet errors of a pose against a projection (heading error against the
+/// direction of travel: the path heading, or its opposite when reversing).
+/// `Proj` is the path's projection type (Projection<S> for Polyline).
+template <class S, class Proj>
+inline void fill_errors(Diagnostics<S>& d, const Proj& p, const Pose2<S>& pose,
+                        S path_length, Direction dir) noexcept {
+  d.s = p.s;
+  d.x_e = p.along;
+  d.y_e = p.lateral;
+  const S ref = dir == Direction::forward ? p.theta : p.theta + pi<S>();
+  d.theta_e = angle_diff(pose.theta, ref);
+  d.kappa = p.kappa;
+  d.remaining = std::max(path_length - p.s, S(0));
+  d.reacquired = p.reacquired;
+}
+
+/// The pose as the law sees it: unchanged when driving forward; when
+/// reversing, the heading is turned by pi so that a forward law drives the
+/// flipped robot, whose speed is then negated (see docs/concepts.md).
+template <class S>
+inline Pose2<S> driving_pose(const Pose2<S>& pose, Direction dir) noexcept {
+  return dir == Direction::forward ? pose : Pose2<S>{pose.x, pose.y, wrap_angle(pose.theta + pi<S>())};
+}
+
+}  // namespace detail
+}  // namespace pathctl

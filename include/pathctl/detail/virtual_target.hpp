@@ -1,0 +1,97 @@
+// pathctl::detail - the virtual target of the HBZ family and SLPINL
+// (thesis sec. 4.3: the errors are taken at an arc length s that the law
+// advances with s' of eq. 4.15), shared by Hbz, HbzDynamic, HbzFollow and
+// Slpinl.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathctl/core/angles.hpp"
+#include "pathctl/core/contract.hpp"
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/types.hpp"
+#include "pathctl/path/polyline.hpp"
+
+namespace pathctl {
+namespace detail {
+
+/// Errors of a pose in the path frame at arc length s (virtual target):
+/// x_e, y_e, th_e against the direction of travel.
+template <class S>
+struct TargetErrors {
+  PathPoint<S> p;
+  S x_e, y_e, th_e;
+};
+
+template <class S, class Path>
+inline TargetErrors<S> errors_at(const Path& path, S s, Index& hint, const Pose2<S>& drive_pose) noexcept {
+  TargetErrors<S> e;
+  e.p = path.at(s, hint);
+  hint = e.p.segment;
+  const S c = std::cos(e.p.theta), sn = std::sin(e.p.theta);
+  const S dx = drive_pose.x - e.p.x, dy = drive_pose.y - e.p.y;
+  e.x_e = c * dx + sn * dy;
+  e.y_e = -sn * dx + c * dy;
+  e.th_e = angle_diff(drive_pose.theta, e.p.theta);
+  return e;
+}
+
+/// The virtual target of the HBZ and SLPINL laws: arc length s, owned by
+/// the controller state. It starts at the robot's projection and restarts
+/// there when the robot is farther than `reset_distance` from it (start far
+/// away, a localization jump).
+template <class S>
+struct VirtualTarget {
+  bool initialized{false};
+  S s{0};                            ///< arc length [m]
+  Index segment{Polyline<S>::npos};  ///< lookup hint
+  ProjectionHint<S> hint{};          ///< for (re-)initialisation
+
+  /// Errors of `drive` (the pose in the driving frame) at s; `reacquired`
+  /// tells whether s was restarted.
+  template <class Path>
+  TargetErrors<S> errors(const Path& path, const Pose2<S>& measured, const Pose2<S>& drive,
+                         const ProjectionParams<S>& proj, S reset_distance, bool& reacquired) noexcept {
+    reacquired = false;
+    if (!initialized) {
+      s = path.project(measured.position(), hint, proj).s;
+      initialized = true;
+    }
+    s = clamp(s, S(0), path.length());
+    TargetErrors<S> e = errors_at(path, s, segment, drive);
+    if (std::hypot(e.x_e, e.y_e) > reset_distance) {
+      hint = {};
+      s = path.project(measured.position(), hint, proj).s;
+      segment = Polyline<S>::npos;
+      e = errors_at(path, s, segment, drive);
+      reacquired = true;
+    }
+    return e;
+  }
+  /// Advance by s' dt, never beyond the end.
+  template <class Path>
+  void advance(const Path& path, S s_dot, S dt) noexcept {
+    s = std::min(s + s_dot * dt, path.length());
+  }
+};
+
+/// Diagnostics of a virtual-target law: s [m], the errors at s, the path
+/// curvature there [1/m], the length left (L - s - x_e, never negative) [m]
+/// and whether s was restarted. Returns the length left [m].
+template <class S, class Path>
+inline S fill_target_diag(Diagnostics<S>& d, const Path& path, S s, const TargetErrors<S>& e,
+                          bool reacquired) noexcept {
+  d.s = s;
+  d.x_e = e.x_e;
+  d.y_e = e.y_e;
+  d.theta_e = e.th_e;
+  d.kappa = e.p.kappa;
+  d.remaining = std::max(path.length() - s - e.x_e, S(0));
+  d.has_lyapunov = true;
+  d.reacquired = reacquired;
+  return d.remaining;
+}
+
+}  // namespace detail
+}  // namespace pathctl

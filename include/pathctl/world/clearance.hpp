@@ -1,0 +1,47 @@
+// pathctl::detail - free distance along a circular arc among obstacle
+// points: the distance a disc of radius r can travel with constant (v, w)
+// from a pose before it touches a point (eqs. 5.7-5.10 give the arc). Shared
+// by Dwa and PotentialField.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pathctl/core/types.hpp"
+#include "pathctl/world/obstacle_set.hpp"
+
+namespace pathctl {
+namespace detail {
+
+/// Arc length [m] a disc of radius `radius` can travel from `pose` with
+/// constant speed v [m/s] and yaw rate w [rad/s] before it touches a point of
+/// `obstacles`, looking `horizon` metres ahead in steps of `step` metres (the
+/// last free sample counts; `horizon` is returned when the arc is free). For
+/// v = 0 the disc turns on the spot and the distance is its current
+/// clearance (so standing still never scores as "free"). A disc that already
+/// touches (after grazing between samples) may move along arcs that do not
+/// bring it closer than it is: the threshold drops to its current distance.
+template <class S>
+inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& pose, S v, S w, S radius, S horizon,
+                              S step) noexcept {
+  if (obstacles == nullptr || obstacles->empty()) return horizon;
+  const S here = obstacles->distance(pose.position());
+  const S speed = std::abs(v);
+  if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
+  const S r = here < radius ? here - S(1e-3) : radius;
+  if (!(r > S(0))) return S(0);
+  const S kappa = w / speed;
+  const S dir = v >= S(0) ? S(1) : S(-1);
+  S travelled = S(0);
+  for (S d = step; d <= horizon + S(1e-9); d += step) {
+    // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
+    const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
+    if (obstacles->any_within(p.position(), r)) return travelled;
+    travelled = d;
+  }
+  return horizon;
+}
+
+}  // namespace detail
+}  // namespace pathctl

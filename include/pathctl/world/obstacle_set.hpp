@@ -1,0 +1,289 @@
+// pathctl - ObstacleSet: obstacle points (a laser scan, or a point cloud
+// flattened to 2-D) with a uniform-grid spatial index for nearest-obstacle,
+// radius and footprint queries.
+//
+// Usage per cycle: clear(), add() every point, build(). reserve() allocates
+// once; after that a rebuild never allocates: points beyond the reserved
+// capacity are dropped and counted (overflow()), and the grid grows its cell
+// size instead of its cell count when the points spread out. Non-finite
+// points are rejected and counted. Moving obstacles are new points each
+// cycle.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "pathctl/core/scalar.hpp"
+#include "pathctl/core/types.hpp"
+#include "pathctl/world/footprint.hpp"
+
+namespace pathctl {
+
+template <class S>
+class ObstacleSet {
+ public:
+  /// An empty set; call reserve() before use in a control loop.
+  ObstacleSet() = default;
+
+  /// Allocate for up to `max_points` points and `max_cells` grid cells;
+  /// `cell_size` [m] is the preferred cell edge (grown when needed).
+  void reserve(std::size_t max_points, std::size_t max_cells = 4096, S cell_size = S(0.25)) {
+    pts_.reserve(max_points);
+    order_.resize(max_points);
+    cell_of_.resize(max_points);
+    max_cells_ = std::max<std::size_t>(max_cells, 1);
+    start_.resize(max_cells_ + 1);
+    cell_pref_ = cell_size > S(0) && is_finite(cell_size) ? cell_size : S(0.25);
+    capacity_ = max_points;
+  }
+
+  /// Remove all points (keeps the memory).
+  void clear() noexcept {
+    pts_.clear();
+    dropped_ = rejected_ = 0;
+    built_ = false;
+  }
+
+  /// Add a point [m]; false when it is non-finite or the capacity is full.
+  bool add(const Vec2<S>& p) noexcept {
+    if (!all_finite(p.x, p.y)) {
+      ++rejected_;
+      return false;
+    }
+    if (pts_.size() >= capacity_) {
+      ++dropped_;
+      return false;
+    }
+    pts_.push_back(p);  // within the reserved capacity: no allocation
+    built_ = false;
+    return true;
+  }
+
+  /// Build the index over the points added since clear().
+  void build() noexcept {
+    built_ = true;
+    const std::size_t n = pts_.size();
+    if (n == 0) {
+      nx_ = ny_ = 0;
+      return;
+    }
+    S xmin = pts_[0].x, xmax = xmin, ymin = pts_[0].y, ymax = ymin;
+    for (const auto& p : pts_) {
+      xmin = std::min(xmin, p.x);
+      xmax = std::max(xmax, p.x);
+      ymin = std::min(ymin, p.y);
+      ymax = std::max(ymax, p.y);
+    }
+    // Grid size in floating point first: points spread over more than the
+    // integer range (or the scalar's) must not overflow the cell counts.
+    const S ex = xmax - xmin, ey = ymax - ymin;
+    cell_ = cell_pref_;
+    if (!(is_finite(ex) && is_finite(ey))) {
+      cell_ = std::numeric_limits<S>::max();
+      nx_ = ny_ = 1;
+    } else {
+      for (;;) {
+        const S fx = std::floor(ex / cell_) + S(1), fy = std::floor(ey / cell_) + S(1);
+        if (fx * fy <= S(max_cells_)) {
+          nx_ = static_cast<std::size_t>(fx);
+          ny_ = static_cast<std::size_t>(fy);
+          break;
+        }
+        cell_ *= S(2);
+        if (!is_finite(cell_)) {
+          cell_ = std::numeric_limits<S>::max();
+          nx_ = ny_ = 1;
+          break;
+        }
+      }
+    }
+    x0_ = xmin;
+    y0_ = ymin;
+    const std::size_t cells = nx_ * ny_;
+    std::fill(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells + 1), std::size_t(0));
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t c = cell_index(pts_[i]);
+      cell_of_[i] = c;
+      ++start_[c + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    // Counting sort into order_ (start_ shifted back afterwards).
+    for (std::size_t i = 0; i < n; ++i) order_[start_[cell_of_[i]]++] = i;
+    for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
+    start_[0] = 0;
+  }
+
+  std::size_t size() const noexcept { return pts_.size(); }
+  bool empty() const noexcept { return pts_.empty(); }
+  const Vec2<S>& point(std::size_t i) const noexcept { return pts_[i]; }
+  /// Points dropped because the capacity was full (since clear()).
+  std::size_t overflow() const noexcept { return dropped_; }
+  /// Non-finite points rejected (since clear()).
+  std::size_t rejected() const noexcept { return rejected_; }
+  /// Cell edge in use [m].
+  S cell_size() const noexcept { return cell_; }
+
+  /// Nearest point to q within `max_range` [m]: its index, or npos. The
+  /// search visits rings of cells outwards and stops once the ring is
+  /// farther than the best distance.
+  std::size_t nearest(const Vec2<S>& q, S max_range = std::numeric_limits<S>::max(),
+                      S* distance_out = nullptr) const noexcept {
+    std::size_t best = npos;
+    S best_d2 = max_range < std::numeric_limits<S>::max() ? max_range * max_range : std::numeric_limits<S>::max();
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y)) return npos;
+    const long cx = cell_coord(q.x, x0_), cy = cell_coord(q.y, y0_);
+    const long gx = static_cast<long>(nx_) - 1, gy = static_cast<long>(ny_) - 1;
+    // Start at the first ring that touches the grid; stop past its far side.
+    const long r0 = std::max({0L, -cx, cx - gx, -cy, cy - gy});
+    const long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
+    auto consider_point = [&](std::size_t i) {
+      const S d2 = (pts_[i] - q).squared_norm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    };
+    // A cell is searched only when its box is nearer than the best so far.
+    auto consider_cell = [&](long ix, long iy) {
+      const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+      if (start_[cell] == start_[cell + 1]) return;
+      const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
+      const S dx = std::max({ax - q.x, q.x - (ax + cell_), S(0)});
+      const S dy = std::max({ay - q.y, q.y - (ay + cell_), S(0)});
+      if (dx * dx + dy * dy < best_d2) visit_cell(ix, iy, consider_point);
+    };
+    for (long r = r0; r <= r1; ++r) {
+      // Cells of ring r are at least (r - 1) cell edges from q.
+      const S ring_min = S(std::max(0L, r - 1)) * cell_;
+      if (ring_min * ring_min > best_d2) break;
+      if (r == 0) {
+        visit_cell(cx, cy, consider_point);
+        continue;
+      }
+      // Only the part of the ring inside the grid is visited.
+      const long xa = std::max(cx - r, 0L), xb = std::min(cx + r, gx);
+      const long ya = std::max(cy - r + 1, 0L), yb = std::min(cy + r - 1, gy);
+      for (long ix = xa; ix <= xb; ++ix) {  // bottom and top rows
+        if (cy - r >= 0) consider_cell(ix, cy - r);
+        if (cy + r <= gy) consider_cell(ix, cy + r);
+      }
+      for (long iy = ya; iy <= yb; ++iy) {  // left and right columns
+        if (cx - r >= 0) consider_cell(cx - r, iy);
+        if (cx + r <= gx) consider_cell(cx + r, iy);
+      }
+    }
+    if (distance_out) *distance_out = best == npos ? std::numeric_limits<S>::max() : std::sqrt(best_d2);
+    return best;
+  }
+
+  /// Distance from q to the nearest point [m] (max() when there is none).
+  S distance(const Vec2<S>& q) const noexcept {
+    S d = std::numeric_limits<S>::max();
+    (void)nearest(q, std::numeric_limits<S>::max(), &d);
+    return d;
+  }
+
+  /// Call f(index) for every point within radius r of q.
+  template <class F>
+  void for_each_within(const Vec2<S>& q, S r, F f) const noexcept {
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
+    const long x0 = cell_coord(q.x - r, x0_), x1 = cell_coord(q.x + r, x0_);
+    const long y0 = cell_coord(q.y - r, y0_), y1 = cell_coord(q.y + r, y0_);
+    const S r2 = r * r;
+    for (long iy = y0; iy <= y1; ++iy) {
+      for (long ix = x0; ix <= x1; ++ix) {
+        visit_cell(ix, iy, [&](std::size_t i) {
+          if ((pts_[i] - q).squared_norm() <= r2) f(i);
+        });
+      }
+    }
+  }
+
+  /// True when any point lies within radius r of q.
+  bool any_within(const Vec2<S>& q, S r) const noexcept {
+    bool hit = false;
+    for_each_within(q, r, [&](std::size_t) { hit = true; });
+    return hit;
+  }
+
+  /// Smallest signed distance from the footprint at `pose` (speed-scaled
+  /// front margin at `speed`) to the points [m]: negative inside. Points
+  /// farther than `horizon` [m] beyond the footprint's bounding radius are
+  /// not considered (then max() is returned).
+  S clearance(const Footprint<S>& fp, const Pose2<S>& pose, S speed = S(0), S horizon = S(2)) const noexcept {
+    S best = std::numeric_limits<S>::max();
+    const auto b = fp.bounds(speed);
+    const S reach = std::max({std::hypot(b[0], b[2]), std::hypot(b[1], b[3]), std::hypot(b[0], b[3]),
+                              std::hypot(b[1], b[2])});
+    for_each_within(pose.position(), reach + horizon, [&](std::size_t i) {
+      best = std::min(best, fp.signed_distance(pose, pts_[i], speed));
+    });
+    return best;
+  }
+
+  /// True when a point lies inside (or on) the footprint at `pose`.
+  /// Cost grows with the number of cells the rectangle covers, not with the
+  /// number of points: a non-empty cell entirely inside the rectangle is a
+  /// hit without looking at its points, and only cells on the rectangle's
+  /// outline are searched point by point (stopping at the first hit).
+  bool collides(const Footprint<S>& fp, const Pose2<S>& pose, S speed = S(0)) const noexcept {
+    if (!built_ || pts_.empty() || !pose.is_finite()) return false;
+    const auto b = fp.bounds(speed);
+    const S c = std::cos(pose.theta), s = std::sin(pose.theta);
+    // Rectangle centre and half sizes in the world / body frame.
+    const S bx = (b[0] + b[1]) / S(2), by = (b[2] + b[3]) / S(2);
+    const S hx = (b[1] - b[0]) / S(2), hy = (b[3] - b[2]) / S(2);
+    const Vec2<S> ctr{pose.x + c * bx - s * by, pose.y + s * bx + c * by};
+    const S ex = std::abs(c) * hx + std::abs(s) * hy, ey = std::abs(s) * hx + std::abs(c) * hy;  // AABB half sizes
+    auto inside = [&](const Vec2<S>& p) {
+      const S dx = p.x - ctr.x, dy = p.y - ctr.y;
+      return std::abs(c * dx + s * dy) <= hx && std::abs(-s * dx + c * dy) <= hy;
+    };
+    const long x0 = std::max(0L, cell_coord(ctr.x - ex, x0_)), x1 = std::min(static_cast<long>(nx_) - 1, cell_coord(ctr.x + ex, x0_));
+    const long y0 = std::max(0L, cell_coord(ctr.y - ey, y0_)), y1 = std::min(static_cast<long>(ny_) - 1, cell_coord(ctr.y + ey, y0_));
+    for (long iy = y0; iy <= y1; ++iy) {
+      for (long ix = x0; ix <= x1; ++ix) {
+        const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+        if (start_[cell] == start_[cell + 1]) continue;
+        const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
+        const int corners_in = int(inside({ax, ay})) + int(inside({ax + cell_, ay})) + int(inside({ax, ay + cell_})) +
+                               int(inside({ax + cell_, ay + cell_}));
+        if (corners_in == 4) return true;  // the rectangle is convex: the whole cell is inside
+        for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) {
+          if (inside(pts_[order_[k]])) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+ private:
+  long cell_coord(S v, S origin) const noexcept {
+    const S c = std::floor((v - origin) / cell_);
+    return c > S(1e9) ? 1000000000L : (c < S(-1e9) ? -1000000000L : static_cast<long>(c));
+  }
+  std::size_t cell_index(const Vec2<S>& p) const noexcept {
+    const long ix = std::min(static_cast<long>(nx_) - 1, std::max(0L, cell_coord(p.x, x0_)));
+    const long iy = std::min(static_cast<long>(ny_) - 1, std::max(0L, cell_coord(p.y, y0_)));
+    return static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+  }
+  template <class F>
+  void visit_cell(long ix, long iy, F&& f) const noexcept {
+    if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_)) return;
+    const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+    for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
+  }
+
+  std::vector<Vec2<S>> pts_;
+  std::vector<std::size_t> order_, cell_of_, start_;
+  std::size_t capacity_{0}, max_cells_{1}, nx_{0}, ny_{0};
+  std::size_t dropped_{0}, rejected_{0};
+  S cell_pref_{S(0.25)}, cell_{S(0.25)}, x0_{0}, y0_{0};
+  bool built_{false};
+};
+
+}  // namespace pathctl

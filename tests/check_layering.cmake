@@ -1,0 +1,102 @@
+# SPDX-License-Identifier: MIT
+# The layer check of docs/concepts.md: the folders of include/pathctl/ in
+# data-flow order, bottom-up,
+#   core path model world estimate speed control plan compose sim
+# A header includes only headers of its own folder, of folders below it in
+# that list, and detail/. A detail/ header sits at the highest folder it
+# includes, so a header may include it only from that folder or above.
+# Forwarding headers (marked `pathctl-forwarding-header`) are exempt.
+#
+# Run: cmake -DPATHCTL_INCLUDE_DIR=<repo>/include -P check_layering.cmake
+# Fails (FATAL_ERROR) naming every offending include.
+if(NOT PATHCTL_INCLUDE_DIR)
+  message(FATAL_ERROR "check_layering: set -DPATHCTL_INCLUDE_DIR")
+endif()
+set(_layers core path model world estimate speed control plan compose sim)
+get_filename_component(_root "${PATHCTL_INCLUDE_DIR}/pathctl" ABSOLUTE)
+
+function(_rank folder out)
+  list(FIND _layers "${folder}" r)
+  set(${out} ${r} PARENT_SCOPE)
+endfunction()
+
+file(GLOB_RECURSE _all RELATIVE "${_root}" "${_root}/*.hpp")
+set(_headers "")
+foreach(h IN LISTS _all)
+  if(h MATCHES "/")
+    list(APPEND _headers "${h}")
+  endif()
+endforeach()
+set(_errors "")
+
+# Rank of each detail/ header: the highest rank among what it includes
+# (detail headers including detail headers resolved by iterating).
+set(_detail_headers "")
+foreach(h IN LISTS _headers)
+  if(h MATCHES "^detail/")
+    list(APPEND _detail_headers "${h}")
+    set(_drank_${h} 0)
+  endif()
+endforeach()
+foreach(_pass RANGE 4)
+  foreach(h IN LISTS _detail_headers)
+    file(STRINGS "${_root}/${h}" _incs REGEX "^#include \"pathctl/")
+    foreach(line IN LISTS _incs)
+      string(REGEX REPLACE "^#include \"pathctl/([^\"]+)\".*" "\\1" inc "${line}")
+      string(REGEX REPLACE "/.*" "" folder "${inc}")
+      if(folder STREQUAL "detail")
+        set(r ${_drank_${inc}})
+      else()
+        _rank("${folder}" r)
+      endif()
+      if(r GREATER ${_drank_${h}})
+        set(_drank_${h} ${r})
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+foreach(h IN LISTS _headers)
+  file(READ "${_root}/${h}" _text)
+  if(_text MATCHES "pathctl-forwarding-header")
+    continue()
+  endif()
+  string(REGEX REPLACE "/.*" "" own "${h}")
+  if(own STREQUAL "detail")
+    continue()  # ranked above by what it includes
+  endif()
+  _rank("${own}" own_rank)
+  if(own_rank LESS 0)
+    string(APPEND _errors "  ${h}: folder '${own}' is not in the documented order\n")
+    continue()
+  endif()
+  file(STRINGS "${_root}/${h}" _incs REGEX "^#include \"pathctl/")
+  foreach(line IN LISTS _incs)
+    string(REGEX REPLACE "^#include \"pathctl/([^\"]+)\".*" "\\1" inc "${line}")
+    if(inc STREQUAL "version.hpp")
+      continue()
+    endif()
+    string(REGEX REPLACE "/.*" "" folder "${inc}")
+    if(folder STREQUAL "detail")
+      set(r ${_drank_${inc}})
+      if(NOT DEFINED _drank_${inc})
+        string(APPEND _errors "  ${h}: includes missing ${inc}\n")
+        continue()
+      endif()
+    else()
+      _rank("${folder}" r)
+    endif()
+    if(r LESS 0 OR r GREATER own_rank)
+      string(APPEND _errors "  ${h} (${own}) includes ${inc}: a folder above it\n")
+    endif()
+  endforeach()
+endforeach()
+
+list(LENGTH _headers _n)
+if(_n LESS 10)
+  message(FATAL_ERROR "check_layering: found only ${_n} headers under ${_root}")
+endif()
+if(_errors)
+  message(FATAL_ERROR "check_layering: includes that run back up the layer order:\n${_errors}")
+endif()
+message(STATUS "check_layering: ${_n} headers, every include runs down the layer order")
