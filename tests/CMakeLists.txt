@@ -71,6 +71,7 @@ pathctl_add_test(test_local_planner plan/test_local_planner.cpp)
 pathctl_add_test(test_global_planners plan/test_global_planners.cpp)
 pathctl_add_test(test_planned_follower compose/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)
+pathctl_add_test(test_hardening test_hardening.cpp)
 
 # libFuzzer targets (clang only): the calibration CSV reader and fit, and the
 # planners on arbitrary numbers. Not part of the test command; run e.g.

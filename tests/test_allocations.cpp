@@ -180,3 +180,44 @@ TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][
   REQUIRE(allocs == 0);
   REQUIRE(st.replans > 10);
 }
+
+// Issue 15.7: when the first steps fail their precheck (dt = 0 here), the
+// first valid step must not be the one that allocates the planner's
+// workspace. The first call reserves it whatever its outcome; reserve()
+// does it explicitly.
+TEMPLATE_TEST_CASE("PlannedFollower allocates nothing after its first call, even when that call is rejected",
+                   "[alloc][planned][issue15]", float, double) {
+  using S = TestType;
+  const auto global = shapes::oval<S>(S(10), S(3)).value();
+  ObstacleSet<S> set;
+  set.reserve(64);
+  set.add({S(4), S(0.2)});
+  set.build();
+  using Composite = PlannedFollower<LocalPlanner<SkidSteer<S>>, Hbz<SkidSteer<S>>>;
+  const Composite c(LocalPlanner<SkidSteer<S>>{}, Hbz<SkidSteer<S>>{});
+  for (bool explicit_reserve : {false, true}) {
+    typename Composite::State st;
+    if (explicit_reserve) c.reserve(st);
+    SkidSteer<S> m;
+    auto x = m.make_state(Pose2<S>{0, S(-3), 0});
+    long allocs = 0;
+    for (int k = 0; k < 200; ++k) {
+      Observation<S> o;
+      o.pose = x.pose;
+      o.obstacles = &set;
+      o.dt = k < 3 ? S(0) : S(0.02);  // three rejected calls first
+      if (k == (explicit_reserve ? 0 : 1)) {
+        g_allocations = 0;
+        g_counting = true;
+      }
+      const auto out = c(o, global, st);
+      if (k < 3) REQUIRE(out.status == Status::invalid_input);
+      x = m.integrate(x, out.command, S(0.02));
+    }
+    g_counting = false;
+    allocs = g_allocations.load();
+    INFO("explicit reserve: " << explicit_reserve);
+    REQUIRE(allocs == 0);
+    REQUIRE(st.replans > 5);
+  }
+}

@@ -8,7 +8,10 @@
 // The controller reports the progress along the *global* path and returns
 // goal_reached at its end, blocked (with a stop) when the planner finds no
 // valid motion, and fallback while it drives a non-restructured tree path.
-// The workspace is allocated on the first step; replans do not allocate.
+// The planner's workspace is allocated by reserve(state), or else by the
+// first call whatever its outcome (even one rejected for bad input), so no
+// later step allocates. A global path with another identity
+// (Polyline::id()) than the one planned on triggers a replan.
 #pragma once
 
 #include <algorithm>
@@ -49,6 +52,7 @@ class PlannedFollower {
     bool have_plan{false};
     Status plan_status{Status::not_found};
     int replans{0};
+    bool reserved{false};  ///< the workspace has its capacity (reserve())
 
     /// Call when the global path was replaced: forget its projection and
     /// replan at the next step (the workspace is kept).
@@ -65,10 +69,19 @@ class PlannedFollower {
   const Follower& follower() const noexcept { return follower_; }
   bool valid() const noexcept { return planner_.valid() && follower_.valid() && p_.valid(); }
 
+  /// Give `st` the planner's working memory: the one call that allocates.
+  /// operator() calls it itself on its first call if it was not called.
+  void reserve(State& st) const {
+    st.ws.reserve(planner_.params());
+    st.reserved = true;
+  }
+
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& global, State& st) const noexcept {
-    const Status pre = detail::precheck(valid(), obs, global);
+    if (!st.reserved && planner_.valid()) reserve(st);  // first call only, before any check
+    const Status pre = detail::precheck(valid(), obs, global, follower_.model());
     if (pre != Status::ok) return stop_command(obs, pre);
+    if (detail::path_changed(st.global.path, global)) st.have_plan = false;  // planned on another path
     const Projection<S> gp = global.project(obs.pose.position(), st.global, p_.projection);
     const S remaining = std::max(global.length() - gp.s, S(0));
     if (p_.goal.reached(remaining) && gp.distance < p_.goal_distance) {

@@ -82,7 +82,10 @@ class TargetFollower {
   /// invalid_params / invalid_input with a stop.
   Output operator()(const Observation<S>& obs, State& st) const {
     if (!valid()) return inner_.stop_command(obs, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return inner_.stop_command(obs, Status::invalid_input);
+    if (detail::check_observation(obs) != Status::ok ||
+        detail::check_magnitudes(obs, inner_.follower().model()) != Status::ok) {
+      return inner_.stop_command(obs, Status::invalid_input);
+    }
     const bool target = obs.target.valid && obs.target.pose.is_finite() && is_finite(obs.target.speed);
     filter_scan(obs, target, st);
     st.since_global += obs.dt;

@@ -82,10 +82,14 @@ class AckermannPid {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
+    if (detail::path_changed(st.hint.path, path)) {  // the waypoint memory belongs to another path
+      st.s_next = S(-1);
+      st.segment = Polyline<S>::npos;
+    }
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
@@ -124,6 +128,7 @@ class AckermannPid {
     const S e = -(p_.k1 * e_f + p_.k2 * e_r) + angle_diff(theta_t, pred.theta);  // eq. 6.22
     // PID on e with the derivative on the error (the "measurement" is -e).
     const S phi_drive = pid_.update(e, -e, obs.dt, st.pid);
+    if (st.pid.fault) return detail::safe_output(model_, x, Status::numerical_error);  // state was reset
     const S phi = fwd ? phi_drive : -phi_drive;
     out.command = {sgn * v, phi};
     out.diag.v = sgn * v;

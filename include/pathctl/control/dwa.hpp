@@ -78,7 +78,9 @@ class Dwa {
              brake_w > S(0) && window_time > S(0) && samples_v >= 2 && samples_w >= 3 && samples_v <= 101 &&
              samples_w <= 201 && horizon > S(0) && rollout_step > S(0) && heading_time > S(0) && dist_max > S(0) &&
              alpha >= S(0) && beta >= S(0) && gamma >= S(0) && alpha + beta + gamma > S(0) && aim_distance > S(0) &&
-             footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) && goal.valid();
+             footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) && goal.valid() &&
+             // Bounded work per step: at most 10,000 samples per rollout.
+             horizon <= S(100) && horizon / rollout_step <= S(10000);
     }
   };
 
@@ -113,7 +115,7 @@ class Dwa {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;

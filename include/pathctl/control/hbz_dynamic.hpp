@@ -101,7 +101,7 @@ class HbzDynamic {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
@@ -171,7 +171,9 @@ class HbzDynamic {
     const S w_dot_c = clamp(w_dot, -p_.max_omega_dot, p_.max_omega_dot);
 
     // Integrate: desired-speed filter, virtual target, velocity commands.
-    st.v_d += v_d_dot * obs.dt;
+    // The filter is integrated exactly (v_d -> v_target with time constant
+    // tau_d), so no accepted dt can overshoot; v_d stays within [0, V_m].
+    st.v_d = clamp(v_target + (st.v_d - v_target) * std::exp(-obs.dt / p_.tau_d), S(0), v_m);
     st.target.advance(path, s_dot, obs.dt);
     st.v_cmd = clamp(v + v_dot_c * obs.dt, S(0), v_m);
     st.w_cmd = clamp(w + w_dot_c * obs.dt, -p_.max_omega, p_.max_omega);

@@ -84,7 +84,8 @@ class HbzFollow {
   Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok || !is_finite(desired) || !(desired > S(0))) {
+    if (detail::check_observation(obs) != Status::ok || detail::check_magnitudes(obs, model_) != Status::ok ||
+        !is_finite(desired) || !(desired > S(0))) {
       return detail::safe_output(model_, x, Status::invalid_input);
     }
     if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);

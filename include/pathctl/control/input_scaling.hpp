@@ -148,7 +148,7 @@ class InputScaling {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;

@@ -90,7 +90,8 @@ class Ofc {
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
-    if (detail::check_observation(obs) != Status::ok) return detail::safe_output(model_, x, Status::invalid_input);
+    if (detail::check_observation(obs) != Status::ok || detail::check_magnitudes(obs, model_) != Status::ok)
+      return detail::safe_output(model_, x, Status::invalid_input);
     Output out;
     Vec2<S> M{};
     S object_speed = S(0);
@@ -122,6 +123,7 @@ class Ofc {
     const S w = clamp(pid_angle().update(e_angle, -e_angle, obs.dt, st.angle), -p_.max_omega, p_.max_omega);
     S v = (p_.target_speed_feedforward || p_.mode == Mode::path ? object_speed : S(0));
     if (p_.mode == Mode::target) v += pid_dist().update(e_dist, -e_dist, obs.dt, st.dist);
+    if (st.angle.fault || st.dist.fault) return detail::safe_output(model_, x, Status::numerical_error);
     v = clamp(v, p_.allow_reverse ? -p_.max_speed : S(0), std::min(p_.max_speed, model_.max_speed()));
     if constexpr (steered) {
       out.command = std::abs(v) > tiny<S>() ? model_.from_curvature(v, w / v, x) : model_.stop(x);

@@ -95,7 +95,7 @@ class OrthExp {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
@@ -132,6 +132,7 @@ class OrthExp {
       const S e = angle_diff(phi_c + pr.theta, drive.theta);
       if constexpr (steered) {
         S phi = pid_.update(e, -e, obs.dt, st.pid);
+        if (st.pid.fault) return detail::safe_output(model_, x, Status::numerical_error);  // state was reset
         if constexpr (std::is_same<Model, BiSteer<S>>::value) phi /= S(2);  // phi = phi_f - phi_r = 2 phi_f
         if (!fwd) phi = -phi;
         out.command = {sgn * v, phi};

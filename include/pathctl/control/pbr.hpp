@@ -82,7 +82,7 @@ class Pbr {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     // EKF: predict with the treads of the last period, correct with the pose.

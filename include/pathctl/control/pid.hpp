@@ -10,16 +10,22 @@
 //    clamped to [i_min, i_max];
 //  * output limits [out_min, out_max].
 // The state is explicit and caller-owned; the first update initialises the
-// derivative memory (no derivative kick on start).
+// derivative memory (no derivative kick on start). An update with invalid
+// parameters, non-finite input or dt outside [dt_min, dt_max] returns 0 and
+// leaves the state as it was; a state that is not finite (set from outside,
+// or overflowed) is reset and the update reports it in State::fault.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
 
 namespace pathctl {
 
+/// The scalar PID primitive (see the file comment); output in the unit of
+/// the output limits, dt in seconds.
 template <class S>
 class Pid {
  public:
@@ -39,15 +45,21 @@ class Pid {
              tau_d >= S(0) && out_min < out_max && i_min <= i_max;
     }
   };
+  /// Caller-owned state of one PID channel.
   struct State {
-    S integral{0};      ///< integral of the error
+    S integral{0};      ///< integral of the error [error unit x s]
     S prev{0};          ///< previous measurement (or error)
-    S d_filtered{0};    ///< filtered derivative
-    bool initialized{false};
+    S d_filtered{0};    ///< filtered derivative [error unit / s]
+    bool initialized{false};  ///< false until the first update
+    bool fault{false};  ///< the last update found a non-finite state and reset it
   };
 
-  explicit Pid(Params p = Params{}) noexcept : p_(p) {}
+  /// A PID with the given parameters (checked by valid()).
+  explicit Pid(Params p = Params{}) noexcept : p_(p), valid_(p.valid()) {}
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// True when the parameters passed validation; an invalid Pid outputs 0.
+  bool valid() const noexcept { return valid_; }
 
   /// One update with setpoint and measurement over dt [s] (> 0). Returns the
   /// saturated output; non-finite input returns 0 and leaves the state.
@@ -58,8 +70,9 @@ class Pid {
   /// One update from an error that the caller computed (for example a
   /// wrapped angle difference) and the measurement used for the derivative.
   S update(S error, S measurement, S dt, State& st) const noexcept {
-    if (!all_finite(error, measurement, dt) || !(dt > S(0))) return S(0);
+    if (!valid_ || !all_finite(error, measurement) || !(dt >= dt_min<S>() && dt <= dt_max<S>())) return S(0);
     const S src = p_.derivative_on_measurement ? measurement : error;
+    st.fault = false;
     if (!st.initialized) {
       st.prev = src;
       st.d_filtered = S(0);
@@ -76,11 +89,18 @@ class Pid {
     const S u_new = unsat_no_i + p_.ki * i_new;
     const bool high = u_new > p_.out_max, low = u_new < p_.out_min;
     if (!(high && error > S(0)) && !(low && error < S(0))) st.integral = i_new;
-    return clamp(unsat_no_i + p_.ki * st.integral, p_.out_min, p_.out_max);
+    const S u = unsat_no_i + p_.ki * st.integral;
+    if (!all_finite(u, st.integral, st.d_filtered)) {  // overflow: reset, report
+      st = State{};
+      st.fault = true;
+      return S(0);
+    }
+    return clamp(u, p_.out_min, p_.out_max);
   }
 
  private:
   Params p_;
+  bool valid_;
 };
 
 }  // namespace pathctl

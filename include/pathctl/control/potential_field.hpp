@@ -56,7 +56,7 @@ class PotentialField {
       return all_finite(k_att, k_rep, rho0, goal_distance, speed, k_heading, max_omega, brake, horizon) &&
              k_att > S(0) && k_rep >= S(0) && rho0 > S(0) && goal_distance > S(0) && speed > S(0) &&
              k_heading > S(0) && max_omega > S(0) && brake > S(0) && horizon > S(0) && footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) &&
-             goal.valid();
+             goal.valid() && horizon <= S(100);  // bounded rollout: at most 1,000 samples of 0.1 m
     }
   };
 
@@ -77,7 +77,7 @@ class PotentialField {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;

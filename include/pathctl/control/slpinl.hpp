@@ -72,7 +72,7 @@ class Slpinl {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
-    const Status pre = detail::precheck(valid_, obs, path);
+    const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);

@@ -88,16 +88,60 @@ struct Output {
   Diagnostics<S> diag{};    ///< errors and internal values of this step
 };
 
+/// Smallest accepted Observation::dt [s]. A shorter step (a denormal, a
+/// repeated timestamp) would turn a difference quotient into a huge or
+/// non-finite number; it is rejected with Status::invalid_input.
+template <class S>
+constexpr S dt_min() noexcept {
+  return S(1e-5);
+}
+
+/// Largest accepted Observation::dt [s]. A longer gap means the loop stalled
+/// and every integrated state is stale; the step is rejected with
+/// Status::invalid_input (safe stop, state untouched) and the next regular
+/// step resumes.
+template <class S>
+constexpr S dt_max() noexcept {
+  return S(10);
+}
+
+/// A measured speed this many times the model's limit (or a yaw rate this
+/// many times max(1 rad/s, the model's limit)) is a sensor fault, not motion:
+/// Status::invalid_input.
+template <class S>
+constexpr S sensor_fault_factor() noexcept {
+  return S(1000);
+}
+
 namespace detail {
 
-/// Validate an observation: finite pose, twist and steering, dt > 0.
+/// Validate an observation: finite pose, twist, steering and wheel speeds,
+/// |steering| <= pi, dt in [dt_min, dt_max].
 template <class S>
 inline Status check_observation(const Observation<S>& o) noexcept {
   if (!o.pose.is_finite() || !o.twist.is_finite() || !is_finite(o.steering) ||
       (o.wheels.valid && !all_finite(o.wheels.left, o.wheels.right))) {
     return Status::invalid_input;
   }
-  if (!(is_finite(o.dt) && o.dt > S(0))) {
+  if (!(std::abs(o.steering) <= pi<S>())) return Status::invalid_input;
+  if (!(o.dt >= dt_min<S>() && o.dt <= dt_max<S>())) {
+    return Status::invalid_input;
+  }
+  return Status::ok;
+}
+
+/// Validate the magnitudes of an observation against a model's limits
+/// (sensor_fault_factor): a speed of 1e308 m/s is finite but not a
+/// measurement, and it would overflow whatever is sized from it.
+template <class S, class Model>
+inline Status check_magnitudes(const Observation<S>& o, const Model& model) noexcept {
+  const S k = sensor_fault_factor<S>();
+  const S v_lim = k * model.max_speed();
+  const S w_lim = k * std::max(S(1), model.max_omega());
+  if (!(std::abs(o.twist.vx) <= v_lim && std::abs(o.twist.vy) <= v_lim && std::abs(o.twist.omega) <= w_lim)) {
+    return Status::invalid_input;
+  }
+  if (o.wheels.valid && !(std::abs(o.wheels.left) <= v_lim && std::abs(o.wheels.right) <= v_lim)) {
     return Status::invalid_input;
   }
   return Status::ok;
@@ -149,13 +193,15 @@ inline void finalize(const Model& model, const typename Model::State& x,
 }
 
 /// The checks every law makes before it computes anything, in this order:
-/// its own parameters (`valid`), the observation (finite, dt > 0) and a
-/// non-empty path. Returns Status::ok or the status to report together
-/// with the safe output.
-template <class S, class Path>
-inline Status precheck(bool valid, const Observation<S>& obs, const Path& path) noexcept {
+/// its own parameters and model (`valid`), the observation (finite, dt in
+/// [dt_min, dt_max], magnitudes within sensor_fault_factor of the model's
+/// limits) and a non-empty path. Returns Status::ok or the status to report
+/// together with the safe output.
+template <class S, class Path, class Model>
+inline Status precheck(bool valid, const Observation<S>& obs, const Path& path, const Model& model) noexcept {
   if (!valid) return Status::invalid_params;
   if (check_observation(obs) != Status::ok) return Status::invalid_input;
+  if (check_magnitudes(obs, model) != Status::ok) return Status::invalid_input;
   if (path.empty()) return Status::empty_path;
   return Status::ok;
 }

@@ -40,13 +40,15 @@ inline TargetErrors<S> errors_at(const Path& path, S s, Index& hint, const Pose2
 /// The virtual target of the HBZ and SLPINL laws: arc length s, owned by
 /// the controller state. It starts at the robot's projection and restarts
 /// there when the robot is farther than `reset_distance` from it (start far
-/// away, a localization jump).
+/// away, a localization jump) or when the state is used on a path with
+/// another identity (Polyline::id()).
 template <class S>
 struct VirtualTarget {
   bool initialized{false};
   S s{0};                            ///< arc length [m]
   Index segment{Polyline<S>::npos};  ///< lookup hint
   ProjectionHint<S> hint{};          ///< for (re-)initialisation
+  std::uint64_t on_path{0};          ///< identity of the path s belongs to (0: none yet)
 
   /// Errors of `drive` (the pose in the driving frame) at s; `reacquired`
   /// tells whether s was restarted.
@@ -54,9 +56,17 @@ struct VirtualTarget {
   TargetErrors<S> errors(const Path& path, const Pose2<S>& measured, const Pose2<S>& drive,
                          const ProjectionParams<S>& proj, S reset_distance, bool& reacquired) noexcept {
     reacquired = false;
+    if (initialized && path_changed(on_path, path)) {
+      // A state reused on another path: s, the lookup hint and the
+      // projection hint belong to the old one (issue 15.8).
+      initialized = false;
+      segment = Polyline<S>::npos;
+      hint = ProjectionHint<S>{};
+    }
     if (!initialized) {
       s = path.project(measured.position(), hint, proj).s;
       initialized = true;
+      on_path = path_id(path);
     }
     s = clamp(s, S(0), path.length());
     TargetErrors<S> e = errors_at(path, s, segment, drive);

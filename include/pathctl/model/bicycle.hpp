@@ -108,7 +108,9 @@ class SteeredModel {
   }
   /// Safe command: stop and hold the current steering angle.
   Command stop(const State& x) const noexcept {
-    return {S(0), is_finite(x.steer) ? clamp(x.steer, -l_.max_steer, l_.max_steer) : S(0)};
+    // Finite whatever the limits hold (an invalid model still stops safely).
+    const S held = is_finite(x.steer) ? x.steer : S(0);
+    return {S(0), positive_finite(l_.max_steer) ? clamp(held, -l_.max_steer, l_.max_steer) : held};
   }
   /// Exact integration for a constant command (ideal steering): an arc of
   /// curvature K tan(steer) / L.

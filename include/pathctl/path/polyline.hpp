@@ -13,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -92,6 +95,9 @@ struct ProjectionHint {
   Index segment{0};    ///< segment of the last projection
   Vec2<S> position{};  ///< the point projected last time [m]
   bool valid{false};   ///< false until the first projection
+  /// Identity (Polyline::id()) of the path the hint was made on; a hint
+  /// used on another path is discarded and the projection starts afresh.
+  std::uint64_t path{0};
 };
 
 /// Result of projecting a point onto a path.
@@ -108,6 +114,74 @@ struct Projection {
   Index segment{0};  ///< segment holding the closest point
   bool reacquired{false};  ///< true when the global search supplied the result
 };
+
+namespace detail {
+
+/// Most samples a curvature sum evaluates. Beyond it the samples are spread
+/// evenly over the look-ahead and the sum is scaled by (samples wanted /
+/// samples taken), so the cost is bounded whatever the look-ahead and the
+/// spacing (a 1e17 m path, a 1e-9 m spacing).
+constexpr Index kMaxCurvatureSamples = 4096;
+
+/// Most samples a generated path (shapes::, smooth_path) may have; a larger
+/// request (length / spacing) fails with Status::invalid_params before any
+/// count is converted to an integer or any memory is sized from it.
+constexpr double kMaxGeneratedSamples = 2e6;
+
+template <class P, class = void>
+struct has_path_id : std::false_type {};
+template <class P>
+struct has_path_id<P, std::void_t<decltype(std::declval<const P&>().id())>> : std::true_type {};
+
+/// The identity of a path (Polyline::id()), or 0 for path types without one.
+template <class Path>
+inline std::uint64_t path_id(const Path& path) noexcept {
+  if constexpr (has_path_id<Path>::value) {
+    return static_cast<std::uint64_t>(path.id());
+  } else {
+    (void)path;
+    return 0;
+  }
+}
+
+/// True when state remembered for the path with identity `remembered` is
+/// stale on `path` (both identities known and different).
+template <class Path>
+inline bool path_changed(std::uint64_t remembered, const Path& path) noexcept {
+  const std::uint64_t now = path_id(path);
+  return remembered != 0 && now != 0 && remembered != now;
+}
+
+/// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead]
+/// (clipped to the path), the discrete curvature measure of eq. 3.6. The
+/// sample count is computed in integers before the loop starts. Works on any
+/// path type with length() and at(s, hint).
+template <class Path, class S>
+inline S curvature_sum(const Path& path, S s0, S lookahead, S spacing, Index hint) noexcept {
+  if (path.empty() || !all_finite(s0, lookahead, spacing) || !(spacing > S(0)) || !(lookahead > S(0))) {
+    return S(0);
+  }
+  const S a = clamp(s0, S(0), path.length());
+  const S b = std::min(a + lookahead, path.length());
+  const double span = static_cast<double>(b - a) / static_cast<double>(spacing);
+  // Samples at a, a + spacing, ... up to b, with a rounding allowance of the
+  // scalar's precision (0.5 / 0.1 is 4.99999992 in float).
+  const double eps = 64.0 * static_cast<double>(std::numeric_limits<S>::epsilon());
+  const double wanted = std::floor(span + eps * (span + 1.0)) + 1.0;
+  const Index n = wanted >= static_cast<double>(kMaxCurvatureSamples) ? kMaxCurvatureSamples
+                                                                        : static_cast<Index>(wanted);
+  const S step = n == static_cast<Index>(wanted) ? spacing : (n > 1 ? (b - a) / S(n - 1) : S(0));
+  S sum = S(0);
+  Index h = hint;
+  for (Index k = 0; k < n; ++k) {
+    const auto q = path.at(a + S(k) * step, h);
+    h = q.segment;
+    sum += std::abs(q.kappa);
+  }
+  return n == static_cast<Index>(wanted) ? sum : sum * static_cast<S>(wanted / static_cast<double>(n));
+}
+
+}  // namespace detail
 
 /// A planar path made of straight segments between vertices.
 template <class S>
@@ -170,9 +244,7 @@ class Polyline {
     for (Index i = 0; i < n; ++i) {
       const auto& w = samples[i];
       if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
-        v_.clear();
-        seg_.clear();
-        boxes_.clear();
+        clear_all();
         return Status::invalid_input;
       }
     }
@@ -197,7 +269,16 @@ class Polyline {
   /// Driving direction along this path.
   Direction direction() const noexcept { return direction_; }
   /// Set the driving direction.
-  void set_direction(Direction d) noexcept { direction_ = d; }
+  void set_direction(Direction d) noexcept {
+    direction_ = d;
+    id_ = fingerprint();
+  }
+  /// Identity of the path's content: a 64-bit fingerprint of its vertices
+  /// and direction, computed when the path is built (0 only for an empty
+  /// path). Controller states remember it and reset what they hold about a
+  /// path (projection hints, virtual target, waypoint memory) when they are
+  /// used on a path with another identity. Copies share the identity.
+  std::uint64_t id() const noexcept { return id_; }
   /// Largest |kappa| over the vertices [1/m].
   S max_abs_curvature() const noexcept { return max_abs_kappa_; }
 
@@ -241,6 +322,7 @@ class Polyline {
     }
     Candidate c;
     bool reacquired = false;
+    if (hint.valid && hint.path != id_) hint = ProjectionHint<S>{};  // made on another path
     if (hint.valid) {
       c = window_search(p, hint, params);
       if (std::sqrt(c.d2) > params.reacquire_distance) {
@@ -262,6 +344,7 @@ class Polyline {
     hint.segment = best.segment;
     hint.position = p;
     hint.valid = true;
+    hint.path = id_;
     return best;
   }
 
@@ -274,22 +357,36 @@ class Polyline {
     return finish(p, global_search(p, Candidate{}));
   }
 
-  /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
+  template <class P, class = void>
+struct has_path_id : std::false_type {};
+template <class P>
+struct has_path_id<P, std::void_t<decltype(std::declval<const P&>().id())>> : std::true_type {};
+
+/// The identity of a path (Polyline::id()), or 0 for path types without one.
+template <class Path>
+inline std::uint64_t path_id(const Path& path) noexcept {
+  if constexpr (has_path_id<Path>::value) {
+    return static_cast<std::uint64_t>(path.id());
+  } else {
+    (void)path;
+    return 0;
+  }
+}
+
+/// True when state remembered for the path with identity `remembered` is
+/// stale on `path` (both identities known and different).
+template <class Path>
+inline bool path_changed(std::uint64_t remembered, const Path& path) noexcept {
+  const std::uint64_t now = path_id(path);
+  return remembered != 0 && now != 0 && remembered != now;
+}
+
+/// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
   /// the discrete curvature measure of eq. 3.6 made independent of how densely
   /// this path is sampled.
+  /// At most detail::kMaxCurvatureSamples samples are evaluated (see there).
   S curvature_sum(S s0, S lookahead, S spacing, Index hint = npos) const noexcept {
-    if (empty() || !(spacing > S(0)) || !(lookahead > S(0))) {
-      return S(0);
-    }
-    const S s1 = std::min(s0 + lookahead, length());
-    S sum = S(0);
-    Index h = hint;
-    for (S s = s0; s <= s1 + tiny<S>(); s += spacing) {
-      const PathPoint<S> q = at(s, h);
-      h = q.segment;
-      sum += std::abs(q.kappa);
-    }
-    return sum;
+    return detail::curvature_sum(*this, s0, lookahead, spacing, hint);
   }
 
   /// Vertex positions [m] (for drawing and export; allocates).
@@ -326,12 +423,21 @@ class Polyline {
 
   static Error build_error(Status st, Index given, const PolylineOptions<S>& opt) {
     if (st == Status::empty_path) return make_error(st, "no waypoints given");
+    if (st == Status::invalid_params) return make_error(st, "PolylineOptions::min_spacing must be finite");
+    if (st == Status::invalid_input) {
+      return make_error(st, "the waypoints' geometry overflows: a segment length, the arc length or a "
+                            "curvature is not finite (coordinates too large or too close together)");
+    }
     return make_error(st, "fewer than two distinct points (" + std::to_string(given) + " given, all within " +
                               std::to_string(opt.min_spacing) + " m of their predecessor)");
   }
 
   Status assign(const PathSample<S>* in, Index count, const PolylineOptions<S>& opt, bool exact_geometry) {
     direction_ = opt.direction;
+    if (!is_finite(opt.min_spacing)) {
+      clear_all();
+      return Status::invalid_params;
+    }
     v_.clear();
     v_.reserve(count);
     const S min_d2 = sq(std::max(opt.min_spacing, S(0)));
@@ -343,15 +449,11 @@ class Polyline {
       v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
     }
     if (count == 0) {
-      v_.clear();
-      seg_.clear();
-      boxes_.clear();
+      clear_all();
       return Status::empty_path;
     }
     if (v_.size() < 2) {
-      v_.clear();
-      seg_.clear();
-      boxes_.clear();
+      clear_all();
       return Status::degenerate_path;
     }
     const Index n = v_.size();
@@ -370,12 +472,51 @@ class Polyline {
     if (!exact_geometry) {
       compute_geometry();
     }
+    // Finite waypoints can still overflow: a segment of 2e308 m, an arc
+    // length beyond the scalar's range, a Menger curvature of inf / inf.
+    bool finite_geometry = is_finite(v_[n - 1].s);
+    for (Index i = 0; finite_geometry && i + 1 < n; ++i) {
+      finite_geometry = all_finite(seg_[i].len, seg_[i].inv_len, seg_[i].ux, seg_[i].uy) && seg_[i].len > S(0);
+    }
+    for (Index i = 0; finite_geometry && i < n; ++i) {
+      finite_geometry = all_finite(v_[i].theta, v_[i].kappa, v_[i].dkappa);
+    }
+    if (!finite_geometry) {
+      clear_all();
+      return Status::invalid_input;
+    }
     max_abs_kappa_ = S(0);
     for (const auto& a : v_) {
       max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(a.kappa));
     }
     build_boxes();
+    id_ = fingerprint();
     return Status::ok;
+  }
+
+  // FNV-1a style mix of the vertices' bit patterns and the direction.
+  std::uint64_t fingerprint() const noexcept {
+    if (v_.empty()) return 0;
+    std::uint64_t h = 1469598103934665603ULL ^ static_cast<std::uint64_t>(v_.size());
+    auto mix = [&h](S value) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &value, sizeof(S));
+      h = (h ^ bits) * 1099511628211ULL;
+      h ^= h >> 29;
+    };
+    for (const auto& a : v_) {
+      mix(a.x);
+      mix(a.y);
+    }
+    h = (h ^ static_cast<std::uint64_t>(direction_ == Direction::forward ? 1 : 2)) * 1099511628211ULL;
+    return h == 0 ? 1 : h;
+  }
+
+  void clear_all() noexcept {
+    v_.clear();
+    seg_.clear();
+    boxes_.clear();
+    id_ = 0;
   }
 
   // Heading, curvature and its derivative from positions only.
@@ -637,6 +778,7 @@ class Polyline {
   std::vector<Box> boxes_;
   Direction direction_{Direction::forward};
   S max_abs_kappa_{0};
+  std::uint64_t id_{0};
 };
 
 }  // namespace pathctl

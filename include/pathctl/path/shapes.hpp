@@ -39,6 +39,12 @@ inline PathSample<S> place(const PathSample<S>& p, const Pose2<S>& o) {
   return {w.x, w.y, wrap_angle(p.theta + o.theta), p.kappa, p.dkappa};
 }
 
+/// True when a curve of about `length` metres sampled every `spacing`
+/// metres stays within kMaxGeneratedSamples.
+inline bool sample_count_ok(double length, double spacing) {
+  return length / spacing <= pathctl::detail::kMaxGeneratedSamples;
+}
+
 template <class S>
 inline Result<Polyline<S>> finish(std::vector<PathSample<S>> samples, const ShapeOptions<S>& opt) {
   for (auto& p : samples) {
@@ -57,9 +63,12 @@ inline Result<Polyline<S>> finish(std::vector<PathSample<S>> samples, const Shap
 template <class S, class Eval>
 inline std::vector<PathSample<S>> sample_parametric(Eval eval, double t0, double t1, double spacing,
                                                     double approx_length) {
-  const int oversample = 16;
-  const auto n_grid = static_cast<std::size_t>(std::ceil(approx_length / spacing)) *
-                          static_cast<std::size_t>(oversample) + 2;
+  // Callers check approx_length / spacing <= kMaxGeneratedSamples first. The
+  // integration grid is 16 times finer up to 1e5 samples and then keeps
+  // about 1.6e6 points (at least 4 per sample) to bound memory.
+  const double n_out_approx = std::ceil(approx_length / spacing);
+  const int oversample = n_out_approx <= 1e5 ? 16 : std::max(4, static_cast<int>(1.6e6 / n_out_approx));
+  const auto n_grid = static_cast<std::size_t>(n_out_approx) * static_cast<std::size_t>(oversample) + 2;
   std::vector<double> t(n_grid + 1), s(n_grid + 1);
   PathSample<double> tmp;
   double sp0 = 0, spm = 0, sp1 = 0;
@@ -131,7 +140,8 @@ class Builder {
   const std::vector<PathSample<S>>& samples() const { return samples_; }
   /// Current end pose.
   const Pose2<S>& pose() const { return pose_; }
-  /// False when a piece had a non-positive or non-finite size.
+  /// False when a piece had a non-positive or non-finite size, or the
+  /// samples would exceed pathctl::detail::kMaxGeneratedSamples.
   bool valid() const { return valid_ && detail::valid_spacing(spacing_); }
 
  private:
@@ -141,7 +151,12 @@ class Builder {
       valid_ = false;
       return;
     }
-    const auto n = static_cast<std::size_t>(std::max<S>(S(1), std::ceil(length / spacing_)));
+    const double wanted = std::max(1.0, std::ceil(static_cast<double>(length) / static_cast<double>(spacing_)));
+    if (!(wanted + static_cast<double>(samples_.size()) <= pathctl::detail::kMaxGeneratedSamples)) {
+      valid_ = false;  // too many samples: checked before the conversion
+      return;
+    }
+    const auto n = static_cast<std::size_t>(wanted);
     if (samples_.empty()) {
       samples_.push_back({pose_.x, pose_.y, pose_.theta, kappa, S(0)});
     } else {
@@ -168,7 +183,8 @@ inline Result<Polyline<S>> from_builder(const Builder<S>& b, const ShapeOptions<
                                         const char* what) {
   if (!b.valid()) {
     return make_error(Status::invalid_params,
-                      std::string(what) + ": sizes and spacing must be positive and finite");
+                      std::string(what) + ": sizes and spacing must be positive and finite, with at most "
+                                          "2e6 samples (length / spacing)");
   }
   return finish(b.samples(), opt);
 }
@@ -259,9 +275,10 @@ S lemniscate_lap_length(S a) {
 template <class S>
 Result<Polyline<S>> lemniscate(S lap_length, int laps = 1, const ShapeOptions<S>& opt = {}) {
   if (!(is_finite(lap_length) && lap_length > S(0)) || laps < 1 ||
-      !detail::valid_spacing(opt.spacing)) {
+      !detail::valid_spacing(opt.spacing) ||
+      !detail::sample_count_ok(static_cast<double>(lap_length) * laps, static_cast<double>(opt.spacing))) {
     return make_error(Status::invalid_params,
-                      "lemniscate: lap_length and spacing must be positive, laps >= 1");
+                      "lemniscate: lap_length and spacing must be positive, laps >= 1, at most 2e6 samples");
   }
   const double a = static_cast<double>(lap_length) / 5.24411510858423962;
   auto eval = [a](double t, PathSample<double>& out, double& speed) {
@@ -314,6 +331,9 @@ Result<Polyline<S>> sine(S amplitude, S wavelength, S x_length, const ShapeOptio
     speed = std::sqrt(g);
   };
   const double approx = static_cast<double>(x_length) * std::sqrt(1.0 + 0.5 * A * A * k * k);
+  if (!detail::sample_count_ok(approx, static_cast<double>(opt.spacing))) {
+    return make_error(Status::invalid_params, "sine: more than 2e6 samples (length / spacing)");
+  }
   return detail::finish(detail::sample_parametric<S>(eval, 0.0, static_cast<double>(x_length),
                                                      static_cast<double>(opt.spacing), approx),
                         opt);

@@ -56,6 +56,9 @@ Result<Polyline<S>> smooth_path(const std::vector<Vec2<S>>& waypoints, S spacing
   if (!(is_finite(spacing) && spacing > S(0))) {
     return make_error(Status::invalid_params, "smooth_path: spacing must be positive");
   }
+  if (!is_finite(options.min_spacing)) {
+    return make_error(Status::invalid_params, "smooth_path: PolylineOptions::min_spacing must be finite");
+  }
   std::vector<double> u, x, y;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const auto& w = waypoints[i];
@@ -81,6 +84,12 @@ Result<Polyline<S>> smooth_path(const std::vector<Vec2<S>>& waypoints, S spacing
   }
   if (x.size() < 2) {
     return make_error(Status::degenerate_path, "smooth_path: fewer than two distinct waypoints");
+  }
+  // Bound the samples before any count is converted (about u / spacing plus
+  // one per piece).
+  if (!(u.back() / static_cast<double>(spacing) + static_cast<double>(x.size()) <=
+        pathctl::detail::kMaxGeneratedSamples)) {
+    return make_error(Status::invalid_params, "smooth_path: more than 2e6 samples (length / spacing)");
   }
   const std::vector<double> mx = detail::natural_spline_moments(u, x);
   const std::vector<double> my = detail::natural_spline_moments(u, y);

@@ -26,6 +26,12 @@ Result<std::vector<Polyline<S>>> split_at_cusps(const std::vector<Vec2<S>>& wayp
                                                 Direction first = Direction::forward,
                                                 S cusp_angle = deg_to_rad(S(100)),
                                                 const PolylineOptions<S>& options = {}) {
+  if (!(is_finite(cusp_angle) && cusp_angle > S(0) && cusp_angle <= pi<S>())) {
+    return make_error(Status::invalid_params, "split_at_cusps: cusp_angle must be in (0, pi] rad");
+  }
+  if (!is_finite(options.min_spacing)) {
+    return make_error(Status::invalid_params, "split_at_cusps: PolylineOptions::min_spacing must be finite");
+  }
   std::vector<Vec2<S>> pts;
   pts.reserve(waypoints.size());
   for (std::size_t i = 0; i < waypoints.size(); ++i) {

@@ -116,7 +116,10 @@ class LocalPlanner {
              corridor > S(0) && footprint.valid() && safety >= S(0) && front_margin_per_speed >= S(0) &&
              sample_spacing > S(0) && weights.distance >= S(0) && weights.distance_change >= S(0) &&
              weights.curvature >= S(0) && weights.curvature_change >= S(0) && weights.obstacle >= S(0) &&
-             weights.k_obstacle >= S(0);
+             weights.k_obstacle >= S(0) &&
+             // Bounds on the work and memory sized from these (issue 15.4):
+             max_step <= S(100) && sample_spacing >= S(1e-3) && max_nodes <= 100000 &&
+             S(depth) * max_step / sample_spacing <= S(100000);
     }
   };
 
@@ -237,6 +240,14 @@ class LocalPlanner {
     return true;
   }
 
+  // Projection settings of node scoring: the window only (reacquisition
+  // disabled), so every node stays on the pass of the path its parent is on.
+  static ProjectionParams<S> corridor_projection() noexcept {
+    ProjectionParams<S> p;
+    p.reacquire_distance = std::numeric_limits<S>::max();
+    return p;
+  }
+
   // Fill projection, heuristic and cost of node `c` (parent `pp`).
   template <class Path>
   void score(Node& c, const Node* pp, S len, S speed, const Path& global, const Obstacles& obs) const noexcept {
@@ -245,7 +256,11 @@ class LocalPlanner {
     h.segment = pp ? pp->segment : c.segment;
     h.position = pp ? pp->pose.position() : c.pose.position();
     h.valid = true;
-    const Projection<S> pr = global.project(c.pose.position(), h);
+    h.path = detail::path_id(global);
+    // Windowed projection seeded from the parent, never the global search
+    // (issue 22.2): a node 1-2.5 m off the path must not cost a search over
+    // the whole global path, so the cost of a plan does not grow with it.
+    const Projection<S> pr = global.project(c.pose.position(), h, corridor_projection());
     c.s = pr.s;
     c.segment = pr.segment;
     c.d2p = pr.distance;

@@ -43,7 +43,8 @@ struct HeuristicSpeed {
   bool valid() const noexcept {
     return all_finite(k_curvature, lookahead, sample_spacing, k_omega, k_obstacle, obstacle_range, k_goal, goal_cap) &&
            k_curvature >= S(0) && lookahead >= S(0) && sample_spacing > S(0) && k_omega >= S(0) &&
-           k_obstacle >= S(0) && obstacle_range > S(0) && k_goal >= S(0) && goal_cap > S(0);
+           k_obstacle >= S(0) && obstacle_range > S(0) && k_goal >= S(0) && goal_cap > S(0) &&
+           lookahead <= S(1000) && lookahead / sample_spacing <= S(10000);  // bounded work per step
   }
 
   /// Eq. 3.6: exp(-K_k sum |k_i|).
@@ -66,15 +67,7 @@ struct HeuristicSpeed {
   /// Sum of |k| over samples from s to s + lookahead (eq. 3.6).
   template <class Path>
   S curvature_sum(const Path& path, S s) const noexcept {
-    S sum = S(0);
-    const S end = std::min(s + lookahead, path.length());
-    Index hint = Polyline<S>::npos;
-    for (S q = s; q <= end + tiny<S>(); q += sample_spacing) {
-      const PathPoint<S> p = path.at(q, hint);
-      hint = p.segment;
-      sum += std::abs(p.kappa);
-    }
-    return sum;
+    return detail::curvature_sum(path, s, lookahead, sample_spacing, Polyline<S>::npos);
   }
 
   /// Eq. 3.10 as a factor in (0, 1].

@@ -34,7 +34,14 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   const S kappa = w / speed;
   const S dir = v >= S(0) ? S(1) : S(-1);
   S travelled = S(0);
-  for (S d = step; d <= horizon + S(1e-9); d += step) {
+  // The sample count is fixed in integers before the loop (at most
+  // kMaxArcSamples; callers validate horizon / step far below that).
+  constexpr long kMaxArcSamples = 100000;
+  if (!(step > S(0)) || !(horizon > S(0))) return S(0);
+  const double wanted = std::floor(static_cast<double>(horizon) / static_cast<double>(step) + 1e-9);
+  const long n = wanted >= double(kMaxArcSamples) ? kMaxArcSamples : static_cast<long>(wanted);
+  for (long k = 1; k <= n; ++k) {
+    const S d = S(k) * step;
     // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
     const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
     if (obstacles->any_within(p.position(), r)) return travelled;

@@ -126,21 +126,36 @@ class ObstacleSet {
   S cell_size() const noexcept { return cell_; }
 
   /// Nearest point to q within `max_range` [m]: its index, or npos. The
-  /// search visits rings of cells outwards and stops once the ring is
-  /// farther than the best distance.
+  /// search visits rings of cells outwards, starting at the first ring that
+  /// touches the grid, and stops once the ring is farther than the best
+  /// distance, past the grid's far side, or beyond max_range; the part of a
+  /// ring outside the grid costs nothing. So the cells visited are at most
+  /// (2 ceil(max_range / cell) + 3)^2 and at most the grid's cells.
+  /// Squared distances that overflow still compare (a point 2e200 m away is
+  /// found). `cells_visited` (optional) receives the number of cells looked at.
   std::size_t nearest(const Vec2<S>& q, S max_range = std::numeric_limits<S>::max(),
-                      S* distance_out = nullptr) const noexcept {
+                      S* distance_out = nullptr, std::size_t* cells_visited = nullptr) const noexcept {
+    constexpr S big = std::numeric_limits<S>::max();
     std::size_t best = npos;
-    S best_d2 = max_range < std::numeric_limits<S>::max() ? max_range * max_range : std::numeric_limits<S>::max();
-    if (!built_ || pts_.empty() || !all_finite(q.x, q.y)) return npos;
+    std::size_t visited = 0;
+    if (cells_visited) *cells_visited = 0;
+    if (distance_out) *distance_out = big;
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y) || !(max_range >= S(0))) return npos;
+    // Squared distances are clamped to max() so that an overflow still
+    // compares; the reported distance is recomputed with hypot.
+    S best_d2 = max_range * max_range;
+    if (!(best_d2 < big)) best_d2 = big;
     const long cx = cell_coord(q.x, x0_), cy = cell_coord(q.y, y0_);
     const long gx = static_cast<long>(nx_) - 1, gy = static_cast<long>(ny_) - 1;
-    // Start at the first ring that touches the grid; stop past its far side.
+    // Start at the first ring that touches the grid; stop past its far side
+    // and past the range (rings beyond ceil(range / cell) + 1 are farther).
     const long r0 = std::max({0L, -cx, cx - gx, -cy, cy - gy});
-    const long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
+    long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
+    const S range_rings = max_range / cell_;
+    if (range_rings < S(1e9)) r1 = std::min(r1, static_cast<long>(std::ceil(range_rings)) + 1);
     auto consider_point = [&](std::size_t i) {
-      const S d2 = (pts_[i] - q).squared_norm();
-      if (d2 < best_d2) {
+      const S d2 = std::min((pts_[i] - q).squared_norm(), big);
+      if (d2 < best_d2 || (best == npos && d2 <= best_d2)) {
         best_d2 = d2;
         best = i;
       }
@@ -152,29 +167,38 @@ class ObstacleSet {
       const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
       const S dx = std::max({ax - q.x, q.x - (ax + cell_), S(0)});
       const S dy = std::max({ay - q.y, q.y - (ay + cell_), S(0)});
-      if (dx * dx + dy * dy < best_d2) visit_cell(ix, iy, consider_point);
+      const S box2 = std::min(dx * dx + dy * dy, big);
+      ++visited;
+      if (box2 < best_d2 || (best == npos && box2 <= best_d2)) visit_cell(ix, iy, consider_point);
     };
     for (long r = r0; r <= r1; ++r) {
       // Cells of ring r are at least (r - 1) cell edges from q.
       const S ring_min = S(std::max(0L, r - 1)) * cell_;
-      if (ring_min * ring_min > best_d2) break;
+      if (best != npos && std::min(ring_min * ring_min, big) > best_d2) break;
       if (r == 0) {
-        visit_cell(cx, cy, consider_point);
+        consider_cell(cx, cy);
         continue;
       }
-      // Only the part of the ring inside the grid is visited.
+      // Only the part of the ring inside the grid is visited: a row or
+      // column outside the grid is skipped whole.
       const long xa = std::max(cx - r, 0L), xb = std::min(cx + r, gx);
       const long ya = std::max(cy - r + 1, 0L), yb = std::min(cy + r - 1, gy);
-      for (long ix = xa; ix <= xb; ++ix) {  // bottom and top rows
-        if (cy - r >= 0) consider_cell(ix, cy - r);
-        if (cy + r <= gy) consider_cell(ix, cy + r);
+      const bool bottom = cy - r >= 0, top = cy + r <= gy, left = cx - r >= 0, right = cx + r <= gx;
+      if (bottom || top) {
+        for (long ix = xa; ix <= xb; ++ix) {
+          if (bottom) consider_cell(ix, cy - r);
+          if (top) consider_cell(ix, cy + r);
+        }
       }
-      for (long iy = ya; iy <= yb; ++iy) {  // left and right columns
-        if (cx - r >= 0) consider_cell(cx - r, iy);
-        if (cx + r <= gx) consider_cell(cx + r, iy);
+      if (left || right) {
+        for (long iy = ya; iy <= yb; ++iy) {
+          if (left) consider_cell(cx - r, iy);
+          if (right) consider_cell(cx + r, iy);
+        }
       }
     }
-    if (distance_out) *distance_out = best == npos ? std::numeric_limits<S>::max() : std::sqrt(best_d2);
+    if (cells_visited) *cells_visited = visited;
+    if (distance_out && best != npos) *distance_out = (pts_[best] - q).norm();
     return best;
   }
 
@@ -189,8 +213,11 @@ class ObstacleSet {
   template <class F>
   void for_each_within(const Vec2<S>& q, S r, F f) const noexcept {
     if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
-    const long x0 = cell_coord(q.x - r, x0_), x1 = cell_coord(q.x + r, x0_);
-    const long y0 = cell_coord(q.y - r, y0_), y1 = cell_coord(q.y + r, y0_);
+    // Clipped to the grid, so the loop is bounded by its cells whatever r is.
+    const long x0 = std::max(cell_coord(q.x - r, x0_), 0L);
+    const long x1 = std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1);
+    const long y0 = std::max(cell_coord(q.y - r, y0_), 0L);
+    const long y1 = std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1);
     const S r2 = r * r;
     for (long iy = y0; iy <= y1; ++iy) {
       for (long ix = x0; ix <= x1; ++ix) {
@@ -264,6 +291,7 @@ class ObstacleSet {
  private:
   long cell_coord(S v, S origin) const noexcept {
     const S c = std::floor((v - origin) / cell_);
+    if (!(c == c)) return 1000000000L;  // NaN (inf - inf): far outside, never cast
     return c > S(1e9) ? 1000000000L : (c < S(-1e9) ? -1000000000L : static_cast<long>(c));
   }
   std::size_t cell_index(const Vec2<S>& p) const noexcept {
