@@ -1,9 +1,17 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.16)
 
-# The version lives here and only here; include/pathctl/version.hpp and the
-# package version file are generated from it.
+# The version lives in include/pathctl/version.hpp and only there (so that a
+# copy of include/ is complete); the project version and the package version
+# file are read from it.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/pathctl/version.hpp" _pathctl_version_line
+  REGEX "^#define PATHCTL_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"")
+string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _pathctl_version "${_pathctl_version_line}")
+if(NOT _pathctl_version MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+  message(FATAL_ERROR "pathctl: no PATHCTL_VERSION_STRING in include/pathctl/version.hpp")
+endif()
 project(pathctl
-  VERSION 0.1.0
+  VERSION ${_pathctl_version}
   DESCRIPTION "Header-only path-following control for wheeled mobile robots"
   LANGUAGES CXX)
 
@@ -16,6 +24,8 @@ endif()
 option(PATHCTL_BUILD_TESTS "Build the pathctl tests" ${PATHCTL_TOP_LEVEL})
 option(PATHCTL_BUILD_BENCHMARKS "Build the pathctl benchmarks" ${PATHCTL_TOP_LEVEL})
 option(PATHCTL_BUILD_EXAMPLES "Build the pathctl examples" ${PATHCTL_TOP_LEVEL})
+option(PATHCTL_INSTALL "Install pathctl (headers, CMake package); off when added with add_subdirectory"
+  ${PATHCTL_TOP_LEVEL})
 option(PATHCTL_WERROR "Treat warnings as errors in pathctl's own targets" ${PATHCTL_TOP_LEVEL})
 set(PATHCTL_SANITIZE "" CACHE STRING "Sanitizers for tests and examples, e.g. address,undefined")
 
@@ -24,37 +34,45 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/pathctl/version.hpp @ONLY)
-
 add_library(pathctl INTERFACE)
 add_library(pathctl::pathctl ALIAS pathctl)
 target_compile_features(pathctl INTERFACE cxx_std_17)
 target_include_directories(pathctl INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pathctl INTERFACE Eigen3::Eigen)
 
-# Installation: headers, the generated version header, the exported target
+# Installation (PATHCTL_INSTALL): headers, the exported target
 # and the package configuration. Header-only, so the package is architecture
 # independent and lives under share/.
-set(PATHCTL_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/pathctl/cmake)
-install(TARGETS pathctl EXPORT pathctlTargets)
-install(DIRECTORY include/pathctl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/include/pathctl/version.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pathctl)
-install(EXPORT pathctlTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
-configure_package_config_file(cmake/pathctlConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/pathctlConfig.cmake
-  INSTALL_DESTINATION ${PATHCTL_CMAKE_DIR})
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/pathctlConfigVersion.cmake
-  VERSION ${PROJECT_VERSION}
-  COMPATIBILITY SameMajorVersion
-  ARCH_INDEPENDENT)
-install(FILES
-  ${PROJECT_BINARY_DIR}/pathctlConfig.cmake
-  ${PROJECT_BINARY_DIR}/pathctlConfigVersion.cmake
-  DESTINATION ${PATHCTL_CMAKE_DIR})
+if(PATHCTL_INSTALL)
+  set(PATHCTL_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/pathctl/cmake)
+  install(TARGETS pathctl EXPORT pathctlTargets)
+  install(DIRECTORY include/pathctl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT pathctlTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
+  configure_package_config_file(cmake/pathctlConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/pathctlConfig.cmake
+    INSTALL_DESTINATION ${PATHCTL_CMAKE_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/pathctlConfigVersion.cmake
+    VERSION ${PROJECT_VERSION}
+    COMPATIBILITY SameMajorVersion
+    ARCH_INDEPENDENT)
+  install(FILES
+    ${PROJECT_BINARY_DIR}/pathctlConfig.cmake
+    ${PROJECT_BINARY_DIR}/pathctlConfigVersion.cmake
+    DESTINATION ${PATHCTL_CMAKE_DIR})
+endif()
+
+# API reference: `cmake --build <dir> --target docs` runs Doxygen (Debian
+# package doxygen) over include/pathctl/ into <dir>/docs/html.
+find_program(PATHCTL_DOXYGEN doxygen)
+if(PATHCTL_DOXYGEN)
+  configure_file(docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/Doxyfile @ONLY)
+  add_custom_target(docs COMMAND ${PATHCTL_DOXYGEN} ${PROJECT_BINARY_DIR}/docs/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "Doxygen: API reference in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
+elseif(PATHCTL_TOP_LEVEL)
+  message(STATUS "pathctl: doxygen not found, the 'docs' target (API reference) is not available")
+endif()
 
 if(PATHCTL_BUILD_TESTS OR PATHCTL_BUILD_BENCHMARKS OR PATHCTL_BUILD_EXAMPLES)
   include(cmake/pathctl_warnings.cmake)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pathctl benchmarks (Google Benchmark). Figures are quoted as ratios to
 # BM_BaselineKernel measured in the same run; see docs/benchmarks.md.
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl benchmarks - the baseline kernel every figure is a ratio to: one
 // sin, cos, atan2 and sqrt on changing data (the irreducible cost of a
 // geometric control law).

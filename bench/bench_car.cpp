@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the car-like laws: one step of Stanley, InputScaling and
 // AckermannPid (projection included) while driving the lemniscate on the
 // nominal model.

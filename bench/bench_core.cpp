@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the foundation: baseline kernel, projection against path
 // size, one pure pursuit step per model.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the offline ICR fit: a 10-minute calibration log at 50 Hz
 // (30,000 samples; sim::simulated_calibration_log of the Summit XL on
 // grass), fitted with the default options (2 s windows every 1 s, Huber

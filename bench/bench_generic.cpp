@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the generic laws: OrthExp per model (alone and with the
 // heuristic speed of eq. 3.10), Ofc, PotentialField and Dwa (9 x 21 window
 // samples, 4 m rollouts every 0.1 m) among 2000 obstacle points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the planners: a local replan (depth 10, 400 nodes) among
 // 2,000 and 20,000 obstacle points (the same outlines scanned ten times
 // denser), per search order; the obstacle-set rebuild; the composed 50 Hz
@@ -152,3 +153,54 @@ static void BM_KinematicAStar20m(benchmark::State& state) {
   state.counters["expansions"] = expansions;
 }
 BENCHMARK(BM_KinematicAStar20m)->Unit(benchmark::kMicrosecond);
+
+// Issue 22.2: the composed step must not grow with the global path. The
+// robot drives (closed loop, 50 Hz, replan every 10th step) around the first
+// lap of an oval of 1, 100 or 1,000 overlaid laps, past boxes beside the
+// path that push planner nodes 1-2.5 m off it; the state restarts at the
+// start after one lap. Compare the three rows in one run.
+static void BM_PlannedHbzStepLaps(benchmark::State& state) {
+  const int laps = static_cast<int>(state.range(0));
+  const auto path = shapes::oval<double>(12.0, 4.0, laps).value();
+  const double lap = path.length() / laps;
+  ObstacleSet<double> set;
+  set.reserve(4000);
+  for (int b = 0; b < 8; ++b) {  // boxes 1.2 m beside the first lap
+    const auto q = path.at(2.0 + 0.12 * lap * b);
+    const double off = (b % 2 ? 1.0 : -1.0) * 1.2;
+    const Vec2<double> c{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off};
+    for (int k = 0; k < 100; ++k) set.add({c.x + 0.5 * std::cos(0.0628 * k), c.y + 0.5 * std::sin(0.0628 * k)});
+  }
+  set.build();
+  using C = PlannedFollower<LocalPlanner<SkidSteer<double>>, Hbz<SkidSteer<double>>>;
+  C::Params cp;
+  cp.replan_period = 0.2;  // every 10th step at 50 Hz
+  const SkidSteer<double> m;
+  Hbz<SkidSteer<double>>::Params hp;
+  hp.v_max = 1.5;
+  const C c(LocalPlanner<SkidSteer<double>>({}, m), Hbz<SkidSteer<double>>(m, hp), cp);
+  C::State st;
+  c.reserve(st);
+  const auto q0 = path.at(0.5);
+  auto x = m.make_state({q0.x, q0.y, q0.theta});
+  long steps = 0, replans0 = 0;
+  for (auto _ : state) {
+    Observation<double> o;
+    o.pose = x.pose;
+    o.twist = m.body_twist(x, m.stop(x));
+    o.obstacles = &set;
+    const auto out = c(o, path, st);
+    benchmark::DoNotOptimize(out);
+    x = m.integrate(x, out.command, o.dt);
+    ++steps;
+    if (out.diag.s > lap - 1.0 || !is_operational(out.status)) {
+      replans0 += st.replans;
+      st = C::State{};
+      c.reserve(st);
+      x = m.make_state({q0.x, q0.y, q0.theta});
+    }
+  }
+  state.counters["vertices"] = double(path.size());
+  state.counters["replans_per_step"] = double(replans0 + st.replans) / double(steps);
+}
+BENCHMARK(BM_PlannedHbzStepLaps)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the simulator: plant steps per second for each model (lag on
 // every channel, one-period delay, 10 substeps, pose and twist noise), and a
 // full closed-loop control period (controller + plant).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmarks of the skid-steer suite: one step of Hbz, HbzDynamic,
 // HbzFollow, Slpinl and Pbr (with its EKF update) while driving the
 // reference lemniscate on the nominal model, and IcrEkf predict + update.

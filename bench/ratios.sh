@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Run a pathctl benchmark binary and print every benchmark's CPU time as a
 # ratio to BM_BaselineKernel measured in the same run.
 #   bash bench/ratios.sh build/gcc-release/bench/pathctl_bench [benchmark flags...]

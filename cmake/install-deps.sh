@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Install the Debian packages pathctl's build, tests, benchmarks and demo need,
 # skipping those already present. Used by tests/run_all.sh and
 # examples/run_demo.sh; safe to run repeatedly.
 set -euo pipefail
 
-packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev)
+packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev doxygen)
 if [[ "${PATHCTL_WITH_CLANG:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-dev)
 fi

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Warning and sanitizer settings for pathctl's own tests, benchmarks and
 # examples (never imposed on consumers of the installed package).
 add_library(pathctl_warnings INTERFACE)

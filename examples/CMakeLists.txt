@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pathctl examples: the demo and the comparison tools.
 function(pathctl_add_example name)
   add_executable(${name} ${ARGN})
@@ -51,3 +52,13 @@ if(PATHCTL_BUILD_TESTS)
   add_test(NAME icr_calibrate_fits_simulated_log COMMAND pathctl_icr_calibrate ${calib_dir}/gravel.csv ${calib_dir})
   set_tests_properties(icr_calibrate_fits_simulated_log PROPERTIES FIXTURES_REQUIRED calib_log)
 endif()
+
+# One minimal, complete control loop per controller family (issue 20),
+# each built and run as a test: it must reach the goal on sim::Plant.
+foreach(name hbz slpinl pbr stanley input_scaling ackermann_pid omni planned)
+  add_executable(pathctl_minimal_${name} minimal/${name}.cpp)
+  target_link_libraries(pathctl_minimal_${name} PRIVATE pathctl::pathctl pathctl_warnings)
+  if(PATHCTL_BUILD_TESTS)
+    add_test(NAME minimal_${name} COMMAND pathctl_minimal_${name})
+  endif()
+endforeach()

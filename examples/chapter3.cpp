@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_chapter3: the chapter 3 experiment in the simulator. The U-curve
 // with an obstacle planted outside its apex, driven five times (five noise
 // seeds) by the orthogonal-exponential approach with a constant speed v_n

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_chapter5: the chapter 5 obstacle experiment in the simulator. The
 // 99.15 m oval (three laps of 33.05 m) with three 0.5 m boxes on the path,
 // driven at a desired speed of 2.5 m/s on the Summit XL plant (tread lag

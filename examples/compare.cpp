@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_compare: run controllers over the thesis's scenarios and a sweep
 // of commanded speeds; print tables in the form of the thesis's Tables 3.1-3.3
 // and 4.1-4.2, write traces (CSV) and pictures (SVG).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl examples - the controller registry of the comparison tools: for
 // each model, the laws that drive it and how they are configured for a
 // scenario and a commanded speed. New controllers join the default

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl demo: the flagship comparison. Every controller the library has
 // for skid-steered robots drives the simulated Robotnik Summit XL and Segway
 // RMP 440 (tread lag, one-period delay, tread limits) across commanded

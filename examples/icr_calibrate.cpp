@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_icr_calibrate: identify the ICR parameters of a skid-steered robot
 // from a logged drive (docs/calibration.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_person_follow: the outdoor person-following system of thesis
 // chapter 5 in the simulator. A jogger runs a 1.5 km park route with speed
 // changes (running, walking, a stop at a crossing); trees, benches and bins

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Build and run the pathctl demo. Missing Debian packages are installed first.
 # Pictures and traces are written to ${1:-demo-output}.
 set -euo pipefail

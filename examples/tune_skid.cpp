@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl_tune_skid: grid-search the gains of SLPINL and PBR on the
 // simulated Summit XL (reference conditions plus 1 cm / 0.3 deg localization
 // noise, grass, five laps of the 110.77 m lemniscate), twice: tuned at 0.5 m/s only (as a practitioner tuning at low

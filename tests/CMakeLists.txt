@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pathctl tests. Layout mirrors include/pathctl/. Randomized tests read
 # PATHCTL_TEST_SEED and PATHCTL_TEST_COUNT from the environment.
 find_package(Catch2 2 REQUIRED)
@@ -36,6 +37,26 @@ add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DPATHCTL_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
+# CHANGELOG.md's newest release is the version in version.hpp.
+add_test(NAME changelog_version
+  COMMAND ${CMAKE_COMMAND} -DCHANGELOG=${PROJECT_SOURCE_DIR}/CHANGELOG.md -DVERSION=${PROJECT_VERSION}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_changelog.cmake)
+
+# The API reference builds without a warning: every public type, function
+# and member of include/pathctl/ (detail/ excepted) has a doc comment.
+if(PATHCTL_DOXYGEN)
+  file(READ ${PROJECT_BINARY_DIR}/docs/Doxyfile _doxyfile)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.strict
+    "${_doxyfile}\nWARN_AS_ERROR = FAIL_ON_WARNINGS\nOUTPUT_DIRECTORY = ${CMAKE_CURRENT_BINARY_DIR}/api_docs\n"
+    "WARN_LOGFILE = ${CMAKE_CURRENT_BINARY_DIR}/api_docs/warnings.txt\n")
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/api_docs)
+  add_test(NAME api_docs_no_warnings COMMAND ${PATHCTL_DOXYGEN} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.strict
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  message(WARNING "pathctl: doxygen not found: the API documentation test (api_docs_no_warnings) is skipped; "
+                  "install the Debian package doxygen")
+endif()
+
 # The installed package works for a consumer project: install into a fresh
 # prefix, configure and build tests/package against it, run its control loop.
 add_test(NAME package_consumer
@@ -72,18 +93,44 @@ pathctl_add_test(test_global_planners plan/test_global_planners.cpp)
 pathctl_add_test(test_planned_follower compose/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)
 pathctl_add_test(test_hardening test_hardening.cpp)
+pathctl_add_test(test_battery test_battery.cpp)
+target_compile_options(test_battery PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+if(PATHCTL_SANITIZE)
+  # 1e6 steps run in the optimised build; under the sanitizers 1e5 (the
+  # same cases, a tenth of them) keep the test command within its budget.
+  set_tests_properties(test_battery PROPERTIES ENVIRONMENT "PATHCTL_TEST_COUNT=10")
+endif()
 
-# libFuzzer targets (clang only): the calibration CSV reader and fit, and the
-# planners on arbitrary numbers. Not part of the test command; run e.g.
+# libFuzzer targets (clang only): the controllers (every law x model through
+# the adversarial battery), the calibration CSV reader and fit, and the
+# planners on arbitrary numbers. The test command builds them in its
+# sanitizer pass (tests/run_all.sh) and runs:
+#   fuzz_controllers_replay  every input of tests/fuzz_corpus/controllers/
+#                            (the seed corpus and every past crash input)
+#   fuzz_controllers_60s     60 s of fuzzing from that corpus (new inputs go
+#                            to the build tree, not the repository)
+# By hand:
 #   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DPATHCTL_BUILD_FUZZERS=ON
-#   cmake --build build/fuzz --target fuzz_icr_csv fuzz_planner
-#   build/fuzz/tests/fuzz_icr_csv -max_total_time=120
+#   cmake --build build/fuzz --target fuzz_controllers
+#   build/fuzz/tests/fuzz_controllers -max_total_time=600 tests/fuzz_corpus/controllers
 option(PATHCTL_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 if(PATHCTL_BUILD_FUZZERS)
-  foreach(f fuzz_icr_csv fuzz_planner)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PATHCTL_BUILD_FUZZERS needs clang (libFuzzer)")
+  endif()
+  foreach(f fuzz_controllers fuzz_icr_csv fuzz_planner)
     add_executable(${f} ${f}.cpp)
     target_link_libraries(${f} PRIVATE pathctl::pathctl)
+    target_include_directories(${f} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
     target_link_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+  set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/controllers)
+  add_test(NAME fuzz_controllers_replay COMMAND fuzz_controllers -runs=0 -rss_limit_mb=4096 ${_corpus})
+  add_test(NAME fuzz_controllers_60s
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+      $<TARGET_FILE:fuzz_controllers> -max_total_time=60 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1
+      ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work ${_corpus})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
+  set_tests_properties(fuzz_controllers_60s PROPERTIES TIMEOUT 300)
 endif()

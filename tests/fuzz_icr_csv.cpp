@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: arbitrary bytes as a calibration CSV, then the fit on
 // whatever parses. Neither may crash, hang, hit undefined behaviour or
 // return non-finite parameters from a successful fit.

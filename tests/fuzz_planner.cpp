@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: arbitrary numbers (NaN, infinities, huge values
 // included) as waypoints, obstacle points, start pose and speed for the
 // local planner and the kinematic A*. Nothing may crash or hit undefined

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Explicit instantiation of every public class template for float and double
 // (compiled with -fno-exceptions -fno-rtti and the full warning set), so that
 // code paths no test happens to use still compile cleanly for both scalars.

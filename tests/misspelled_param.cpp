@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must NOT compile: "gama" is not a parameter of Hbz (it is gains.gamma).
 // Built by the test misspelled_parameter_does_not_compile, which expects the
 // build to fail. The correct spelling below it compiles (checked by

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Build everything and run every test of pathctl:
 #  1. g++, Release, -Werror: unit and property tests, header self-containment
 #     and -fno-exceptions/-fno-rtti checks, the installed-package consumer,
 #     the demo smoke test; benchmarks and examples are built.
 #  2. clang, Debug, AddressSanitizer + UndefinedBehaviorSanitizer: the unit,
 #     property and closed-loop tests (examples and benchmarks are not rebuilt
-#     there; the library code they run is covered by the tests).
+#     there; the library code they run is covered by the tests), the
+#     adversarial battery at 1e5 steps, and the libFuzzer target over every
+#     controller: its corpus replayed, then 60 s of fuzzing.
 # Missing Debian packages are installed first. Build trees go to
 # ${PATHCTL_BUILD_ROOT:-build}. Seed and size of the randomized tests:
 # PATHCTL_TEST_SEED, PATHCTL_TEST_COUNT.
@@ -24,6 +27,7 @@ ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
 echo "== clang Debug, ASan + UBSan =="
 cmake -S . -B "$root/clang-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DPATHCTL_SANITIZE=address,undefined -DPATHCTL_BUILD_BENCHMARKS=OFF -DPATHCTL_BUILD_EXAMPLES=OFF \
+  -DPATHCTL_BUILD_FUZZERS=ON \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
 cmake --build "$root/clang-asan" -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -429,3 +429,41 @@ TEST_CASE("The local planner scores its nodes with projections bounded to the co
   REQUIRE(path.calls > 50);
   CHECK(path.global_searches == 0);
 }
+
+TEST_CASE("IcrEkf::predict rejects a dt outside the range and leaves the filter (issue 22.1)",
+          "[hardening][issue22]") {
+  const IcrEkf<double> ekf{};
+  auto st = ekf.init({1, 2, 0.3});
+  REQUIRE(ekf.predict(st, {1.0, 1.2}, 0.02) == Status::ok);
+  const auto before = st;
+  for (double bad : {1e9, 10.5, 1e-7, std::numeric_limits<double>::denorm_min(), kNaN}) {
+    INFO("dt = " << bad);
+    CHECK(ekf.predict(st, {1.0, 1.2}, bad) == Status::invalid_input);
+    CHECK(st.x == before.x);
+    CHECK(st.P == before.P);
+  }
+  CHECK(ekf.predict(st, {kNaN, 1.2}, 0.02) == Status::invalid_input);
+  CHECK(st.P == before.P);
+  // The largest accepted gap keeps the covariance finite and symmetric.
+  REQUIRE(ekf.predict(st, {1.0, 1.2}, 10.0) == Status::ok);
+  CHECK(st.P.allFinite());
+  CHECK((st.P - st.P.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("A speed policy with invalid parameters gives the model's safe stop (found by the battery)",
+          "[hardening][issue15]") {
+  const Bicycle<double> m{};
+  const auto path = shapes::line<double>(10.0).value();
+  HeuristicSpeed<double> h;
+  h.sample_spacing = -1;
+  const auto c = with_speed_policy(Stanley<Bicycle<double>>(m, {}), h);
+  REQUIRE_FALSE(c.valid());
+  decltype(c)::State st{};
+  Observation<double> o;
+  o.pose = {0, 1.0, 0.3};
+  o.steering = 0.2;
+  const auto out = c(o, path, st);
+  CHECK(out.status == Status::invalid_params);
+  CHECK(out.command.v == 0.0);
+  CHECK(out.command.steer == 0.2);  // held, as Bicycle::stop does
+}

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One test per defect of the thesis's original ROS implementation
 // (../shared/notes/reference-implementation-facts.md). Several behaviours are
 // also covered in the module tests; here each defect is checked by name.

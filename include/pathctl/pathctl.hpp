@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - umbrella header: includes every public module of the library,
 // in the layer order of docs/concepts.md (each folder includes only the
 // folders above it, and detail/). sim/ is not included: it may allocate and

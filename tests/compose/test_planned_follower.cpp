@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Closed-loop tests of the compositions: PlannedFollower (local planner +
 // HBZ) on the chapter-5 oval, TargetFollower (A* + local planner +
 // HbzFollow) behind a moving target, and their bad-input statuses.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for the car-like and unicycle laws of thesis section 6.4:
 // InputScaling (eqs. 6.1-6.17), Stanley (eq. 6.21), AckermannPid (eq. 6.22)
 // and the Pid primitive.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for the generic laws: OrthExp (eqs. 3.1-3.4, 3.11), Ofc (section
 // 6.4.5), Dwa (eqs. 5.7-5.14) and PotentialField (eqs. 5.5-5.6).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for control/hbz.hpp and detail/hbz_law.hpp: the HBZ law (eq. 4.15),
 // its speed scheme (eq. 4.33), Lyapunov decrease (eq. 4.16), analytic
 // derivatives, finiteness at the singular points, reverse driving, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for control/hbz_dynamic.hpp (section 4.6, eqs. 4.44-4.50) and
 // control/hbz_follow.hpp (section 5.4, eqs. 5.2-5.4).
 #include <catch2/catch.hpp>

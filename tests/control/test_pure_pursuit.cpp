@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for control/pure_pursuit.hpp and the controller contract.
 #include <catch2/catch.hpp>
 

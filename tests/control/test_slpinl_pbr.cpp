@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for control/slpinl.hpp (eqs. 4.51-4.54) and control/pbr.hpp
 // (eqs. 4.55-4.58).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for core/: angles, scalar helpers, types, Result.
 #include <catch2/catch.hpp>
 

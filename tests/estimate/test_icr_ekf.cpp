@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for estimate/icr_ekf.hpp (eq. 4.56).
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for estimate/icr_fit.hpp: recovery of the true ICR parameters from
 // simulated calibration drives on every terrain preset (noise, lag, a pose
 // jump), honest uncertainty on a straight-only drive, the Jacobian against

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for model/: conversions, saturation, exact integration, validation.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A consumer of the installed pathctl package, as a user's firmware project
 # would be: find_package, link pathctl::pathctl, run a control loop.
 cmake_minimum_required(VERSION 3.16)

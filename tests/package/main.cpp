@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A small control loop against the installed pathctl package: pure pursuit
 // drives an Ackermann robot once around a lemniscate. Exit code 0 when the
 // goal is reached with a small error.

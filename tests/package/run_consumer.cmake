@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install pathctl from PATHCTL_BINARY_DIR into a fresh prefix under WORK_DIR,
 # then configure, build and run the consumer project against that prefix.
 file(REMOVE_RECURSE ${WORK_DIR})

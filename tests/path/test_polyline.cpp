@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for path/polyline.hpp: construction, geometry, queries, projection.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for path/shapes.hpp, path/spline.hpp and path/subpaths.hpp.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for plan/grid_planner.hpp (occupancy grid, clearance map, kinematic
 // A*) and plan/static_planner.hpp.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for plan/local_planner.hpp: collision-freedom in randomized worlds,
 // completeness against a brute-force enumeration, constant curvature of the
 // restructured path, and the bad-input statuses.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for sim/: plant, runner, metrics, scenarios, CSV and SVG output.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for speed/: the heuristic longitudinal control (eqs. 3.6-3.10), the
 // obstacle factor (eq. 5.2), goal approach, speed limit, composition, and the
 // WithSpeedPolicy wrapper.

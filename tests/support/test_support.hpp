@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl tests - shared helpers: seeded randomness from the environment,
 // tolerances per scalar type, and a nominal closed loop (ideal actuators).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests for plan/obstacle_set.hpp and plan/footprint.hpp.
 #include <catch2/catch.hpp>
 

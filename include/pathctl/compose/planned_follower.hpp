@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - PlannedFollower: a local planner and a path follower composed
 // into one controller (thesis section 5.2: global path -> local planner ->
 // path-following control).
@@ -26,12 +27,16 @@
 
 namespace pathctl {
 
+/// A local planner and a path follower as one controller (thesis sec. 5.2): replans a local path around obstacles, follows it, reports progress on the global path.
 template <class Planner, class Follower>
 class PlannedFollower {
  public:
+  /// Scalar type (float or double).
   using S = typename Follower::S;
+  /// Result of one step: command, status, diagnostics.
   using Output = typename Follower::Output;
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S replan_period{S(0.2)};  ///< [s] (5 Hz)
     GoalApproach<S> goal{};   ///< end of the global path
@@ -40,18 +45,20 @@ class PlannedFollower {
     /// not_found) stops the robot; false: drive the partial path that stops
     /// short of it (target following, where the goal is a person).
     bool stop_at_blocked_goal{true};
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept { return all_finite(replan_period, goal_distance) && replan_period > S(0) && goal_distance > S(0) && goal.valid(); }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    typename Planner::Workspace ws{};
-    typename Follower::State follower{};
-    ProjectionHint<S> global{};
-    S since_plan{0};
-    bool have_plan{false};
-    Status plan_status{Status::not_found};
-    int replans{0};
+    typename Planner::Workspace ws{};  ///< the planner's working memory (reserve())
+    typename Follower::State follower{};  ///< the follower's state on the local path
+    ProjectionHint<S> global{};  ///< projection hint on the global path
+    S since_plan{0};  ///< time since the last replan [s]
+    bool have_plan{false};  ///< a local path is being followed
+    Status plan_status{Status::not_found};  ///< status of the last replan
+    int replans{0};  ///< replans so far
     bool reserved{false};  ///< the workspace has its capacity (reserve())
 
     /// Call when the global path was replaced: forget its projection and
@@ -62,11 +69,15 @@ class PlannedFollower {
     }
   };
 
+  /// Compose `planner` and `follower` with `params`.
   PlannedFollower(Planner planner, Follower follower, Params params = Params{})
       : planner_(std::move(planner)), follower_(std::move(follower)), p_(params) {}
 
+  /// The planner.
   const Planner& planner() const noexcept { return planner_; }
+  /// The follower.
   const Follower& follower() const noexcept { return follower_; }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return planner_.valid() && follower_.valid() && p_.valid(); }
 
   /// Give `st` the planner's working memory: the one call that allocates.
@@ -76,6 +87,7 @@ class PlannedFollower {
     st.reserved = true;
   }
 
+  /// One step: replan when due, follow the local path, report progress on `global`.
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& global, State& st) const noexcept {
     if (!st.reserved && planner_.valid()) reserve(st);  // first call only, before any check
@@ -87,7 +99,7 @@ class PlannedFollower {
     if (p_.goal.reached(remaining) && gp.distance < p_.goal_distance) {
       Output out = stop_command(obs, Status::goal_reached);
       detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
-      return out;
+      return checked(obs, out);
     }
     st.since_plan += obs.dt;
     if (!st.have_plan || st.since_plan >= p_.replan_period) {
@@ -107,7 +119,7 @@ class PlannedFollower {
     if (!st.have_plan) {
       Output out = stop_command(obs, st.plan_status == Status::blocked ? Status::blocked : st.plan_status);
       detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
-      return out;
+      return checked(obs, out);
     }
     Output out = follower_(obs, st.ws.path, st.follower);
     if (out.status == Status::goal_reached) {
@@ -124,7 +136,7 @@ class PlannedFollower {
     out.diag.lyapunov = lyap;
     out.diag.has_lyapunov = has;
     if (out.status == Status::ok && st.plan_status == Status::fallback) out.status = Status::fallback;
-    return out;
+    return checked(obs, out);
   }
 
   /// A stop command of the follower's model at the observed pose, with status s.
@@ -134,6 +146,14 @@ class PlannedFollower {
   }
 
  private:
+  // The contract's last check on every return: errors against the global
+  // path can overflow for a finite but absurd pose (1e307 m away); the
+  // step then reports numerical_error with the stop command.
+  Output checked(const Observation<S>& obs, const Output& out) const noexcept {
+    if (detail::diagnostics_finite(out.diag) && detail::command_finite(out.command)) return out;
+    return stop_command(obs, Status::numerical_error);
+  }
+
   Planner planner_;
   Follower follower_;
   Params p_;

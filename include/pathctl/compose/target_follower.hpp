@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - TargetFollower: the person-following system of thesis chapter 5
 // as a composition of the library's parts (Figure 5.2):
 //
@@ -33,13 +34,18 @@
 
 namespace pathctl {
 
+/// The chapter 5 person follower: kinematic A* to a moving target, the local planner around obstacles and HbzFollow at a desired distance.
 template <class Model, class Follower = HbzFollow<Model>, class Planner = LocalPlanner<Model>>
 class TargetFollower {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The local planner + follower composition used inside.
   using Inner = PlannedFollower<Planner, Follower>;
+  /// Result of one step: command, status, diagnostics.
   using Output = typename Inner::Output;
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S global_period{S(1.0)};       ///< A* replanning period [s]
     S window{S(30)};               ///< side of the square grid around the robot [m]
@@ -49,6 +55,7 @@ class TargetFollower {
     typename Inner::Params planned{};            ///< local replanning and goal handling
     std::size_t max_points{20000}; ///< capacity of the filtered scan
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(global_period, window, resolution, target_exclusion) && global_period > S(0) &&
              window > S(2) * resolution && resolution > S(0) && target_exclusion >= S(0) && astar.valid() &&
@@ -56,24 +63,29 @@ class TargetFollower {
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    typename Inner::State inner{};
-    OccupancyGrid<S> grid{};
+    typename Inner::State inner{};  ///< state of the inner composition
+    OccupancyGrid<S> grid{};  ///< occupancy grid of the global planner
     ObstacleSet<S> scan{};          ///< scan without the target's points
     Polyline<S> global{};           ///< current global path
     std::vector<PathSample<S>> line;  ///< straight fallback samples
-    S since_global{0};
-    bool have_global{false};
+    S since_global{0};  ///< time since the last global plan [s]
+    bool have_global{false};  ///< a global path exists
     Status global_status{Status::not_found};  ///< last A* result (ok, or why it fell back)
-    int global_plans{0};
-    int global_fallbacks{0};
+    int global_plans{0};  ///< global plans so far
+    int global_fallbacks{0};  ///< global plans that fell back to the straight line
   };
 
+  /// Compose the local planner and the follower with `p`.
   TargetFollower(Planner planner, Follower follower, Params p = Params{})
       : inner_(std::move(planner), std::move(follower), following(p.planned)), p_(p) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The inner local planner + follower.
   const Inner& inner() const noexcept { return inner_; }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return p_.valid() && inner_.valid(); }
 
   /// One control step. Status: the inner controller's (ok, fallback,

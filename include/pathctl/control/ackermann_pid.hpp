@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - AckermannPid: the PID line follower of thesis section 6.4.4
 // (eq. 6.22) for Ackermann robots.
 //
@@ -28,14 +29,19 @@
 
 namespace pathctl {
 
+/// PID steering on the weighted front and rear axle errors to a waypoint line, with a dead-time prediction (thesis eq. 6.22); Bicycle and BiSteer.
 template <class Model>
 class AckermannPid {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
   static_assert(std::is_same<Command, SteerCommand<S>>::value, "AckermannPid drives steered models");
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S k1{S(2.0)};                ///< weight of the front-axle distance [rad/m]
     S k2{S(0.5)};                ///< weight of the rear-axle distance [rad/m]
@@ -44,9 +50,10 @@ class AckermannPid {
     /// Steering PID (kp 1, ki 1 1/s, kd 0.05 s, tau_d 0.05 s); its output
     /// limits are intersected with the model's steering limit.
     typename Pid<S>::Params pid{default_pid()};
-    Cruise<S> cruise{};
-    ProjectionParams<S> projection{};
+    Cruise<S> cruise{};  ///< desired speed, lateral-acceleration limit, goal approach
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k1, k2, dead_time, waypoint_spacing) && k1 >= S(0) && k2 >= S(0) && k1 + k2 > S(0) &&
              dead_time >= S(0) && waypoint_spacing > S(0) && pid.valid() && cruise.valid();
@@ -64,21 +71,26 @@ class AckermannPid {
     return p;
   }
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    ProjectionHint<S> hint{};
-    typename Pid<S>::State pid{};
-    Index segment{Polyline<S>::npos};
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    typename Pid<S>::State pid{};  ///< the steering PID's state
+    Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S s_next{-1};  ///< arc length of wp_n (-1: not yet chosen)
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit AckermannPid(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), pid_(steering_pid(model, params.pid)), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Dwa: the dynamic window approach (Fox, Burgard and Thrun 1997;
 // thesis section 5.6, eqs. 5.7-5.14) as a path follower: it aims at a point
 // ahead on the path and avoids the obstacle points of the observation.
@@ -39,14 +40,19 @@
 
 namespace pathctl {
 
+/// Dynamic window approach (thesis eqs. 5.5-5.14): samples (v, w) in the reachable window, scores heading, clearance and speed along exact arcs.
 template <class Model>
 class Dwa {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S v_max{S(2.5)};          ///< speed limit of V_s [m/s] (capped at the model's)
     S omega_max{S(1.5)};      ///< yaw-rate limit of V_s [rad/s]
@@ -68,9 +74,10 @@ class Dwa {
     Footprint<S> footprint{}; ///< robot; its bounding radius is the disc radius
     S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
     bool use_measured_velocity{false};  ///< centre the window on the measured twist
-    GoalApproach<S> goal{};
-    ProjectionParams<S> projection{};
+    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(v_max, omega_max, accel_v, accel_w, brake_v, brake_w, window_time, horizon, rollout_step,
                         heading_time, dist_max, alpha, beta, gamma, aim_distance) &&
@@ -90,28 +97,33 @@ class Dwa {
   /// The terms of one sample: heading term, free arc length [m], and
   /// whether it is admissible (steerable and eq. 5.11).
   struct Rollout {
-    S heading{0};
-    S dist{0};
-    bool ok{false};
+    S heading{0};  ///< heading score of the sample [0, 1]
+    S dist{0};  ///< free arc length of the sample [m]
+    bool ok{false};  ///< admissible (can brake before an obstacle, eq. 5.11)
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    ProjectionHint<S> hint{};
-    Index segment{Polyline<S>::npos};
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S v{0};      ///< previous command [m/s]
     S w{0};      ///< previous yaw-rate command [rad/s]
     S last_dist{0};  ///< dist(v, w) of the chosen sample [m] (for tests and logs)
     std::array<Rollout, kCachedSamples> rollouts{};  ///< scratch of one step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Dwa(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Hbz: path following for skid-steered vehicles at high speed
 // (thesis chapter 4: lateral law eq. 4.15 on the ICR model in path
 // coordinates eq. 4.12, speed scheme eq. 4.33; Huskic et al. 2017).
@@ -64,8 +65,11 @@ inline bool solve_affine_omega(F f, S w0, S& w_out) noexcept {
 template <class Model>
 class Hbz {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
 
   /// Parameters; defaults are the thesis's (Summit XL, section 4.9.1).
@@ -84,11 +88,12 @@ class Hbz {
     /// preview: eq. 4.33 knows the tread limit but not the yaw-rate limit.
     S omega_margin{S(0.8)};
     S max_omega{S(1.5)};             ///< yaw-rate limit [rad/s]
-    OmegaSource omega_source{OmegaSource::implicit};
+    OmegaSource omega_source{OmegaSource::implicit};  ///< yaw rate on the right-hand side of eq. 4.15
     GoalApproach<S> goal{};          ///< stop at the end of the path
     S reset_distance{S(3.0)};        ///< re-project the virtual target when the robot is farther [m]
     ProjectionParams<S> projection{};  ///< initial projection settings
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       const auto& g = gains;
       return all_finite(g.gamma, g.zeta, g.sigma, g.theta_a, g.k_psi, g.delta, g.u_max) && g.gamma > S(0) &&
@@ -109,11 +114,15 @@ class Hbz {
     S v_prev{0};                ///< previous speed command [m/s] (driving frame)
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Hbz(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
   /// One control step.

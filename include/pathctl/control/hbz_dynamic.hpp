@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - HbzDynamic: the HBZ law backstepped into the dynamics (thesis
 // section 4.6, eqs. 4.44-4.50). The kinematic law assumes the velocities
 // (v, w) follow their desired values; with the dynamic model reduced to
@@ -50,13 +51,18 @@ struct DynamicOutput : Output<Command, S> {
   S omega_dot{0};  ///< commanded yaw acceleration [rad/s^2]
 };
 
+/// HBZ on the dynamic extension (thesis eqs. 4.44-4.50): integrated speed and yaw-rate commands by backstepping, with acceleration limits; SkidSteer.
 template <class Model>
 class HbzDynamic {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step, with the commanded accelerations.
   using Output = DynamicOutput<Command, S>;
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     detail::HbzGains<S> gains{};  ///< as Hbz
     S k_eps{S(5)};      ///< k_eps [1/s]
@@ -68,10 +74,11 @@ class HbzDynamic {
     S max_v_dot{S(5.0)};      ///< acceleration limit [m/s^2]
     S max_omega_dot{S(20.0)}; ///< yaw acceleration limit [rad/s^2]
     bool use_measured_velocity{true};  ///< eta from the observation (else the integrated command)
-    GoalApproach<S> goal{};
-    S reset_distance{S(3.0)};
-    ProjectionParams<S> projection{};
+    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+    S reset_distance{S(3.0)};  ///< re-project the virtual target when the robot is farther [m]
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       typename Hbz<Model>::Params h;
       h.gains = gains;
@@ -82,22 +89,27 @@ class HbzDynamic {
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    detail::VirtualTarget<S> target{};
+    detail::VirtualTarget<S> target{};  ///< virtual target s (thesis sec. 4.3)
     S v_d{0};      ///< filtered desired speed [m/s]
     S v_cmd{0};    ///< integrated speed command [m/s] (driving frame)
     S w_cmd{0};    ///< integrated yaw-rate command [rad/s]
-    bool started{false};
+    bool started{false};  ///< false until the first step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit HbzDynamic(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - HbzFollow: target (person) following with the HBZ law (thesis
 // section 5.4, eqs. 5.2-5.4).
 //
@@ -36,13 +37,18 @@
 
 namespace pathctl {
 
+/// HBZ following a moving target along a path at a desired distance (thesis eqs. 5.2-5.4); SkidSteer.
 template <class Model>
 class HbzFollow {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     typename Hbz<Model>::Params hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
     S distance{S(3.0)};   ///< desired curvilinear distance l [m]
@@ -51,25 +57,31 @@ class HbzFollow {
     S min_gap{S(1.0)};    ///< stop when the robot is this close behind the target along the path [m]
     ObstacleFactor<S> obstacle{};  ///< eq. 5.2
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return hbz.valid() && all_finite(distance, k_e, cos_min, min_gap) && distance > S(0) && k_e > S(0) &&
              cos_min > S(0) && cos_min <= S(1) && min_gap >= S(0) && min_gap < distance && obstacle.valid();
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    detail::VirtualTarget<S> target{};
+    detail::VirtualTarget<S> target{};  ///< virtual target s (thesis sec. 4.3)
     ProjectionHint<S> target_hint{};  ///< projection of the followed target
-    S omega_prev{0};
+    S omega_prev{0};  ///< previous yaw-rate command [rad/s]
     S distance_prev{0};   ///< l of the previous step, for l'
-    bool started{false};
+    bool started{false};  ///< false until the first step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit HbzFollow(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
   /// One step with the desired distance of the parameters.

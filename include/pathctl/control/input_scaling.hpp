@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - InputScaling: path following in chained form (De Luca, Oriolo
 // and Samson 1998; thesis section 6.4.1, eqs. 6.1-6.17) for Unicycle,
 // Bicycle (Ackermann) and BiSteer.
@@ -105,12 +106,15 @@ inline std::array<S, 2> chained_car_alphas(S d, S th, S phi, S c, S dc, S ddc, S
 
 }  // namespace detail
 
+/// Input-scaling control of the chained form (thesis eqs. 6.1-6.17): Unicycle, Bicycle and BiSteer.
 template <class Model>
 class InputScaling {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
-  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
   static_assert(steered || std::is_same<Model, Unicycle<S>>::value,
                 "InputScaling drives Unicycle, Bicycle and BiSteer models");
 
@@ -121,30 +125,37 @@ class InputScaling {
     S u2{0};          ///< chained input u2
   };
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     /// Pole location k [1/m]: gains k1 = k^2, k2 = 2k (unicycle) or
     /// k1 = k^3, k2 = 3 k^2, k3 = 3k (steered models), poles at -k in x1.
     S k{S(3.0)};
     Cruise<S> cruise{};   ///< desired path speed u1, goal approach
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept { return is_finite(k) && k > S(0) && cruise.valid(); }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    ProjectionHint<S> hint{};
+    ProjectionHint<S> hint{};  ///< windowed projection hint
     S steer_cmd{0};        ///< integrated steering angle [rad]
-    bool started{false};
+    bool started{false};  ///< false until the first step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit InputScaling(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Ofc: the object-following controller of thesis section 6.4.5
 // (Olmedo et al. 2014, Leigh et al. 2015).
 //
@@ -26,30 +27,36 @@
 
 namespace pathctl {
 
+/// Object-following control (thesis sec. 6.4.5): keeps an object (target mode) or a point ahead on the path (path mode) at a goal position in the body frame.
 template <class Model>
 class Ofc {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
 
   /// What the controller follows.
   enum class Mode { target, path };
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
-    Mode mode{Mode::target};
+    Mode mode{Mode::target};  ///< follow the object (target) or a point ahead on the path
     Vec2<S> goal{S(1.5), S(0)};     ///< G in the robot frame [m], |G| > 0
     typename Pid<S>::Params angle_pid{angle_defaults()};     ///< yaw rate from the angle error
     typename Pid<S>::Params distance_pid{distance_defaults()};  ///< speed from the distance error
     bool target_speed_feedforward{true};  ///< add the object's speed to the speed
-    bool allow_reverse{false};
+    bool allow_reverse{false};  ///< may drive backwards to keep the distance
     S path_lookahead{S(1.5)};       ///< path mode: target this far ahead [m]
     Cruise<S> cruise{};             ///< path mode: speed and goal approach
     S max_speed{S(2.0)};            ///< [m/s]
     S max_omega{S(1.5)};            ///< [rad/s]
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// Default PID of the angle channel.
     static typename Pid<S>::Params angle_defaults() noexcept {
       typename Pid<S>::Params p;
       p.kp = S(2.0);
@@ -57,6 +64,7 @@ class Ofc {
       p.tau_d = S(0.05);
       return p;
     }
+    /// Default PID of the distance channel.
     static typename Pid<S>::Params distance_defaults() noexcept {
       typename Pid<S>::Params p;
       p.kp = S(1.0);
@@ -65,6 +73,7 @@ class Ofc {
       p.i_max = S(2);
       return p;
     }
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(goal.x, goal.y, path_lookahead, max_speed, max_omega) && goal.norm() > S(1e-3) &&
              path_lookahead > S(0) && max_speed > S(0) && max_omega > S(0) && angle_pid.valid() &&
@@ -72,20 +81,26 @@ class Ofc {
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    typename Pid<S>::State angle{}, dist{};
-    ProjectionHint<S> hint{};
-    Index segment{Polyline<S>::npos};
+    typename Pid<S>::State angle{};  ///< PID state of the angle channel
+    typename Pid<S>::State dist{};   ///< PID state of the distance channel
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Ofc(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

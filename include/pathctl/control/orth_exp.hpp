@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - OrthExp: the orthogonal-exponential approach (Mojaev and Zell
 // 2004, Li et al. 2007; thesis section 3.2 and 3.4, eqs. 3.1-3.4 and 3.11)
 // for every model.
@@ -42,15 +43,20 @@ enum class HeadingMode {
   look_at,     ///< towards a world point (the thesis's look-at point)
 };
 
+/// The orthogonal-exponential law (thesis eqs. 3.1-3.11): drives the robot onto the path along an exponential approach; every model.
 template <class Model>
 class OrthExp {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;
-  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
+  static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;  ///< true for the omnidirectional model
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S k{S(2.0)};            ///< convergence of the exponential, eq. 3.1 [1/m]
     Cruise<S> cruise{};     ///< v_n (constant, the original approach), goal approach
@@ -58,40 +64,48 @@ class OrthExp {
     S kp{S(2.0)};           ///< [1/s]
     S kd{S(0.1)};           ///< [-]
     // Steered models: PID on the robot-frame angle (Kp = 1 in the thesis).
-    typename Pid<S>::Params steer_pid{steer_defaults()};
+    typename Pid<S>::Params steer_pid{steer_defaults()};  ///< steering PID of the car-like variant
     // Omni heading control: w = k1 (e + k2 e').
-    HeadingMode heading_mode{HeadingMode::along_path};
+    HeadingMode heading_mode{HeadingMode::along_path};  ///< what the omni robot's heading follows
     S heading{S(0)};        ///< fixed heading [rad]
     Vec2<S> look_at{};      ///< look-at point [m]
     S k1{S(2.0)};           ///< [1/s]
     S k2{S(0.1)};           ///< [s]
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// Default steering PID of the car-like variant.
     static typename Pid<S>::Params steer_defaults() noexcept {
       typename Pid<S>::Params p;
       p.kp = S(1);
       return p;
     }
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k, kp, kd, heading, look_at.x, look_at.y, k1, k2) && k > S(0) && kp > S(0) && kd >= S(0) &&
              k1 > S(0) && k2 >= S(0) && cruise.valid() && steer_pid.valid();
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    ProjectionHint<S> hint{};
-    typename Pid<S>::State pid{};
-    S prev_error{0};
-    bool started{false};
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    typename Pid<S>::State pid{};  ///< the steering PID's state
+    S prev_error{0};  ///< previous heading error [rad] (for its derivative)
+    bool started{false};  ///< false until the first step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit OrthExp(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), pid_(limited(model, params.steer_pid)), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

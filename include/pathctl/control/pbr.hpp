@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Pbr: path following of skid-steered vehicles by Pentzer,
 // Brennan and Reichard (2014) (thesis section 4.8, eqs. 4.55-4.58): a
 // unicycle law (de Wit et al. 1993) applied to a virtual differential drive
@@ -37,11 +38,15 @@
 
 namespace pathctl {
 
+/// Path following with the ICR offset path (PBR, thesis eqs. 4.55-4.58) and its IcrEkf; SkidSteer.
 template <class Model>
 class Pbr {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
   static_assert(std::is_same<Command, TreadSpeeds<S>>::value, "Pbr drives skid-steered (tread) models");
 
@@ -54,31 +59,38 @@ class Pbr {
     S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
     bool curvature_feedforward{false};  ///< add v_P c to w (not in eq. 4.57)
     typename IcrEkf<S>::Params ekf{};   ///< the estimator
-    GoalApproach<S> goal{};
-    ProjectionParams<S> projection{};
+    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k1, k2, speed, max_omega) && k1 > S(0) && k2 > S(0) && speed > S(0) &&
              max_omega > S(0) && ekf.valid() && goal.valid();
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
     typename IcrEkf<S>::State ekf{};  ///< ICR estimate and pose filter
     ProjectionHint<S> hint{};         ///< projection of the robot on the path
-    Index segment{Polyline<S>::npos};
+    Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     TreadSpeeds<S> last{};            ///< previous command (EKF input without encoders)
     S s_offset{0};                    ///< arc length on the offset path [m]
-    bool started{false};
+    bool started{false};  ///< false until the first step
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Pbr(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), ekf_(params.ekf), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

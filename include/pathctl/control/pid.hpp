@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Pid: the scalar PID primitive shared by AckermannPid, OrthExp
 // and Ofc.
 //
@@ -29,6 +30,7 @@ namespace pathctl {
 template <class S>
 class Pid {
  public:
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S kp{S(1)};   ///< proportional gain
     S ki{S(0)};   ///< integral gain [1/s]
@@ -40,6 +42,7 @@ class Pid {
     S i_max{S(1e9)};     ///< integral (of e) upper limit
     bool derivative_on_measurement{true};  ///< D from the measurement (else from the error)
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(kp, ki, kd, tau_d, out_min, out_max, i_min, i_max) && ki >= S(0) && kd >= S(0) &&
              tau_d >= S(0) && out_min < out_max && i_min <= i_max;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - PotentialField: the potential field method (Koren and Borenstein
 // 1991, Siegwart et al. 2004; thesis section 5.5, eqs. 5.5-5.6) as a path
 // follower: the goal is a point ahead on the path.
@@ -28,15 +29,20 @@
 
 namespace pathctl {
 
+/// Potential-field navigation along the path: attraction to a point ahead, repulsion from obstacle points, braking by the free arc length.
 template <class Model>
 class PotentialField {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;
-  static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;
+  static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
+  static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;  ///< true for the omnidirectional model
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S k_att{S(1.0)};          ///< attractive gain [1/s]
     S k_rep{S(0.5)};          ///< repulsive gain [m^3/s]
@@ -47,11 +53,12 @@ class PotentialField {
     S max_omega{S(1.5)};      ///< [rad/s]
     S brake{S(2.0)};          ///< b of the braking rule [m/s^2]
     S horizon{S(4.0)};        ///< rollout length of the braking rule [m]
-    Footprint<S> footprint{};
+    Footprint<S> footprint{};  ///< robot footprint; its bounding radius is the disc radius
     S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
-    GoalApproach<S> goal{};
-    ProjectionParams<S> projection{};
+    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k_att, k_rep, rho0, goal_distance, speed, k_heading, max_omega, brake, horizon) &&
              k_att > S(0) && k_rep >= S(0) && rho0 > S(0) && goal_distance > S(0) && speed > S(0) &&
@@ -60,20 +67,25 @@ class PotentialField {
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    ProjectionHint<S> hint{};
-    Index segment{Polyline<S>::npos};
+    ProjectionHint<S> hint{};  ///< windowed projection hint
+    Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S last_dist{0};  ///< free arc length of the command [m]
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit PotentialField(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Pure pursuit (Coulter 1992; thesis section 6.4.2).
 //
 // The robot drives the circular arc through its reference point, tangent to
@@ -31,8 +32,11 @@ namespace pathctl {
 template <class Model>
 class PurePursuit {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
 
   /// Parameters with defaults; speeds in m/s, distances in m.
@@ -57,10 +61,13 @@ class PurePursuit {
     Index target_segment{Polyline<S>::npos};  ///< lookup hint for the look-ahead point
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit PurePursuit(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
   /// True when model and parameters are valid; otherwise every step returns
   /// Status::invalid_params and a stop.

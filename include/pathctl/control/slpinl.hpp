@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Slpinl: the unicycle path-following law of Soetanto, Lapierre and
 // Pascoal (2003) with the speed control of Indiveri, Paulus and Ploeger (2007)
 // (thesis section 4.7, eqs. 4.51-4.54). Drives a Unicycle, or a SkidSteer as
@@ -27,11 +28,15 @@
 
 namespace pathctl {
 
+/// SLPINL path following (thesis eqs. 4.51-4.54) with a virtual target; Unicycle and SkidSteer.
 template <class Model>
 class Slpinl {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
 
   /// Parameters. The thesis gives no values; the defaults are the
@@ -46,10 +51,11 @@ class Slpinl {
     S epsilon{S(0.5)};     ///< threshold on V for eq. 4.54
     S v_max{S(1.0)};       ///< V_m [m/s], capped at the model's speed limit
     S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
-    GoalApproach<S> goal{};
+    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
     S reset_distance{S(3.0)};  ///< re-project the virtual target when farther [m]
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k1, k2, gamma, theta_a, k_delta, b, epsilon, v_max, max_omega, reset_distance) &&
              k1 > S(0) && k2 > S(0) && gamma > S(0) && theta_a > S(0) && theta_a < pi<S>() / S(2) &&
@@ -58,17 +64,23 @@ class Slpinl {
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
     detail::VirtualTarget<S> target{};  ///< virtual target s
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Slpinl(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Stanley (Thrun et al. 2006, Hoffmann et al. 2007; thesis
 // section 6.4.3, eq. 6.21) for Bicycle (Ackermann) and BiSteer.
 //
@@ -26,39 +27,50 @@
 
 namespace pathctl {
 
+/// Stanley steering (thesis eq. 6.21): heading error plus atan of the front-axle cross-track error over speed; Bicycle and BiSteer.
 template <class Model>
 class Stanley {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
   static_assert(std::is_same<Command, SteerCommand<S>>::value, "Stanley drives Bicycle or BiSteer models");
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S k{S(2.0)};          ///< cross-track gain k [1/s] (1-3 in the original implementation)
     S k_soft{S(0.5)};     ///< softening speed [m/s], > 0
     S k_heading{S(1.0)};  ///< weight of the heading term [-] (1 in eq. 6.21)
     Cruise<S> cruise{};   ///< speed, lateral-acceleration limit, goal
-    ProjectionParams<S> projection{};
+    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(k, k_soft, k_heading) && k > S(0) && k_soft > S(0) && k_heading > S(0) && cruise.valid();
     }
   };
 
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
     ProjectionHint<S> axle{};   ///< projection of the steering axle
     ProjectionHint<S> robot{};  ///< projection of the reference point (progress)
   };
 
+  /// A law driving `model` with `params`; check valid() before use.
   explicit Stanley(Model model = Model{}, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The model the law was built with.
   const Model& model() const noexcept { return model_; }
+  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - angle wrapping and differences. All angles are in radians.
 #pragma once
 

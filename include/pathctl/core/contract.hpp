@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - the controller contract (core: below every law, policy,
 // planner and composition; it needs only the core types).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - path-following control for wheeled mobile robots.
 // Scalar helpers shared by every module: finiteness checks, clamping and the
 // singularity-free forms of the expressions that appear in the control laws.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - status codes and a small Result<T> for fallible construction.
 //
 // Control steps never throw: they return a Status next to a safe command.
@@ -72,6 +73,7 @@ class Result {
 
   /// True when a value is held.
   bool ok() const noexcept { return ok_; }
+  /// True when a value is held.
   explicit operator bool() const noexcept { return ok_; }
 
   /// The held value. Requires ok().
@@ -79,16 +81,21 @@ class Result {
     assert(ok_);
     return value_;
   }
+  /// The held value (mutable). Requires ok().
   T& value() & noexcept {
     assert(ok_);
     return value_;
   }
+  /// The held value, moved out. Requires ok().
   T&& value() && noexcept {
     assert(ok_);
     return std::move(value_);
   }
+  /// The held value. Requires ok().
   const T& operator*() const& noexcept { return value(); }
+  /// Member access to the held value. Requires ok().
   const T* operator->() const noexcept { return &value(); }
+  /// Member access to the held value (mutable). Requires ok().
   T* operator->() noexcept { return &value(); }
 
   /// The error (code Status::ok and an empty message when ok()).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - planar geometry value types.
 //
 // Frames: world frame x/y with heading theta counter-clockwise from +x; body
@@ -18,12 +19,18 @@ struct Vec2 {
   S y{0};  ///< y component [m]
 
   constexpr Vec2() noexcept = default;
+  /// The vector (x_, y_) [m].
   constexpr Vec2(S x_, S y_) noexcept : x(x_), y(y_) {}
 
+  /// Sum.
   constexpr Vec2 operator+(const Vec2& o) const noexcept { return {x + o.x, y + o.y}; }
+  /// Difference.
   constexpr Vec2 operator-(const Vec2& o) const noexcept { return {x - o.x, y - o.y}; }
+  /// Scaled by k.
   constexpr Vec2 operator*(S k) const noexcept { return {x * k, y * k}; }
+  /// Negated.
   constexpr Vec2 operator-() const noexcept { return {-x, -y}; }
+  /// Add o in place.
   Vec2& operator+=(const Vec2& o) noexcept {
     x += o.x;
     y += o.y;

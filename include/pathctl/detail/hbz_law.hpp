@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::detail - the HBZ lateral law (thesis section 4.4, eqs. 4.12-4.16),
 // written once for plain scalars and for jets (forward-mode derivatives), and
 // shared by Hbz, HbzDynamic and HbzFollow.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - detail: one exact step of the ICR kinematics (eqs. 4.3 and 4.8)
 // on any scalar type, so that automatic differentiation (detail::Jet) gives
 // the derivatives with respect to pose and ICR parameters. Shared by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::detail - Jet: forward-mode automatic differentiation.
 //
 // A Jet<S, N> carries a value and its N partial derivatives. Evaluating an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::detail - the virtual target of the HBZ family and SLPINL
 // (thesis sec. 4.3: the errors are taken at an arc length s that the law
 // advances with s' of eq. 4.15), shared by Hbz, HbzDynamic, HbzFollow and

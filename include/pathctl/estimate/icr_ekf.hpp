@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - IcrEkf: online estimation of the ICR coordinates of a
 // skid-steered vehicle with an extended Kalman filter (thesis eq. 4.56, after
 // Pentzer et al. 2014a).
@@ -25,6 +26,7 @@
 #include <Eigen/LU>
 
 #include "pathctl/core/angles.hpp"
+#include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
@@ -34,20 +36,25 @@
 
 namespace pathctl {
 
+/// Extended Kalman filter of pose and ICR parameters (thesis eq. 4.56): prediction from tread speeds, correction from the measured pose.
 template <class S>
 class IcrEkf {
  public:
+  /// State vector [x, y, theta, y_icr_r, y_icr_l, x_icr] [m, m, rad, m, m, m].
   using Vec6 = Eigen::Matrix<S, 6, 1>;
+  /// State covariance.
   using Mat6 = Eigen::Matrix<S, 6, 6>;
+  /// Measurement vector (pose).
   using Vec3 = Eigen::Matrix<S, 3, 1>;
+  /// Measurement covariance.
   using Mat3 = Eigen::Matrix<S, 3, 3>;
 
   /// Filter parameters; defaults are those of the original implementation.
   struct Params {
     /// Initial ICR estimate: y_icr_r, y_icr_l, x_icr [m].
     S y_icr_r0{S(-0.45)};
-    S y_icr_l0{S(0.45)};
-    S x_icr0{S(-0.004)};
+    S y_icr_l0{S(0.45)};  ///< initial y_icr_l [m]
+    S x_icr0{S(-0.004)};  ///< initial x_icr [m]
     /// Initial standard deviations (P0 = I in the original: 1 for each).
     S sigma0_pose{S(1)};      ///< [m] and [rad]
     S sigma0_icr{S(1)};       ///< [m]
@@ -64,6 +71,7 @@ class IcrEkf {
     S min_track{S(0.05)};     ///< [m]
     S max_abs_x_icr{S(2.0)};  ///< [m]
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(y_icr_r0, y_icr_l0, x_icr0, sigma0_pose, sigma0_icr, q_xy, q_theta, q_icr, r_xy, r_theta,
                         min_track, max_abs_x_icr) &&
@@ -75,12 +83,14 @@ class IcrEkf {
 
   /// Filter state: mean and covariance.
   struct State {
-    Vec6 x{Vec6::Zero()};
-    Mat6 P{Mat6::Identity()};
-    bool initialized{false};
+    Vec6 x{Vec6::Zero()};  ///< estimate [x, y, theta, y_icr_r, y_icr_l, x_icr]
+    Mat6 P{Mat6::Identity()};  ///< its covariance
+    bool initialized{false};  ///< false until init()
   };
 
+  /// A filter with the given noise and initial parameters.
   explicit IcrEkf(Params p = Params{}) noexcept : p_(p) {}
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
 
   /// A state at the measured pose with the initial ICR estimate.
@@ -95,7 +105,13 @@ class IcrEkf {
   }
 
   /// Prediction with the tread speeds [m/s] applied during the last dt [s].
-  void predict(State& st, const TreadSpeeds<S>& treads, S dt) const noexcept {
+  /// Returns Status::invalid_input and leaves the state as it was when dt is
+  /// outside [dt_min, dt_max] or the tread speeds are not finite (a stalled
+  /// loop must not inflate the covariance by dt / 0.02 for a 1e9 s gap).
+  Status predict(State& st, const TreadSpeeds<S>& treads, S dt) const noexcept {
+    if (!(dt >= dt_min<S>() && dt <= dt_max<S>()) || !all_finite(treads.left, treads.right)) {
+      return Status::invalid_input;
+    }
     using J = detail::Jet<S, 6>;
     std::array<J, 6> xs;
     for (std::size_t i = 0; i < 6; ++i) xs[i] = J::variable(st.x(static_cast<Eigen::Index>(i)), i);
@@ -112,6 +128,7 @@ class IcrEkf {
     st.P = F * st.P * F.transpose();
     st.P.diagonal() += q * k;
     symmetrize(st.P);
+    return Status::ok;
   }
 
   /// Correction with a measured pose. Returns Status::numerical_error (and

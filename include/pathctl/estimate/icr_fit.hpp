@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - offline identification of the ICR parameters (x_icr, y_icr_l,
 // y_icr_r, alpha_l, alpha_r) of a skid-steered vehicle from a logged drive
 // (thesis section 4.9 did this with evolutionary algorithms in external
@@ -88,6 +89,7 @@ struct IcrFitOptions {
   IcrParams<S> initial{S(0), S(0.3), S(-0.3), S(1), S(1)};  ///< start when the linear fit fails (or is off)
   bool linear_start{true};     ///< start from the linear least-squares fit of eq. 4.3
 
+  /// Validate; the message names the offending field (Status::ok when valid).
   Error check() const {
     if (!(all_finite(window, stride, min_motion, max_gap, heading_weight, x_icr_bound, alpha_max) && window > S(0) &&
           stride > S(0) && min_motion >= S(0) && max_gap > S(0) && heading_weight >= S(0) && x_icr_bound > S(0) &&
@@ -124,7 +126,10 @@ struct IcrFitResult {
   bool at_bound{false};               ///< a parameter ended at its bound (its sigma is then infinite)
   /// Curvature bounds of the fitted model, eqs. 4.23 and 4.25 [1/m], with
   /// standard deviations propagated from the covariance.
-  S c_max{0}, c_min{0}, sigma_c_max{0}, sigma_c_min{0};
+  S c_max{0};        ///< upper bound of the fitted curvature range [1/m]
+  S c_min{0};        ///< lower bound of the fitted curvature range [1/m]
+  S sigma_c_max{0};  ///< standard deviation of c_max [1/m]
+  S sigma_c_min{0};  ///< standard deviation of c_min [1/m]
 };
 
 namespace detail_icr {

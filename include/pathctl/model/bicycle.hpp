@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Bicycle (Ackermann) and BiSteer (double-steering) models,
 // thesis section 6.4.1, eqs. 6.10-6.12.
 #pragma once
@@ -19,10 +20,12 @@ template <class S>
 struct SteerCommand {
   S v{0};      ///< speed of the reference point [m/s]
   S steer{0};  ///< front steering angle [rad], positive turns left
-  static constexpr int channels = 2;
+  static constexpr int channels = 2;  ///< number of command channels
   /// Channel names for traces.
   static constexpr std::array<const char*, 2> names() noexcept { return {"v", "steer"}; }
+  /// The channels as an array.
   std::array<S, 2> to_array() const noexcept { return {v, steer}; }
+  /// The command from its channels.
   static SteerCommand from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
 
@@ -34,6 +37,7 @@ namespace detail {
 template <class S, int K>
 class SteeredModel {
  public:
+  /// Scalar type (float or double).
   using Scalar = S;
   using Command = SteerCommand<S>;
   /// State: pose of the reference point and the current front steering angle.
@@ -41,9 +45,11 @@ class SteeredModel {
     Pose2<S> pose{};  ///< pose [m, m, rad]
     S steer{0};       ///< front steering angle [rad]
   };
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S wheelbase{S(0.5)};  ///< distance between the axles [m]
   };
+  /// Actuator and motion limits (used to saturate commands; plants also use the rates).
   struct Limits {
     S max_speed{S(1.5)};       ///< |v| limit [m/s]
     S max_steer{S(0.5)};       ///< |steering angle| limit [rad], < pi/2
@@ -53,11 +59,14 @@ class SteeredModel {
 
   explicit SteeredModel(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The limits.
   const Limits& limits() const noexcept { return l_; }
   /// Wheelbase [m].
   S wheelbase() const noexcept { return p_.wheelbase; }
 
+  /// Validate; the message names the offending field (Status::ok when valid).
   Error check() const {
     if (!positive_finite(p_.wheelbase)) {
       return make_error(Status::invalid_params, "steered model: wheelbase must be > 0");
@@ -72,6 +81,7 @@ class SteeredModel {
     }
     return ok_error();
   }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return check_fast(); }
 
   /// Curvature of the reference point for a steering angle [1/m].
@@ -119,10 +129,13 @@ class SteeredModel {
   }
   /// Per-channel magnitude limits of the actuators: speed and steering angle.
   std::array<S, 2> channel_limits() const noexcept { return {l_.max_speed, l_.max_steer}; }
+  /// Per-channel rate limits (for plants).
   std::array<S, 2> rate_limits() const noexcept { return {l_.max_accel, l_.max_steer_rate}; }
+  /// Speed limit of the reference point [m/s].
   S max_speed() const noexcept { return l_.max_speed; }
   /// Yaw-rate limit at top speed and full steering [rad/s].
   S max_omega() const noexcept { return l_.max_speed * max_curvature(); }
+  /// A state at `pose` [m, m, rad] (with the steering angle [rad] where the model has one).
   State make_state(const Pose2<S>& pose, S steer = S(0)) const noexcept { return {pose, steer}; }
 
  private:
@@ -143,7 +156,7 @@ template <class S>
 class Bicycle : public detail::SteeredModel<S, 1> {
  public:
   using detail::SteeredModel<S, 1>::SteeredModel;
-  static constexpr const char* name = "bicycle";
+  static constexpr const char* name = "bicycle";  ///< the model's name
   /// Front-axle centre of a state [m].
   Vec2<S> front_axle(const typename detail::SteeredModel<S, 1>::State& x) const noexcept {
     return to_world(x.pose, Vec2<S>{this->wheelbase(), S(0)});
@@ -157,7 +170,7 @@ template <class S>
 class BiSteer : public detail::SteeredModel<S, 2> {
  public:
   using detail::SteeredModel<S, 2>::SteeredModel;
-  static constexpr const char* name = "bi_steer";
+  static constexpr const char* name = "bi_steer";  ///< the model's name
   /// Front-axle centre of a state [m].
   Vec2<S> front_axle(const typename detail::SteeredModel<S, 2>::State& x) const noexcept {
     return to_world(x.pose, Vec2<S>{this->wheelbase() / S(2), S(0)});

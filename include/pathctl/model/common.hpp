@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - what every kinematic model offers.
 //
 // A model M<S> names

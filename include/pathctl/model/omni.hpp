@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Omni: an omnidirectional base (eq. 3.4) that translates in any
 // direction and rotates independently.
 #pragma once
@@ -19,10 +20,12 @@ struct OmniCommand {
   S vx{0};     ///< forward velocity [m/s]
   S vy{0};     ///< lateral velocity, positive left [m/s]
   S omega{0};  ///< yaw rate [rad/s]
-  static constexpr int channels = 3;
+  static constexpr int channels = 3;  ///< number of command channels
   /// Channel names for traces.
   static constexpr std::array<const char*, 3> names() noexcept { return {"vx", "vy", "omega"}; }
+  /// The channels as an array.
   std::array<S, 3> to_array() const noexcept { return {vx, vy, omega}; }
+  /// The command from its channels.
   static OmniCommand from_array(const std::array<S, 3>& a) noexcept { return {a[0], a[1], a[2]}; }
 };
 
@@ -30,36 +33,48 @@ struct OmniCommand {
 template <class S>
 class Omni {
  public:
+  /// Scalar type (float or double).
   using Scalar = S;
+  /// The native command (vx, vy, omega).
   using Command = OmniCommand<S>;
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
     Pose2<S> pose{};  ///< pose of the base centre [m, m, rad]
   };
   struct Params {};
+  /// Actuator and motion limits (used to saturate commands; plants also use the rates).
   struct Limits {
     S max_speed{S(2.0)};  ///< |(vx, vy)| limit [m/s]
     S max_omega{S(3.0)};  ///< |omega| limit [rad/s]
     S max_accel{S(3.0)};  ///< per-axis acceleration limit, used by plants [m/s^2]
   };
-  static constexpr const char* name = "omni";
+  static constexpr const char* name = "omni";  ///< the model's name
 
+  /// A model with the given parameters and limits (check valid()).
   explicit Omni(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
+  /// Validate; the message names the offending field (Status::ok when valid).
   Error check() const {
     if (!valid()) {
       return make_error(Status::invalid_params, "Omni: max_speed, max_omega, max_accel must be > 0");
     }
     return detail::ok_error();
   }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return detail::positive_finite(l_.max_speed) && detail::positive_finite(l_.max_omega) &&
            detail::positive_finite(l_.max_accel);
   }
 
+  /// Body twist [m/s, m/s, rad/s] that command `c` produces.
   Twist2<S> body_twist(const State&, const Command& c) const noexcept { return {c.vx, c.vy, c.omega}; }
+  /// Command for forward speed v [m/s] and yaw rate omega [rad/s].
   Command from_body(S v, S omega, const State&) const noexcept { return {v, S(0), omega}; }
+  /// Command for speed v [m/s] along curvature kappa [1/m].
   Command from_curvature(S v, S kappa, const State&) const noexcept { return {v, S(0), v * kappa}; }
   /// Command that moves with speed `speed` in world direction `alpha` [rad]
   /// (eq. 3.4) while turning at omega.
@@ -81,15 +96,21 @@ class Omni {
     o.omega = clamp(c.omega, -l_.max_omega, l_.max_omega);
     return o;
   }
+  /// The safe command: stop (and hold the steering).
   Command stop(const State& = {}) const noexcept { return {}; }
+  /// Exact integration of a constant command over dt [s].
   State integrate(const State& x, const Command& c, S dt) const noexcept {
     return {integrate_twist(x.pose, body_twist(x, c), dt)};
   }
   /// Per-channel magnitude limits of the actuators.
   std::array<S, 3> channel_limits() const noexcept { return {l_.max_speed, l_.max_speed, l_.max_omega}; }
+  /// Per-channel rate limits (for plants).
   std::array<S, 3> rate_limits() const noexcept { return {l_.max_accel, l_.max_accel, detail::no_limit<S>()}; }
+  /// Speed limit of the reference point [m/s].
   S max_speed() const noexcept { return l_.max_speed; }
+  /// Yaw-rate limit [rad/s].
   S max_omega() const noexcept { return l_.max_omega; }
+  /// A state at `pose` [m, m, rad] (with the steering angle [rad] where the model has one).
   State make_state(const Pose2<S>& pose, S = S(0)) const noexcept { return {pose}; }
 
  private:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - SkidSteer: the ICR kinematic model of skid-steered vehicles
 // (thesis section 4.3, eqs. 4.1-4.8, after Martinez et al. 2005 and Mandow et
 // al. 2007).
@@ -57,6 +58,7 @@ struct IcrParams {
     }
     return detail::ok_error();
   }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return all_finite(x_icr, y_icr_l, y_icr_r, alpha_l, alpha_r) && y_icr_l - y_icr_r > tiny<S>() &&
            alpha_l > S(0) && alpha_r > S(0);
@@ -68,10 +70,12 @@ template <class S>
 struct TreadSpeeds {
   S left{0};   ///< V_l [m/s]
   S right{0};  ///< V_r [m/s]
-  static constexpr int channels = 2;
+  static constexpr int channels = 2;  ///< number of command channels
   /// Channel names for traces.
   static constexpr std::array<const char*, 2> names() noexcept { return {"v_left", "v_right"}; }
+  /// The channels as an array.
   std::array<S, 2> to_array() const noexcept { return {left, right}; }
+  /// The command from its channels.
   static TreadSpeeds from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
 
@@ -80,8 +84,11 @@ struct TreadSpeeds {
 template <class S>
 class SkidSteer {
  public:
+  /// Scalar type (float or double).
   using Scalar = S;
+  /// The native command: left and right tread speeds [m/s].
   using Command = TreadSpeeds<S>;
+  /// The ICR parameters (eqs. 4.1-4.8).
   using Params = IcrParams<S>;
   /// Model state: the pose of the vehicle centre Q (Figure 4.4).
   struct State {
@@ -92,13 +99,17 @@ class SkidSteer {
     S max_tread_speed{S(3.0)};  ///< V_m, |tread speed| limit [m/s] (Summit XL: 3)
     S max_accel{S(4.0)};        ///< |d tread speed / dt| limit, used by plants [m/s^2]
   };
-  static constexpr const char* name = "skid_steer";
+  static constexpr const char* name = "skid_steer";  ///< the model's name
 
+  /// A model with ICR parameters `p` and limits `l` (check valid()).
   explicit SkidSteer(Params p = Params::grass(), Limits l = {}) noexcept : p_(p), l_(l) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
+  /// Validate; the message names the offending field (Status::ok when valid).
   Error check() const {
     Error e = p_.check();
     if (e.code != Status::ok) {
@@ -109,6 +120,7 @@ class SkidSteer {
     }
     return detail::ok_error();
   }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return p_.valid() && detail::positive_finite(l_.max_tread_speed) &&
            detail::positive_finite(l_.max_accel);
@@ -137,6 +149,7 @@ class SkidSteer {
     detail::scale_pair_to(o.left, o.right, l_.max_tread_speed);
     return o;
   }
+  /// The safe command: stop (and hold the steering).
   Command stop(const State& = {}) const noexcept { return {S(0), S(0)}; }
   /// Exact integration of eq. 4.8 for constant treads over dt [s].
   State integrate(const State& x, const Command& c, S dt) const noexcept {
@@ -144,6 +157,7 @@ class SkidSteer {
   }
   /// Per-channel magnitude limits of the actuators: V_m per tread.
   std::array<S, 2> channel_limits() const noexcept { return {l_.max_tread_speed, l_.max_tread_speed}; }
+  /// Per-channel rate limits (for plants).
   std::array<S, 2> rate_limits() const noexcept { return {l_.max_accel, l_.max_accel}; }
   /// Speed of the centre on a straight line at full tread speed [m/s].
   S max_speed() const noexcept {
@@ -158,6 +172,7 @@ class SkidSteer {
   S max_curvature() const noexcept { return S(1) / std::hypot(p_.y_icr_l, p_.x_icr); }
   /// Eq. 4.25: smallest (most negative) curvature, -1 / sqrt(y_r^2 + x_icr^2) [1/m].
   S min_curvature() const noexcept { return -S(1) / std::hypot(p_.y_icr_r, p_.x_icr); }
+  /// A state at `pose` [m, m, rad] (with the steering angle [rad] where the model has one).
   State make_state(const Pose2<S>& pose, S = S(0)) const noexcept { return {pose}; }
 
  private:

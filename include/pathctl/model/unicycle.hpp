@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Unicycle model (eq. 6.1) with the differential-drive wheel mapping.
 #pragma once
 
@@ -17,10 +18,12 @@ template <class S>
 struct UnicycleCommand {
   S v{0};      ///< forward speed [m/s]
   S omega{0};  ///< yaw rate [rad/s]
-  static constexpr int channels = 2;
+  static constexpr int channels = 2;  ///< number of command channels
   /// Channel names for traces.
   static constexpr std::array<const char*, 2> names() noexcept { return {"v", "omega"}; }
+  /// The channels as an array.
   std::array<S, 2> to_array() const noexcept { return {v, omega}; }
+  /// The command from its channels.
   static UnicycleCommand from_array(const std::array<S, 2>& a) noexcept { return {a[0], a[1]}; }
 };
 
@@ -36,7 +39,9 @@ struct WheelSpeeds {
 template <class S>
 class Unicycle {
  public:
+  /// Scalar type (float or double).
   using Scalar = S;
+  /// The native command (v, omega).
   using Command = UnicycleCommand<S>;
   /// Model state: the pose of the axle centre.
   struct State {
@@ -53,11 +58,14 @@ class Unicycle {
     S max_wheel_speed{S(2.0)};  ///< |wheel ground speed| limit [m/s]
     S max_accel{S(2.0)};        ///< |dv/dt| limit, used by plants [m/s^2]
   };
-  static constexpr const char* name = "unicycle";
+  static constexpr const char* name = "unicycle";  ///< the model's name
 
+  /// A model with the given parameters and limits (check valid()).
   explicit Unicycle(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
   /// Validate parameters and limits; the message names the offending field.
@@ -72,6 +80,7 @@ class Unicycle {
     }
     return detail::ok_error();
   }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return detail::positive_finite(p_.track_width) && detail::positive_finite(l_.max_speed) &&
            detail::positive_finite(l_.max_omega) && detail::positive_finite(l_.max_wheel_speed) &&

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Polyline: the reference path type.
 //
 // A Polyline stores vertices with their cumulative arc length s, tangent

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - analytic reference paths with exact heading and curvature.
 //
 // Every generator samples its curve uniformly in arc length (spacing

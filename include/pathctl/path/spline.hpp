@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - smooth paths through sparse waypoints.
 //
 // smooth_path() fits a natural cubic spline x(u), y(u) through the waypoints,

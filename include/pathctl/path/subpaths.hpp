@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - splitting a path with cusps into forward and reverse sub-paths.
 //
 // A cusp is a waypoint where the direction of travel reverses (the turn

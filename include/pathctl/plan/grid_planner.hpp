@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - global planning on an occupancy grid (thesis section 6.3.1):
 // KinematicAStar<S> (over world/occupancy_grid.hpp), an A* search whose nodes are expanded with Ackermann
 // motion primitives (arcs of a few curvatures up to 1 / min_turn_radius),
@@ -43,6 +44,7 @@ struct GridPlan {
 template <class S>
 class KinematicAStar {
  public:
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S step{S(0.5)};             ///< length of one motion primitive [m]
     S min_turn_radius{S(1.0)};  ///< Ackermann turning radius [m]; primitives reach 1 / this curvature
@@ -60,6 +62,7 @@ class KinematicAStar {
     int max_expansions{200000}; ///< search budget
     S sample_spacing{S(0.1)};   ///< collision-check and output spacing [m]
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(step, min_turn_radius, state_cell, robot_radius, steer_cost, switch_cost, reverse_factor,
                         cusp_cost, goal_tolerance, goal_heading_tolerance, sample_spacing) &&
@@ -70,8 +73,11 @@ class KinematicAStar {
     }
   };
 
+  /// A planner with the given parameters (check valid()).
   explicit KinematicAStar(Params p = Params{}) noexcept : p_(p) {}
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return p_.valid(); }
 
   /// True when a disc of robot_radius at p is clear of occupied cells.

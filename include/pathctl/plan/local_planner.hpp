@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - LocalPlanner: the local path planner of thesis section 5.3.
 //
 // Given the robot's pose and speed, a global path and obstacle points, it
@@ -77,17 +78,19 @@ struct PlannerWeights {
 
 /// The local planner of section 5.3. `Model` supplies the scalar type and,
 /// for car-like models, the wheelbase and steering limit of the successors.
-/// `Obstacles` is any type with the ObstacleSet<S> query interface (empty,
+/// `Obstacles` is any type with the `ObstacleSet<S>` query interface (empty,
 /// nearest, point, collides), e.g. a costmap adapter.
 template <class Model, class Obstacles = ObstacleSet<typename Model::Scalar>>
 class LocalPlanner {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
 
+  /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S update_interval{S(0.15)};  ///< time the step is scaled with [s] (step = |v| x interval)
     S min_step{S(0.3)};          ///< step length bounds [m]
-    S max_step{S(1.2)};
+    S max_step{S(1.2)};  ///< upper bound of the step length [m] (<= 100)
     S max_steer{deg_to_rad(S(35))};  ///< steering limit of the successors [rad] (35 deg in the original)
     S wheelbase{S(0.5)};         ///< car-like kinematics of the successors [m] (the model's, if it has one)
     int depth{10};               ///< tree depth
@@ -97,17 +100,18 @@ class LocalPlanner {
     Footprint<S> footprint{};    ///< robot footprint (reference point = pose)
     S safety{S(0.55)};           ///< static safety margin around the footprint [m] (0.55 in the original)
     S front_margin_per_speed{S(0.2)};  ///< dynamic front margin per m/s [s]
-    PlannerWeights<S> weights{};
-    bool restructure{true};
+    PlannerWeights<S> weights{};  ///< cost weights of eq. 5.1
+    bool restructure{true};  ///< restructure the tree path (sec. 5.3.3)
     /// Curvature cost on |kappa - kappa of the global path| instead of
     /// |kappa| (the thesis): a node that bends with the global path is not
     /// penalised, which removes the corner-cutting bias on tight curves.
     bool curvature_relative{true};
-    bool full_length_arcs{true};
+    bool full_length_arcs{true};  ///< arcs as long as straight steps
     bool stop_at_first_leaf{false};  ///< A*/greedy: stop at the first full-depth node popped
-    PathFrame frame{PathFrame::world};
+    PathFrame frame{PathFrame::world};  ///< frame of the output path
     S sample_spacing{S(0.1)};    ///< spacing of the output path and of edge checks [m]
 
+    /// True when every field is finite and within its documented range.
     bool valid() const noexcept {
       return all_finite(update_interval, min_step, max_step, max_steer, wheelbase, corridor, safety,
                         front_margin_per_speed, sample_spacing) &&
@@ -125,35 +129,37 @@ class LocalPlanner {
 
   /// A tree node.
   struct Node {
-    Pose2<S> pose{};
+    Pose2<S> pose{};  ///< pose at the end of the edge [m, m, rad]
     S kappa{0};       ///< curvature of the edge from the parent [1/m]
     S g{0};           ///< accumulated cost
     S h{0};           ///< remaining length along the global path [m]
     S d2p{0};         ///< distance to the global path [m]
     S s{0};           ///< arc length of the projection on the global path [m]
     Index segment{0}; ///< its segment (projection hint)
-    int parent{-1};
-    int depth{0};
-    bool expanded{false};
+    int parent{-1};  ///< index of the parent node (-1: root)
+    int depth{0};  ///< depth in the tree
+    bool expanded{false};  ///< successors generated
     bool pruned{false};  ///< dropped from its level by the beam
   };
 
   /// Caller-owned working memory. reserve() once; replans reuse it.
   struct Workspace {
-    std::vector<Node> nodes;
+    std::vector<Node> nodes;  ///< the search tree
     std::vector<int> open;                 ///< binary heap (A*, greedy) or FIFO (BFS)
     std::vector<std::vector<int>> levels;  ///< node indices per depth (duplicate test)
     std::vector<PathSample<S>> samples;    ///< output samples
     std::vector<int> chain;                ///< root-to-leaf node chain
     Polyline<S> path;                      ///< the local path
-    Status status{Status::not_found};
+    Status status{Status::not_found};  ///< status of the last plan
     bool restructured{false};  ///< ws.path is the restructured constant-curvature arc
     bool in_collision{false};  ///< the robot's footprint (with its own margin) already touches an obstacle
     bool goal_blocked{false};  ///< the end pose of the global path is inside an obstacle
     int expanded{0};           ///< nodes expanded in the last plan
     int depth_reached{0};      ///< depth of the emitted leaf
 
+    /// Reserve memory for plans with `p` (the one allocating call; invalid params reserve nothing).
     void reserve(const Params& p) {
+      if (!p.valid()) return;  // sizes come from the parameters: only valid (bounded) ones
       // The beam generates up to three candidates per kept node.
       const auto n = static_cast<std::size_t>(p.max_nodes) * (p.order == SearchOrder::beam ? 3 : 1) + 8;
       nodes.reserve(n);
@@ -169,9 +175,12 @@ class LocalPlanner {
     }
   };
 
+  /// A planner with `p`; the successors use the model's wheelbase and steering limit where it has them.
   explicit LocalPlanner(Params p = Params{}, Model model = Model{}) noexcept : p_(from_model(p, model)) {}
 
+  /// The parameters.
   const Params& params() const noexcept { return p_; }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return p_.valid(); }
 
   /// Plan from `start` (world frame) at `speed` [m/s] along `global` among

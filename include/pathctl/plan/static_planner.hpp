@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - the static planner of thesis section 6.3.1 (Figure 6.2).
 //
 // A path given as a sequence of straight lines and circular arcs, driven one
@@ -35,8 +36,9 @@ inline Pose2<S> travel_pose(const Pose2<S>& p, Direction d) noexcept {
 /// One piece of a static plan.
 template <class S>
 struct StaticSegment {
+  /// Piece type.
   enum class Kind { straight, arc };
-  Kind kind{Kind::straight};
+  Kind kind{Kind::straight};  ///< straight piece or arc
   S length{0};  ///< straight: signed length [m], negative = reverse
   S angle{0};   ///< arc: central angle = robot heading change [rad], positive = left (CCW)
   S radius{0};  ///< arc: radius [m], > 0

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - AnyController: a type-erased controller for one model, so
 // that comparison tools can hold different laws in one list. It is itself a
 // controller (same call, its State creates the erased state on first use).
@@ -15,16 +16,20 @@
 namespace pathctl {
 namespace sim {
 
+/// A type-erased controller for one model (simulation and tools only: it allocates).
 template <class Model>
 class AnyController {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
 
   /// Caller-owned state: holds the wrapped controller's state.
   struct State {
-    std::shared_ptr<void> impl;
+    std::shared_ptr<void> impl;  ///< the wrapped controller's state
   };
 
   AnyController() = default;
@@ -39,9 +44,12 @@ class AnyController {
     };
   }
 
+  /// Display name.
   const std::string& name() const noexcept { return name_; }
+  /// True when a controller is held.
   explicit operator bool() const noexcept { return static_cast<bool>(step_); }
 
+  /// One step of the wrapped controller (creates its state on first use).
   Output operator()(const Observation<S>& o, const Polyline<S>& p, State& st) const {
     if (!st.impl) st.impl = make_();
     return step_(o, p, st.impl.get());

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - calibration drives for the ICR fit (estimate/icr_fit.hpp) in the
 // simulator: the manoeuvre of docs/calibration.md as a tread-speed program,
 // and the log a real robot would record while driving it (measured tread
@@ -19,9 +20,9 @@ namespace sim {
 /// Hold body speed `v` [m/s] on curvature `kappa` [1/m] for `duration` [s].
 template <class S>
 struct ManoeuvreStep {
-  S duration{0};
-  S v{0};
-  S kappa{0};
+  S duration{0};  ///< duration [s]
+  S v{0};  ///< speed [m/s]
+  S kappa{0};  ///< curvature [1/m]
 };
 
 /// The calibration manoeuvre of docs/calibration.md, about `minutes` long:

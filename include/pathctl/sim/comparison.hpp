@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - controller comparisons: run sets of controllers over
 // scenarios and a sweep of commanded speeds, print tables shaped like the
 // thesis's Tables 3.1-3.3 and 4.1-4.2, write traces and pictures.
@@ -25,26 +26,29 @@ namespace sim {
 /// A named way to build a controller for a scenario at a commanded speed.
 template <class Model>
 struct ControllerEntry {
-  std::string name;
-  std::function<AnyController<Model>(const Scenario<Model>&, double speed)> make;
+  std::string name;  ///< display name
+  std::function<AnyController<Model>(const Scenario<Model>&, double speed)> make;  ///< builds the controller for a scenario and a commanded speed [m/s]
 };
 
 /// One scenario with the controllers and commanded speeds to compare.
 template <class Model>
 struct Experiment {
-  Scenario<Model> scenario;
-  std::vector<ControllerEntry<Model>> controllers;
-  std::vector<double> speeds;
+  Scenario<Model> scenario;  ///< the scenario
+  std::vector<ControllerEntry<Model>> controllers;  ///< the laws compared
+  std::vector<double> speeds;  ///< commanded speeds [m/s]
   std::string label;  ///< table caption; the scenario name when empty
 };
 
 /// One run of a comparison.
 struct ResultRow {
-  std::string experiment;
-  std::string controller;
-  double v_cmd{0};
-  Metrics<double> m;
-  std::vector<double> x, y, s, e;  ///< decimated true trajectory and error along s
+  std::string experiment;  ///< experiment name
+  std::string controller;  ///< controller name
+  double v_cmd{0};  ///< commanded speed [m/s]
+  Metrics<double> m;  ///< metrics of the run
+  std::vector<double> x;  ///< decimated true trajectory, x [m]
+  std::vector<double> y;  ///< decimated true trajectory, y [m]
+  std::vector<double> s;  ///< arc length of each sample [m]
+  std::vector<double> e;  ///< cross-track error of each sample [m]
 };
 
 /// Collects the runs of experiments and reports them.
@@ -58,6 +62,7 @@ class Comparison {
   /// Run every controller of `ex` at every speed.
   template <class Model>
   void run(const Experiment<Model>& ex) {
+    /// Scalar type (float or double).
     using S = typename Model::Scalar;
     const std::string label = ex.label.empty() ? ex.scenario.name : ex.label;
     order_.push_back(label);
@@ -112,6 +117,7 @@ class Comparison {
     }
   }
 
+  /// Every result row so far.
   const std::vector<ResultRow>& rows() const { return rows_; }
 
   /// Print one table per experiment: commanded speed, mean/max speed,
@@ -193,7 +199,7 @@ class Comparison {
  private:
   template <class S>
   static Metrics<double> convert(const Metrics<S>& a) {
-    Metrics<double> m;
+    Metrics<double> m;  ///< metrics of the run
     m.mean_abs_error = double(a.mean_abs_error);
     m.rms_error = double(a.rms_error);
     m.max_abs_error = double(a.max_abs_error);

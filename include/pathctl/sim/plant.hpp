@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - Plant: a simulated robot that is harder to drive than its
 // kinematic model.
 //
@@ -47,22 +48,24 @@ namespace sim {
 /// pose is offset by `offset` (world frame) [m, m, rad].
 template <class S>
 struct PoseJump {
-  S start{0};
-  S duration{0};
-  Pose2<S> offset{};
+  S start{0};  ///< start time [s]
+  S duration{0};  ///< duration [s]
+  Pose2<S> offset{};  ///< offset added to the measured pose [m, m, rad]
 };
 
 /// From `time` [s] on, the plant's true model is `truth` (a terrain change).
 template <class Model>
 struct TruthChange {
-  typename Model::Scalar time{0};
-  Model truth{};
+  typename Model::Scalar time{0};  ///< time of the change [s]
+  Model truth{};  ///< the true model from then on
 };
 
 /// Everything that makes a plant differ from its nominal model.
 template <class Model>
 struct PlantParams {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// Number of command channels.
   static constexpr int N = Model::Command::channels;
 
   Model truth{};                 ///< the true model (terrain parameters, limits)
@@ -134,9 +137,13 @@ struct Measurement {
 template <class Model>
 class Plant {
  public:
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's state.
   using State = typename Model::State;
+  /// The model's native command.
   using Command = typename Model::Command;
+  /// Number of command channels.
   static constexpr int N = Command::channels;
 
   /// Build a plant at `initial` with control period `dt` [s] (> 0). Fails
@@ -213,6 +220,7 @@ class Plant {
   S time() const noexcept { return time_; }
   /// Control period [s].
   S dt() const noexcept { return dt_; }
+  /// The plant parameters.
   const PlantParams<Model>& params() const noexcept { return params_; }
   /// The true model now (params().truth or the latest terrain change).
   const Model& truth() const { return current_truth(); }

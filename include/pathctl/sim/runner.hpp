@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - the fixed-rate closed-loop runner, its trace and metrics.
 //
 // run() drives any controller through the same loop: the plant's measurement
@@ -73,9 +74,9 @@ struct Metrics {
 /// A run: its trace (when recorded) and metrics.
 template <class S>
 struct RunResult {
-  std::vector<TraceRow<S>> trace;
-  Metrics<S> metrics;
-  std::vector<std::string> channel_names;
+  std::vector<TraceRow<S>> trace;  ///< every period's trace row
+  Metrics<S> metrics;  ///< metrics of the run
+  std::vector<std::string> channel_names;  ///< names of the command channels
 
   /// Write the trace as CSV with a header row; false when not writable.
   bool write_csv(const std::string& path) const {
@@ -142,7 +143,9 @@ template <class Controller, class Model>
 RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
                                       const std::vector<Polyline<typename Model::Scalar>>& route,
                                       const RunConfig<typename Model::Scalar>& cfg) {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
+  /// The model's native command.
   using Command = typename Model::Command;
   RunResult<S> res;
   for (const char* n : Command::names()) res.channel_names.push_back(n);

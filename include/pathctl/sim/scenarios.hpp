@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - the thesis's experiments as named, parameterised scenarios.
 //
 // Each scenario fixes a route, a world, the true robot (plant) and the model
@@ -25,12 +26,13 @@ namespace sim {
 /// A complete experiment setting for robots of type Model.
 template <class Model>
 struct Scenario {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   std::string name;                 ///< short identifier
   std::string description;          ///< what it reproduces
   std::vector<Polyline<S>> route;   ///< sub-paths in driving order
   S lap_length{0};                  ///< one lap [m] (0 if not a lap path)
-  std::vector<Obstacle<S>> obstacles;
+  std::vector<Obstacle<S>> obstacles;  ///< obstacles of the world
   PlantParams<Model> plant{};       ///< the true robot
   Model nominal{};                  ///< the model the controller is told
   Pose2<S> start{};                 ///< initial true pose
@@ -112,6 +114,7 @@ Footprint<S> rmp440_footprint() {
 /// at 0.6-0.8 m/s).
 template <class Model>
 Model gloin() {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   typename Model::Params p;
   p.wheelbase = S(0.36);
@@ -162,7 +165,7 @@ struct Reference {
   static constexpr double rmp_tread_limit = 8.0;     ///< V_m RMP 440 [m/s]
   static constexpr double max_omega = 1.5;       ///< controller angular-rate limit [rad/s]
   static constexpr double lemniscate_lap = 22.15;  ///< lemniscate of Bernoulli lap [m]
-  static constexpr int lemniscate_laps = 5;
+  static constexpr int lemniscate_laps = 5;  ///< laps of the lemniscate scenario
 };
 
 namespace detail {
@@ -301,6 +304,7 @@ Scenario<SkidSteer<S>> rmp440_large() {
 /// two-period delay; Arnie's wheels lag 0.15 s with a one-period delay.
 template <class Model>
 Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("u_curve_", robot, footprint, S(0.15), 1);
   sc.description = "U-curve (4 m straights, r 1.2 m) with an obstacle outside the apex";
@@ -329,6 +333,7 @@ Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scal
 /// common ground for comparing laws across kinematic types.
 template <class Model>
 Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::Scalar>& footprint, int laps = 2) {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("lemniscate_", robot, footprint, S(0.1), 1);
   sc.description = "lemniscate 22.15 m per lap, lag 0.1 s, delay 1";
@@ -343,6 +348,7 @@ Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::S
 /// steering, one-period delay.
 template <class Model>
 Scenario<Model> sine(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
+  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("sine_", robot, footprint, S(0.1), 1);
   sc.description = "sine 1.5 m x 12 m, three periods";

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - umbrella header of the simulator (plants, runner, metrics,
 // scenarios, comparisons, SVG). Kept out of pathctl.hpp: sim/ allocates and
 // does I/O, and firmware that only runs controllers need not compile it.

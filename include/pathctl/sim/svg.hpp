@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - a small SVG plot writer for trajectories and error curves.
 //
 // Simulation and reporting code (sim/ may allocate and do I/O): a Figure

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::sim - static obstacles of simulated worlds: circles and oriented
 // boxes, their clearance to a robot footprint, the nearest-obstacle
 // observation and a simulated 2-D scan of their outlines.
@@ -19,14 +20,21 @@ namespace sim {
 /// A static obstacle: a circle (radius > 0) or an oriented box.
 template <class S>
 struct Obstacle {
-  enum class Kind { circle, box } kind{Kind::circle};
+  /// Obstacle shapes.
+  enum class Kind {
+    circle,  ///< a disc
+    box      ///< a rotated rectangle
+  };
+  Kind kind{Kind::circle};  ///< shape of the obstacle
   Vec2<S> center{};    ///< centre [m]
   S radius{0};         ///< circle radius [m]
   S half_x{0};         ///< box half length along its own x [m]
   S half_y{0};         ///< box half width along its own y [m]
   S angle{0};          ///< box orientation [rad]
 
+  /// A circle of radius r [m] at c [m].
   static Obstacle circle(Vec2<S> c, S r) { return {Kind::circle, c, r, S(0), S(0), S(0)}; }
+  /// A box [m] centred at c, turned by angle [rad].
   static Obstacle box(Vec2<S> c, S length, S width, S angle = S(0)) {
     return {Kind::box, c, S(0), length / S(2), width / S(2), angle};
   }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - Cruise: the longitudinal policy of the geometric laws (pure
 // pursuit, Stanley, input scaling, Ackermann PID): a desired speed, capped by
 // the model's limit, by a lateral-acceleration limit in curves, and by the
@@ -12,12 +13,14 @@
 
 namespace pathctl {
 
+/// Speed of the geometric laws: a desired speed [m/s], capped by a lateral-acceleration limit on the path curvature and by the goal approach.
 template <class S>
 struct Cruise {
   S speed{S(1.0)};              ///< desired speed [m/s], > 0
   S max_lateral_accel{S(0)};    ///< v <= sqrt(a / |kappa|) when > 0 [m/s^2]; 0 disables
   GoalApproach<S> goal{};       ///< stop at the end of the path
 
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return is_finite(speed) && speed > S(0) && is_finite(max_lateral_accel) && max_lateral_accel >= S(0) &&
            goal.valid();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - goal approach: a speed limit that brings the robot to rest
 // exactly at the end of the path with bounded deceleration.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - the HBZ longitudinal control of skid-steered vehicles, eq. 4.33.
 //
 // With V the Lyapunov value of the lateral law against a threshold epsilon

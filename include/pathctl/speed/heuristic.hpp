@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - the heuristic longitudinal control of thesis section 3.3
 // (eqs. 3.6-3.10), a speed policy for any lateral law:
 //
@@ -27,6 +28,7 @@
 
 namespace pathctl {
 
+/// The heuristic longitudinal control of thesis eq. 3.10: the law's speed scaled by curvature ahead (3.6), obstacle (3.7), goal (3.8) and yaw-rate (3.9) factors.
 template <class S>
 struct HeuristicSpeed {
   S k_curvature{S(0.05)};     ///< K_k [-] per sample (0.05 in the original implementation)
@@ -38,8 +40,10 @@ struct HeuristicSpeed {
   S k_goal{S(0.4)};           ///< K_g [m]
   S goal_cap{S(3.0)};         ///< cap of K_g / d_g
 
+  /// Caller-owned state (this one holds nothing).
   struct State {};
 
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return all_finite(k_curvature, lookahead, sample_spacing, k_omega, k_obstacle, obstacle_range, k_goal, goal_cap) &&
            k_curvature >= S(0) && lookahead >= S(0) && sample_spacing > S(0) && k_omega >= S(0) &&

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - the obstacle speed factor of eq. 5.2: c_o = exp(-(k_o / d) cos a),
 // d the distance and a the bearing of the nearest obstacle. It shrinks the
 // speed as an obstacle ahead gets closer and weighs obstacles to the side
@@ -20,6 +21,7 @@ struct ObstacleFactor {
   S k_o{S(0.3)};     ///< gain [m] (0.3 in the original implementation)
   S range{S(2.0)};   ///< obstacles farther than this are ignored [m]
 
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return is_finite(k_o) && k_o >= S(0) && is_finite(range) && range > S(0); }
 
   /// Factor in (0, 1] for the nearest obstacle (1 when there is none).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - speed policies that compose with any controller.
 //
 // A policy P offers
@@ -64,11 +65,14 @@ template <class S>
 struct SpeedLimit {
   S max_speed{std::numeric_limits<S>::max()};  ///< absolute limit [m/s], > 0
   S fraction{S(1)};                            ///< fraction of the law's speed in [0, 1]
+  /// Caller-owned state (this one holds nothing).
   struct State {};
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return max_speed > S(0) && !std::isnan(max_speed) && is_finite(fraction) && fraction >= S(0) &&
            fraction <= S(1);
   }
+  /// The speed factor in [0, 1] for this step.
   template <class Path>
   S operator()(const Observation<S>&, const Path&, const Diagnostics<S>& d, State&) const noexcept {
     const S v = std::abs(d.v);
@@ -81,9 +85,12 @@ struct SpeedLimit {
 /// the remaining length with bounded deceleration, exactly 0 at the goal.
 template <class S>
 struct GoalPolicy {
-  GoalApproach<S> goal{};
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  /// Caller-owned state (this one holds nothing).
   struct State {};
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return goal.valid(); }
+  /// The speed factor in [0, 1] for this step.
   template <class Path>
   S operator()(const Observation<S>&, const Path&, const Diagnostics<S>& d, State&) const noexcept {
     const S v = std::abs(d.v);
@@ -96,9 +103,12 @@ struct GoalPolicy {
 /// The obstacle factor of eq. 5.2 as a policy.
 template <class S>
 struct ObstaclePolicy {
-  ObstacleFactor<S> factor{};
+  ObstacleFactor<S> factor{};  ///< the obstacle factor (eq. 5.2)
+  /// Caller-owned state (this one holds nothing).
   struct State {};
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return factor.valid(); }
+  /// The speed factor in [0, 1] for this step.
   template <class Path>
   S operator()(const Observation<S>& o, const Path&, const Diagnostics<S>&, State&) const noexcept {
     return detail::unit_factor(factor(o.obstacle));
@@ -108,15 +118,19 @@ struct ObstaclePolicy {
 /// The product of several policies.
 template <class... Ps>
 struct Compose {
-  std::tuple<Ps...> parts;
+  std::tuple<Ps...> parts;  ///< the composed policies
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    std::tuple<typename Ps::State...> parts;
+    std::tuple<typename Ps::State...> parts;  ///< one state per part
   };
   Compose() = default;
+  /// The product of the given policies.
   explicit Compose(Ps... ps) : parts(std::move(ps)...) {}
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return std::apply([](const auto&... p) { return (p.valid() && ...); }, parts);
   }
+  /// The product of every part's factor in [0, 1].
   template <class S, class Path>
   S operator()(const Observation<S>& o, const Path& path, const Diagnostics<S>& d, State& st) const noexcept {
     return product(o, path, d, st, std::index_sequence_for<Ps...>{});
@@ -136,27 +150,36 @@ struct Compose {
 template <class Controller, class Policy>
 class WithSpeedPolicy {
  public:
+  /// Result of one step: command, status, diagnostics.
   using Output = typename Controller::Output;
+  /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
-    typename Controller::State law{};
-    typename Policy::State policy{};
+    typename Controller::State law{};  ///< the law's state
+    typename Policy::State policy{};  ///< the policy's state
   };
 
+  /// Wrap law `c` with speed policy `p`.
   WithSpeedPolicy(Controller c, Policy p) : c_(std::move(c)), p_(std::move(p)) {}
 
+  /// The wrapped law.
   const Controller& controller() const noexcept { return c_; }
+  /// The speed policy.
   const Policy& policy() const noexcept { return p_; }
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept { return c_.valid() && p_.valid(); }
 
+  /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class S, class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    if (!p_.valid()) {
+      // Invalid policy parameters: the law's model's safe stop, like any
+      // other invalid parameter (the measured steering held, clamped).
+      const auto& m = c_.model();
+      return detail::safe_output_as<Output>(m, m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0)),
+                                           Status::invalid_params);
+    }
     Output out = c_(obs, path, st.law);
     if (!is_operational(out.status)) return out;
-    if (!p_.valid()) {
-      out.command = detail::scale_command(out.command, S(0));
-      out.status = Status::invalid_params;
-      return out;
-    }
     const S f = detail::unit_factor(p_(obs, path, out.diag, st.policy));
     out.command = detail::scale_command(out.command, f);
     out.diag.v *= f;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl::detail - free distance along a circular arc among obstacle
 // points: the distance a disc of radius r can travel with constant (v, w)
 // from a pose before it touches a point (eqs. 5.7-5.10 give the arc). Shared
@@ -31,6 +32,9 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
   const S r = here < radius ? here - S(1e-3) : radius;
   if (!(r > S(0))) return S(0);
+  // No sample of an arc of length horizon is farther than horizon from the
+  // start, so when the nearest point is beyond horizon + r the arc is free.
+  if (here > horizon + r) return horizon;
   const S kappa = w / speed;
   const S dir = v >= S(0) ? S(1) : S(-1);
   S travelled = S(0);

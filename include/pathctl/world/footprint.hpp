@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - rectangular robot footprint with safety margins (section 5.3.2):
 // the robot's dimensions, a static safety area around it, and a dynamic
 // front margin that grows with speed.
@@ -23,6 +24,7 @@ struct Footprint {
   S margin{S(0)};          ///< static safety margin on every side [m], >= 0
   S front_margin_per_speed{S(0)};  ///< extra front margin per m/s of speed [s], >= 0
 
+  /// True when every field is finite and within its documented range.
   bool valid() const noexcept {
     return all_finite(length, width, center_offset, margin, front_margin_per_speed) && length > S(0) &&
            width > S(0) && margin >= S(0) && front_margin_per_speed >= S(0);

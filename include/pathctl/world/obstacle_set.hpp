@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - ObstacleSet: obstacle points (a laser scan, or a point cloud
 // flattened to 2-D) with a uniform-grid spatial index for nearest-obstacle,
 // radius and footprint queries.
@@ -21,6 +22,7 @@
 
 namespace pathctl {
 
+/// Obstacle points [m] in the world frame with a uniform grid index: nearest-point, radius and footprint queries; rebuilt in place without allocation.
 template <class S>
 class ObstacleSet {
  public:
@@ -115,8 +117,11 @@ class ObstacleSet {
     start_[0] = 0;
   }
 
+  /// Number of points.
   std::size_t size() const noexcept { return pts_.size(); }
+  /// True when there is no point.
   bool empty() const noexcept { return pts_.empty(); }
+  /// Point i [m].
   const Vec2<S>& point(std::size_t i) const noexcept { return pts_[i]; }
   /// Points dropped because the capacity was full (since clear()).
   std::size_t overflow() const noexcept { return dropped_; }
@@ -230,9 +235,22 @@ class ObstacleSet {
 
   /// True when any point lies within radius r of q.
   bool any_within(const Vec2<S>& q, S r) const noexcept {
-    bool hit = false;
-    for_each_within(q, r, [&](std::size_t) { hit = true; });
-    return hit;
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return false;
+    // As for_each_within, but stops at the first point found.
+    const long x0 = std::max(cell_coord(q.x - r, x0_), 0L);
+    const long x1 = std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1);
+    const long y0 = std::max(cell_coord(q.y - r, y0_), 0L);
+    const long y1 = std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1);
+    const S r2 = r * r;
+    for (long iy = y0; iy <= y1; ++iy) {
+      for (long ix = x0; ix <= x1; ++ix) {
+        const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) {
+          if ((pts_[order_[k]] - q).squared_norm() <= r2) return true;
+        }
+      }
+    }
+    return false;
   }
 
   /// Smallest signed distance from the footprint at `pose` (speed-scaled
@@ -286,7 +304,7 @@ class ObstacleSet {
     return false;
   }
 
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);  ///< "no index"
 
  private:
   long cell_coord(S v, S origin) const noexcept {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pathctl - OccupancyGrid: a 2D occupancy grid with an exact Euclidean
 // clearance map (thesis section 6.3.1 plans on it). Part of the robot's view
 // of the world, with ObstacleSet and Footprint; the global planners in plan/
@@ -46,10 +47,15 @@ class OccupancyGrid {
     return g;
   }
 
+  /// Cells along x.
   int width() const noexcept { return w_; }
+  /// Cells along y.
   int height() const noexcept { return h_; }
+  /// Cell size [m].
   S resolution() const noexcept { return res_; }
+  /// World position of the corner of cell (0, 0) [m].
   Vec2<S> origin() const noexcept { return origin_; }
+  /// True for a grid without cells.
   bool empty() const noexcept { return occ_.empty(); }
 
   /// Cell of point p [m]; false outside the grid or for non-finite p.
