@@ -62,3 +62,22 @@ foreach(name hbz slpinl pbr stanley input_scaling ackermann_pid omni planned)
     add_test(NAME minimal_${name} COMMAND pathctl_minimal_${name})
   endif()
 endforeach()
+
+# The "Measured behaviour" table of docs/pure-pursuit.md comes from this
+# program; the test fails when the page and the program's output part.
+add_executable(pathctl_pure_pursuit_behaviour pure_pursuit_behaviour.cpp)
+target_link_libraries(pathctl_pure_pursuit_behaviour PRIVATE pathctl::pathctl pathctl_warnings)
+if(PATHCTL_BUILD_TESTS)
+  add_test(NAME docs_pure_pursuit_table
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:pathctl_pure_pursuit_behaviour>
+      -DDOC=${PROJECT_SOURCE_DIR}/docs/pure-pursuit.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_output.cmake)
+endif()
+
+# The figures of docs/your-robot.md come from this program.
+add_executable(pathctl_your_robot your_robot.cpp)
+target_link_libraries(pathctl_your_robot PRIVATE pathctl::pathctl pathctl_warnings)
+if(PATHCTL_BUILD_TESTS)
+  add_test(NAME docs_your_robot_table
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:pathctl_your_robot>
+      -DDOC=${PROJECT_SOURCE_DIR}/docs/your-robot.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_output.cmake)
+endif()

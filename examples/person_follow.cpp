@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // pathctl_person_follow: the outdoor person-following system of thesis
-// chapter 5 in the simulator. A jogger runs a 1.5 km park route with speed
+// chapter 5 in the simulator. A jogger runs a 1,217 m park route with speed
 // changes (running, walking, a stop at a crossing); trees, benches and bins
 // stand beside the route and pedestrians cross it just behind the jogger.
 // The Summit XL plant (tread lag 0.15 s, one period of delay) drives on

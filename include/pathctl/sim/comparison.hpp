@@ -62,7 +62,6 @@ class Comparison {
   /// Run every controller of `ex` at every speed.
   template <class Model>
   void run(const Experiment<Model>& ex) {
-    /// Scalar type (float or double).
     using S = typename Model::Scalar;
     const std::string label = ex.label.empty() ? ex.scenario.name : ex.label;
     order_.push_back(label);

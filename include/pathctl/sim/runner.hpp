@@ -143,7 +143,6 @@ template <class Controller, class Model>
 RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
                                       const std::vector<Polyline<typename Model::Scalar>>& route,
                                       const RunConfig<typename Model::Scalar>& cfg) {
-  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   /// The model's native command.
   using Command = typename Model::Command;

@@ -114,7 +114,6 @@ Footprint<S> rmp440_footprint() {
 /// at 0.6-0.8 m/s).
 template <class Model>
 Model gloin() {
-  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   typename Model::Params p;
   p.wheelbase = S(0.36);
@@ -304,7 +303,6 @@ Scenario<SkidSteer<S>> rmp440_large() {
 /// two-period delay; Arnie's wheels lag 0.15 s with a one-period delay.
 template <class Model>
 Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
-  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("u_curve_", robot, footprint, S(0.15), 1);
   sc.description = "U-curve (4 m straights, r 1.2 m) with an obstacle outside the apex";
@@ -333,7 +331,6 @@ Scenario<Model> u_curve(const Model& robot, const Footprint<typename Model::Scal
 /// common ground for comparing laws across kinematic types.
 template <class Model>
 Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::Scalar>& footprint, int laps = 2) {
-  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("lemniscate_", robot, footprint, S(0.1), 1);
   sc.description = "lemniscate 22.15 m per lap, lag 0.1 s, delay 1";
@@ -348,7 +345,6 @@ Scenario<Model> lemniscate(const Model& robot, const Footprint<typename Model::S
 /// steering, one-period delay.
 template <class Model>
 Scenario<Model> sine(const Model& robot, const Footprint<typename Model::Scalar>& footprint) {
-  /// Scalar type (float or double).
   using S = typename Model::Scalar;
   Scenario<Model> sc = detail::any_robot("sine_", robot, footprint, S(0.1), 1);
   sc.description = "sine 1.5 m x 12 m, three periods";
