@@ -37,6 +37,14 @@ add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DPATHCTL_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
+# A law on a model it does not drive fails with one readable static_assert.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_inc 0 _eigen_inc)
+add_test(NAME misuse_errors
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -DEIGEN_DIR=${_eigen_inc} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/misuse
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_misuse_errors.cmake)
+
 # CHANGELOG.md's newest release is the version in version.hpp.
 add_test(NAME changelog_version
   COMMAND ${CMAKE_COMMAND} -DCHANGELOG=${PROJECT_SOURCE_DIR}/CHANGELOG.md -DVERSION=${PROJECT_VERSION}

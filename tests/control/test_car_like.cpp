@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "pathctl/sim/plant.hpp"
 #include "test_support.hpp"
 
 using namespace pathctl;
@@ -383,4 +385,70 @@ TEMPLATE_TEST_CASE("Pid: gains, derivative on measurement, filter, anti-windup, 
   bad.out_min = S(1);
   bad.out_max = S(-1);
   REQUIRE_FALSE(bad.valid());
+}
+
+TEST_CASE("Stanley and PurePursuit use the measured speed in their equations (issue 14)", "[stanley][pure-pursuit][issue14]") {
+  // The PythonRobotics Stanley course and start: spline through (0,0),
+  // (100,0), (100,-30), (50,-20), (60,0); car at (0, 5, 0.349), 30 km/h.
+  const auto course = smooth_path<double>({{0, 0}, {100, 0}, {100, -30}, {50, -20}, {60, 0}}, 0.1).value();
+  Bicycle<double>::Limits lim;
+  lim.max_speed = 10.0;
+  lim.max_steer = 0.52;
+  const Bicycle<double> car({2.9}, lim);
+  Stanley<Bicycle<double>>::Params sp;
+  sp.cruise.speed = 30.0 / 3.6;
+  sp.k = 0.5;        // PythonRobotics' gain
+  sp.k_soft = 0.01;  // it has no softening term
+  auto steer_at = [&](const auto& law, double vx, Pose2<double> pose = {0, 5, 0.349}) {
+    typename std::decay_t<decltype(law)>::State st{};
+    Observation<double> o;
+    o.pose = pose;
+    o.twist = {vx, 0, 0};
+    o.dt = 0.1;
+    return law(o, course, st).command.steer;
+  };
+  const Stanley<Bicycle<double>> stanley(car, sp);
+  const double at_rest = steer_at(stanley, 0.0), at_speed = steer_at(stanley, 30.0 / 3.6);
+  INFO("steering at rest " << at_rest << ", at 8.33 m/s " << at_speed);
+  CHECK(std::abs(at_rest - at_speed) > 0.05);       // eq. 6.21 sees the speed
+  CHECK(std::abs(at_rest) > std::abs(at_speed));    // at rest the cross-track term is stronger
+  auto sp_cmd = sp;
+  sp_cmd.speed_source = SpeedSource::commanded;
+  const Stanley<Bicycle<double>> stanley_cmd(car, sp_cmd);
+  CHECK(steer_at(stanley_cmd, 0.0) == Approx(steer_at(stanley_cmd, 30.0 / 3.6)));  // the old behaviour, selectable
+  // Pure pursuit: the look-ahead follows the measured speed.
+  PurePursuit<Bicycle<double>>::Params pp;
+  pp.cruise.speed = 30.0 / 3.6;
+  const PurePursuit<Bicycle<double>> pursuit(car, pp);
+  const Pose2<double> near{0, 0.5, 0.1};
+  CHECK(std::abs(steer_at(pursuit, 0.0, near) - steer_at(pursuit, 30.0 / 3.6, near)) > 0.02);
+
+  // Start-up on a plant whose speed loop is slow (tau 1 s): the measured
+  // speed gives less overshoot than the commanded one.
+  auto overshoot = [&](SpeedSource src) {
+    const auto road = shapes::line<double>(120.0).value();
+    Stanley<Bicycle<double>>::Params p;  // default gains
+    p.cruise.speed = 30.0 / 3.6;
+    p.speed_source = src;
+    const Stanley<Bicycle<double>> law(car, p);
+    Stanley<Bicycle<double>>::State st;
+    sim::PlantParams<Bicycle<double>> plant_params;
+    plant_params.truth = car;
+    plant_params.tau = {1.0, 0.05};
+    // 0.5 m left of the road, heading 0.5 rad towards it, at rest.
+    auto plant = sim::Plant<Bicycle<double>>::create(plant_params, car.make_state({0, 0.5, -0.5}), 0.02).value();
+    double worst = 0;
+    for (int k = 0; k < 1000; ++k) {
+      const auto out = law(plant.observe(), road, st);
+      if (out.status == Status::goal_reached) break;
+      worst = std::min(worst, plant.true_state().pose.y);  // started left of it: below 0 is overshoot
+      plant.step(out.command);
+    }
+    return -worst;
+  };
+  const double with_measured = overshoot(SpeedSource::measured), with_commanded = overshoot(SpeedSource::commanded);
+  std::printf("Stanley start-up overshoot (speed lag 1 s): measured speed %.3f m, commanded speed %.3f m\n",
+              with_measured, with_commanded);
+  CHECK(with_commanded > 0.2);  // the commanded speed overshoots by 0.29 m here
+  CHECK(with_measured < 0.7 * with_commanded);
 }

@@ -332,3 +332,74 @@ TEST_CASE("HBZ meets the accuracy targets in the reference conditions", "[hbz][t
     }
   }
 }
+
+namespace {
+// One Hbz step from a hand-set virtual target: robot `behind` metres behind
+// the target at s0 and `left` metres left of the path, heading error dth,
+// previous yaw-rate command w_prev. Returns the output; `st` keeps the state.
+Hbz<SkidSteer<double>>::Output step_at(const Hbz<SkidSteer<double>>& c, const Polyline<double>& path, double s0,
+                                       double behind, double left, double dth, double w_prev,
+                                       Hbz<SkidSteer<double>>::State& st) {
+  const auto q = path.at(s0);
+  const double ct = std::cos(q.theta), sn = std::sin(q.theta);
+  st = {};
+  st.target.initialized = true;
+  st.target.s = s0;
+  st.target.on_path = path.id();
+  st.omega_prev = w_prev;
+  Observation<double> o;
+  o.pose = {q.x - behind * ct - left * sn, q.y - behind * sn + left * ct, wrap_angle(q.theta + dth)};
+  o.dt = 0.02;
+  return c(o, path, st);
+}
+
+// The law (eq. 4.15 with w = th_e' + c s') evaluated at the step's own
+// errors, speed and commanded w: the implicit w must be its fixed point.
+double law_residual(const Hbz<SkidSteer<double>>& c, const Polyline<double>& path,
+                    const Hbz<SkidSteer<double>>::Output& out, double s) {
+  const auto q = path.at(s);
+  const auto r = detail::hbz_law<double, double>(c.params().gains, c.model().params().x_icr, out.diag.x_e, out.diag.y_e,
+                                                 out.diag.theta_e, q.kappa, q.dkappa, out.diag.v, out.diag.omega);
+  return r.omega - out.diag.omega;
+}
+}  // namespace
+
+TEST_CASE("HBZ implicit w is the law's fixed point when the s' >= 0 clamp switches (issue 14)",
+          "[hbz][implicit][issue14]") {
+  const SkidSteer<double> robot(IcrParams<double>::grass(), {3.0, 4.0});
+  Hbz<SkidSteer<double>>::Params p;
+  p.v_max = 1.906;
+  const Hbz<SkidSteer<double>> c(robot, p);
+  const auto path = shapes::arc<double>(1.0 / 0.7, -3.0).value();
+  Hbz<SkidSteer<double>>::State st;
+  // The reproduction of the issue: 0.15 m behind, 0.51 m left, -0.49 rad,
+  // previous w -1.085 rad/s (the virtual target stalled at that w).
+  const auto out = step_at(c, path, 1.0, 0.15, 0.51, -0.49, -1.085, st);
+  REQUIRE(out.status == Status::ok);
+  INFO("w = " << out.diag.omega);
+  CHECK(std::abs(out.diag.omega) < p.max_omega);
+  CHECK(std::abs(law_residual(c, path, out, 1.0)) < 1e-9);
+  // (The issue's numbers, 0.795 returned against a fixed point of 0.685,
+  // come from a slightly different placement; here the old solve returned
+  // 0.797 for a fixed point of 0.651.)
+  CHECK(out.diag.omega == Approx(0.6515).margin(0.001));
+  // Seeded states around the stall: wherever the command is inside the
+  // yaw-rate limit, it is the fixed point.
+  pathctl_test::Rng rng(1414);
+  int checked = 0, switched = 0;
+  for (int k = 0; k < pathctl_test::count(1200); ++k) {
+    const double s0 = rng.uniform(0.5, 3.0);
+    const auto o2 = step_at(c, path, s0, rng.uniform(-0.3, 0.3), rng.uniform(-0.8, 0.8), rng.uniform(-1.2, 1.2),
+                            rng.uniform(-1.5, 1.5), st);
+    if (o2.status != Status::ok || !(std::abs(o2.diag.omega) < p.max_omega - 1e-9)) continue;
+    ++checked;
+    const double res = law_residual(c, path, o2, s0);
+    if (std::abs(res) > 1e-9) {
+      ++switched;
+      INFO("s0 " << s0 << " residual " << res);
+      CHECK(std::abs(res) < 1e-9);
+    }
+  }
+  CHECK(checked > 100);
+  CHECK(switched == 0);
+}

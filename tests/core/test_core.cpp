@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -112,4 +113,14 @@ TEST_CASE("Result holds a value or an error with a message", "[core]") {
   REQUIRE(std::string(to_string(Status::goal_reached)) == "goal_reached");
   REQUIRE(is_operational(Status::ok));
   REQUIRE_FALSE(is_operational(Status::invalid_input));
+}
+
+TEST_CASE("Result: mutable and rvalue access to the value (issue 14)", "[core][result]") {
+  using namespace pathctl;
+  Result<std::vector<int>> r(std::vector<int>{1, 2, 3});
+  (*r).push_back(4);             // non-const operator*
+  r.value().push_back(5);        // non-const value()
+  REQUIRE(r->size() == 5);
+  std::vector<int> moved = *std::move(r);  // rvalue operator* moves out
+  REQUIRE(moved.size() == 5);
 }

@@ -39,7 +39,7 @@ class AckermannPid {
   using Command = typename Model::Command;
   /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static_assert(std::is_same<Command, SteerCommand<S>>::value, "AckermannPid drives steered models");
+  static_assert(std::is_same<Command, SteerCommand<S>>::value, "pathctl: AckermannPid drives Bicycle<S> and BiSteer<S> models only (eq. 6.22 steers)");
 
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {

@@ -44,19 +44,32 @@ enum class OmegaSource {
 
 namespace detail {
 
-/// Solve w = f(w) for the affine law f (evaluated on a jet seeded in w).
-/// Returns false when ill-conditioned.
+/// Solve w = f(w) for the law f of eq. 4.15 (w = th_e' + c s'). f is affine
+/// in w on each side of the kink where the clamp s' = max(0, ...) switches,
+/// so: solve the affine equation of the piece that holds w0 (a jet seeded in
+/// w gives its slope); if that solution lies on the other piece, solve that
+/// piece's equation from there. The result is the exact fixed point and lies
+/// on the piece whose equation it solves. Returns false when a piece is
+/// ill-conditioned (|1 - df/dw| <= 0.2, large y_e x_icr) or no piece holds
+/// its own solution (then no fixed point exists away from the kink).
 template <class S, class F>
 inline bool solve_affine_omega(F f, S w0, S& w_out) noexcept {
   using J = Jet<S, 1>;
-  const J r = f(J::variable(w0, 0)).omega;
-  const S slope = r.d[0];
-  const S denom = S(1) - slope;
-  if (!(std::abs(denom) > S(0.2)) || !is_finite(r.v)) {
-    return false;
+  S w = w0;
+  for (int piece = 0; piece < 2; ++piece) {
+    const auto r = f(J::variable(w, 0));
+    const S slope = r.omega.d[0];
+    const S denom = S(1) - slope;
+    if (!(std::abs(denom) > S(0.2)) || !is_finite(r.omega.v)) return false;
+    const S solution = (r.omega.v - slope * w) / denom;
+    if (!is_finite(solution)) return false;
+    if (f(solution).s_clamped == r.s_clamped) {
+      w_out = solution;
+      return true;
+    }
+    w = solution;  // on the other piece: its equation next
   }
-  w_out = (r.v - slope * w0) / denom;
-  return is_finite(w_out);
+  return false;
 }
 
 }  // namespace detail
@@ -71,6 +84,8 @@ class Hbz {
   using Command = typename Model::Command;
   /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
+  static_assert(detail::is_skid_steer<Model>::value,
+                "pathctl: Hbz drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
 
   /// Parameters; defaults are the thesis's (Summit XL, section 4.9.1).
   struct Params {
@@ -126,7 +141,14 @@ class Hbz {
   bool valid() const noexcept { return valid_; }
 
   /// One control step.
-  template <class Path>
+  /// Unsupported models: the static_assert above names the supported ones;
+  /// this overload only keeps its message the single error.
+  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
+  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
+    return {};
+  }
+
+  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);

@@ -61,6 +61,8 @@ class HbzDynamic {
   using Command = typename Model::Command;
   /// Result of one step, with the commanded accelerations.
   using Output = DynamicOutput<Command, S>;
+  static_assert(detail::is_skid_steer<Model>::value,
+                "pathctl: HbzDynamic drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
 
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
@@ -110,7 +112,14 @@ class HbzDynamic {
   bool valid() const noexcept { return valid_; }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
-  template <class Path>
+  /// Unsupported models: the static_assert above names the supported ones;
+  /// this overload only keeps its message the single error.
+  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
+  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
+    return {};
+  }
+
+  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);

@@ -47,6 +47,8 @@ class HbzFollow {
   using Command = typename Model::Command;
   /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
+  static_assert(detail::is_skid_steer<Model>::value,
+                "pathctl: HbzFollow drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
 
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
@@ -85,14 +87,28 @@ class HbzFollow {
   bool valid() const noexcept { return valid_; }
 
   /// One step with the desired distance of the parameters.
-  template <class Path>
+  /// Unsupported models: the static_assert above names the supported ones;
+  /// this overload only keeps its message the single error.
+  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
+  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
+    return {};
+  }
+
+  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     return step(obs, path, st, p_.distance);
   }
 
   /// One step with a time-varying desired distance l(t) [m] (l' is taken
   /// from the change since the previous step).
-  template <class Path>
+  /// Unsupported models: the static_assert above names the supported ones;
+  /// this overload only keeps its message the single error.
+  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
+  Output step(const Observation<S>&, const Path&, State&, S) const noexcept {
+    return {};
+  }
+
+  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);

@@ -116,7 +116,7 @@ class InputScaling {
   using Command = typename Model::Command;
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
   static_assert(steered || std::is_same<Model, Unicycle<S>>::value,
-                "InputScaling drives Unicycle, Bicycle and BiSteer models");
+                "pathctl: InputScaling drives Unicycle<S>, Bicycle<S> and BiSteer<S> models only (the chained form, eqs. 6.1-6.17)");
 
   /// Output: the native command, plus the steering rate for steered models.
   struct Output : pathctl::Output<Command, S> {

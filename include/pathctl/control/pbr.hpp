@@ -48,7 +48,7 @@ class Pbr {
   using Command = typename Model::Command;
   /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static_assert(std::is_same<Command, TreadSpeeds<S>>::value, "Pbr drives skid-steered (tread) models");
+  static_assert(std::is_same<Command, TreadSpeeds<S>>::value, "pathctl: Pbr drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.55-4.58)");
 
   /// Parameters. The thesis gives no gains; the defaults are the "tuned
   /// across the speed range" set of docs/skid-steer.md.

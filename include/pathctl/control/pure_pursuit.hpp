@@ -45,6 +45,9 @@ class PurePursuit {
     S lookahead_gain{S(0.8)};     ///< k_l in l = k_l |v| [s] (0.8 in the original code)
     S lookahead_min{S(0.4)};      ///< l_min [m], > 0
     S lookahead_max{S(6.0)};      ///< l_max [m], >= l_min
+    /// Speed of the look-ahead l = k_l |v| (eqs. 6.18-6.20): the vehicle's
+    /// (measured) or the commanded one.
+    SpeedSource speed_source{SpeedSource::measured};
     ProjectionParams<S> projection{};  ///< windowed projection settings
 
     /// True when every parameter is in range.
@@ -93,7 +96,8 @@ class PurePursuit {
     }
 
     S v = p_.cruise(model_.max_speed(), remaining, S(0));
-    const S l = clamp(p_.lookahead_gain * v, p_.lookahead_min, p_.lookahead_max);
+    const S l = clamp(p_.lookahead_gain * detail::law_speed(p_.speed_source, obs, v), p_.lookahead_min,
+                      p_.lookahead_max);
     const PathPoint<S> target = path.at(std::min(proj.s + l, path.length()), st.target_segment);
     st.target_segment = target.segment;
 

@@ -37,7 +37,7 @@ class Stanley {
   using Command = typename Model::Command;
   /// Result of one step: command, status, diagnostics.
   using Output = pathctl::Output<Command, S>;
-  static_assert(std::is_same<Command, SteerCommand<S>>::value, "Stanley drives Bicycle or BiSteer models");
+  static_assert(std::is_same<Command, SteerCommand<S>>::value, "pathctl: Stanley drives Bicycle<S> and BiSteer<S> models only (eq. 6.21 steers a front axle)");
 
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
@@ -45,6 +45,9 @@ class Stanley {
     S k_soft{S(0.5)};     ///< softening speed [m/s], > 0
     S k_heading{S(1.0)};  ///< weight of the heading term [-] (1 in eq. 6.21)
     Cruise<S> cruise{};   ///< speed, lateral-acceleration limit, goal
+    /// Speed in the denominator of eq. 6.21: the vehicle's (measured, as the
+    /// equation means) or the commanded one.
+    SpeedSource speed_source{SpeedSource::measured};
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
@@ -90,7 +93,8 @@ class Stanley {
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const S theta_e = angle_diff(drive.theta, pa.theta);
     S v = p_.cruise(model_.max_speed(), out.diag.remaining, pa.kappa);
-    const S phi_drive = -p_.k_heading * theta_e - std::atan(p_.k * pa.lateral / (p_.k_soft + v));  // eq. 6.21
+    const S v_law = detail::law_speed(p_.speed_source, obs, v);
+    const S phi_drive = -p_.k_heading * theta_e - std::atan(p_.k * pa.lateral / (p_.k_soft + v_law));  // eq. 6.21
     const S phi = fwd ? phi_drive : -phi_drive;
     out.command = {fwd ? v : -v, phi};
     out.diag.v = out.command.v;

@@ -64,6 +64,16 @@ struct Observation {
   const ObstacleSet<S>* obstacles{nullptr};
 };
 
+/// Which speed enters a law's equations where they use the vehicle's speed
+/// (the Stanley denominator k_soft + v of eq. 6.21, the pure-pursuit
+/// look-ahead l = k v of eqs. 6.18-6.20). The equations mean the measured
+/// speed; the commanded one differs by the whole gap while the speed loop is
+/// still accelerating (start-up, after a stop).
+enum class SpeedSource {
+  measured,   ///< |measured body velocity| from Observation::twist (the default)
+  commanded,  ///< the speed the law commands this step
+};
+
 /// Diagnostics of one control step. All values are finite.
 template <class S>
 struct Diagnostics {
@@ -146,6 +156,13 @@ inline Status check_magnitudes(const Observation<S>& o, const Model& model) noex
     return Status::invalid_input;
   }
   return Status::ok;
+}
+
+/// The speed [m/s] a law's equation uses (SpeedSource): the magnitude of the
+/// measured body velocity, or the commanded speed (its magnitude).
+template <class S>
+inline S law_speed(SpeedSource source, const Observation<S>& obs, S commanded) noexcept {
+  return source == SpeedSource::measured ? std::hypot(obs.twist.vx, obs.twist.vy) : std::abs(commanded);
 }
 
 /// The safe output: the model's stop command and the given status.

@@ -93,6 +93,10 @@ class Result {
   }
   /// The held value. Requires ok().
   const T& operator*() const& noexcept { return value(); }
+  /// The held value (mutable). Requires ok().
+  T& operator*() & noexcept { return value(); }
+  /// The held value, moved out. Requires ok().
+  T&& operator*() && noexcept { return std::move(*this).value(); }
   /// Member access to the held value. Requires ok().
   const T* operator->() const noexcept { return &value(); }
   /// Member access to the held value (mutable). Requires ok().

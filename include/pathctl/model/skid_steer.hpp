@@ -180,4 +180,13 @@ class SkidSteer {
   Limits l_;
 };
 
+namespace detail {
+/// True for SkidSteer<S> (the laws that need the ICR model check it).
+template <class M>
+struct is_skid_steer : std::false_type {};
+/// True for SkidSteer<S>.
+template <class S>
+struct is_skid_steer<SkidSteer<S>> : std::true_type {};
+}  // namespace detail
+
 }  // namespace pathctl
