@@ -184,20 +184,23 @@ static void BM_PlannedHbzStepLaps(benchmark::State& state) {
   const auto q0 = path.at(0.5);
   auto x = m.make_state({q0.x, q0.y, q0.theta});
   long steps = 0, replans0 = 0;
+  SkidSteer<double>::Command last = m.stop(x);
   for (auto _ : state) {
     Observation<double> o;
     o.pose = x.pose;
-    o.twist = m.body_twist(x, m.stop(x));
+    o.twist = m.body_twist(x, last);
     o.obstacles = &set;
     const auto out = c(o, path, st);
     benchmark::DoNotOptimize(out);
     x = m.integrate(x, out.command, o.dt);
+    last = out.command;
     ++steps;
     if (out.diag.s > lap - 1.0 || !is_operational(out.status)) {
       replans0 += st.replans;
       st = C::State{};
       c.reserve(st);
       x = m.make_state({q0.x, q0.y, q0.theta});
+      last = m.stop(x);
     }
   }
   state.counters["vertices"] = double(path.size());

@@ -20,10 +20,11 @@ void row(const char* name, const Model& m, const pathctl::Polyline<double>& path
   double sum = 0, max_e = 0;
   long n = 0;
   bool goal = false;
+  typename Model::Command last = m.stop(x);
   for (int k = 0; k < 20000; ++k) {
     Observation<double> o;
     o.pose = x.pose;
-    o.twist = m.body_twist(x, m.stop(x));
+    o.twist = m.body_twist(x, last);  // the motion of the command being executed
     o.steering = steering_of(x);
     o.dt = 0.02;
     const auto out = c(o, path, st);
@@ -35,6 +36,7 @@ void row(const char* name, const Model& m, const pathctl::Polyline<double>& path
     max_e = std::max(max_e, std::abs(out.diag.y_e));
     ++n;
     x = m.integrate(x, out.command, 0.02);
+    last = out.command;
   }
   std::printf("| %s | %.3f | %.3f | %s |\n", name, n ? sum / double(n) : 0.0, max_e, goal ? "yes" : "no");
 }

@@ -467,3 +467,68 @@ TEST_CASE("A speed policy with invalid parameters gives the model's safe stop (f
   CHECK(out.command.v == 0.0);
   CHECK(out.command.steer == 0.2);  // held, as Bicycle::stop does
 }
+
+// ---- issue 15.2: a state that became non-finite is reset and reported -----
+
+namespace {
+template <class C, class M, class Poison>
+void poisoned_state_recovers(const C& c, const M& m, const Polyline<double>& path, Poison poison, const char* name) {
+  typename C::State st{};
+  auto x = m.make_state({0.0, 0.2, 0.0});
+  typename M::Command last = m.stop(x);
+  for (int k = 0; k < 5; ++k) {  // a few good steps first
+    Observation<double> o;
+    o.pose = x.pose;
+    o.twist = m.body_twist(x, last);
+    o.dt = 0.02;
+    const auto out = c(o, path, st);
+    last = out.command;
+    x = m.integrate(x, out.command, 0.02);
+  }
+  poison(st);
+  int operational_after = 0, bad_outputs = 0;
+  for (int k = 0; k < 5; ++k) {
+    Observation<double> o;
+    o.pose = x.pose;
+    o.twist = m.body_twist(x, last);
+    o.dt = 0.02;
+    const auto out = c(o, path, st);
+    for (auto v : out.command.to_array()) bad_outputs += std::isfinite(v) ? 0 : 1;
+    // Reported on the step that finds it (pathctl's clamp maps NaN to the
+    // lower bound, so without the reset a poisoned value would turn silently
+    // into a wrong one, e.g. a yaw-rate command of -max_omega).
+    if (k == 0) {
+      INFO(name);
+      CHECK(out.status == Status::numerical_error);
+    }
+    if (k >= 1 && is_operational(out.status)) ++operational_after;
+    last = out.command;
+    x = m.integrate(x, out.command, 0.02);
+  }
+  INFO(name);
+  CHECK(bad_outputs == 0);
+  CHECK(operational_after == 4);  // reset, not kept: the law works again
+}
+}  // namespace
+
+TEST_CASE("A controller state made non-finite is reset and the law works again (issue 15.2)",
+          "[hardening][issue15]") {
+  const double nan = kNaN;
+  const auto path = shapes::line<double>(30.0).value();
+  const SkidSteer<double> skid(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
+  const Bicycle<double> car{};
+  const Unicycle<double> uni{};
+  poisoned_state_recovers(Hbz<SkidSteer<double>>(skid, {}), skid, path,
+                          [&](auto& st) { st.target.s = nan; st.omega_prev = nan; }, "Hbz");
+  poisoned_state_recovers(HbzDynamic<SkidSteer<double>>(skid, {}), skid, path,
+                          [&](auto& st) { st.v_d = nan; st.v_cmd = nan; st.w_cmd = nan; }, "HbzDynamic");
+  poisoned_state_recovers(Slpinl<SkidSteer<double>>(skid, {}), skid, path, [&](auto& st) { st.target.s = nan; },
+                          "Slpinl");
+  poisoned_state_recovers(Pbr<SkidSteer<double>>(skid, {}), skid, path,
+                          [&](auto& st) { st.ekf.x(4) = nan; st.ekf.P(0, 0) = nan; }, "Pbr");
+  poisoned_state_recovers(InputScaling<Bicycle<double>>(car, {}), car, path, [&](auto& st) { st.steer_cmd = nan; },
+                          "InputScaling");
+  poisoned_state_recovers(Dwa<Unicycle<double>>(uni, {}), uni, path, [&](auto& st) { st.v = nan; st.w = nan; }, "Dwa");
+  poisoned_state_recovers(AckermannPid<Bicycle<double>>(car, {}), car, path,
+                          [&](auto& st) { st.pid.d_filtered = nan; st.s_next = nan; }, "AckermannPid");
+}

@@ -88,10 +88,11 @@ LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& 
   double sum = 0;
   int n = 0;
   S s0 = S(0);
+  typename Model::Command last = m.stop(x);  // the command being executed (ideal actuators)
   for (int k = 0; k < max_steps; ++k) {
     pathctl::Observation<S> o;
     o.pose = x.pose;
-    o.twist = m.body_twist(x, m.stop(x));
+    o.twist = m.body_twist(x, last);  // measured = the motion of the last command
     o.steering = pathctl::steering_of(x);
     o.dt = dt;
     const auto out = c(o, path, st);
@@ -115,6 +116,7 @@ LoopStats<typename Model::Scalar> run_nominal(const Controller& c, const Model& 
     r.min_v = std::min(r.min_v, out.diag.v);
     r.max_v = std::max(r.max_v, out.diag.v);
     x = m.integrate(x, out.command, dt);
+    last = out.command;
   }
   r.mean_err_settled = n ? static_cast<S>(sum / n) : S(0);
   r.final_pose = x.pose;

@@ -96,6 +96,8 @@ class AckermannPid {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(is_finite(st.s_next))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
     if (detail::path_changed(st.hint.path, path)) {  // the waypoint memory belongs to another path

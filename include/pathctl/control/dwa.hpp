@@ -129,6 +129,8 @@ class Dwa {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(all_finite(st.v, st.w, st.last_dist))) return detail::reset_state<Output>(model_, x, st);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());

@@ -140,7 +140,6 @@ class Hbz {
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
-  /// One control step.
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.
   template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
@@ -148,11 +147,14 @@ class Hbz {
     return {};
   }
 
+  /// One control step.
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(all_finite(st.target.s, st.omega_prev, st.v_prev))) return detail::reset_state<Output>(model_, x, st);
 
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);

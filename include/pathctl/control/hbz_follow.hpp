@@ -86,7 +86,6 @@ class HbzFollow {
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
 
-  /// One step with the desired distance of the parameters.
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.
   template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
@@ -94,13 +93,12 @@ class HbzFollow {
     return {};
   }
 
+  /// One step with the desired distance of the parameters.
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     return step(obs, path, st, p_.distance);
   }
 
-  /// One step with a time-varying desired distance l(t) [m] (l' is taken
-  /// from the change since the previous step).
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.
   template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
@@ -108,6 +106,8 @@ class HbzFollow {
     return {};
   }
 
+  /// One step with a time-varying desired distance l(t) [m] (l' is taken
+  /// from the change since the previous step).
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
@@ -117,6 +117,8 @@ class HbzFollow {
       return detail::safe_output(model_, x, Status::invalid_input);
     }
     if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!all_finite(st.target.s, st.omega_prev, st.distance_prev)) return detail::reset_state<Output>(model_, x, st);
     const auto& hp = p_.hbz;
     const IcrParams<S> icr = model_.params();  // forward driving only
     bool reacquired = false;

@@ -111,6 +111,8 @@ class OrthExp {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(is_finite(st.prev_error))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);

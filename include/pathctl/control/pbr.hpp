@@ -96,6 +96,8 @@ class Pbr {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(st.ekf.x.allFinite() && st.ekf.P.allFinite() && all_finite(st.last.left, st.last.right, st.s_offset))) return detail::reset_state<Output>(model_, x, st);
 
     // EKF: predict with the treads of the last period, correct with the pose.
     if (!st.ekf.initialized) {

@@ -86,6 +86,8 @@ class Slpinl {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    // Never keep a non-finite state: reset it and report numerical_error.
+    if (!(is_finite(st.target.s))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
     const S sgn = direction_sign<S>(dir);
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);

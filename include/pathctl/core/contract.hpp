@@ -224,6 +224,16 @@ inline Status precheck(bool valid, const Observation<S>& obs, const Path& path, 
   return Status::ok;
 }
 
+/// A controller state whose values are no longer finite (overflowed, or set
+/// from outside) is never kept: `st` is reset to a fresh State and the step
+/// reports Status::numerical_error with the safe output; the next step
+/// starts afresh. Returns that output.
+template <class Out, class Model, class State>
+inline Out reset_state(const Model& model, const typename Model::State& x, State& st) noexcept {
+  st = State{};
+  return safe_output_as<Out>(model, x, Status::numerical_error);
+}
+
 /// The goal output: the model's stop command with Status::goal_reached and
 /// the diagnostics already in `out`, finalized. Returns `out`.
 template <class Model, class S = typename Model::Scalar>

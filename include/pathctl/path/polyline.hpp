@@ -323,7 +323,10 @@ class Polyline {
     }
     Candidate c;
     bool reacquired = false;
-    if (hint.valid && hint.path != id_) hint = ProjectionHint<S>{};  // made on another path
+    // A hint made on another path, or one that is not finite, is discarded.
+    if (hint.valid && (hint.path != id_ || !all_finite(hint.s, hint.position.x, hint.position.y))) {
+      hint = ProjectionHint<S>{};
+    }
     if (hint.valid) {
       c = window_search(p, hint, params);
       if (std::sqrt(c.d2) > params.reacquire_distance) {
