@@ -361,31 +361,7 @@ class Polyline {
     return finish(p, global_search(p, Candidate{}));
   }
 
-  template <class P, class = void>
-struct has_path_id : std::false_type {};
-template <class P>
-struct has_path_id<P, std::void_t<decltype(std::declval<const P&>().id())>> : std::true_type {};
-
-/// The identity of a path (Polyline::id()), or 0 for path types without one.
-template <class Path>
-inline std::uint64_t path_id(const Path& path) noexcept {
-  if constexpr (has_path_id<Path>::value) {
-    return static_cast<std::uint64_t>(path.id());
-  } else {
-    (void)path;
-    return 0;
-  }
-}
-
-/// True when state remembered for the path with identity `remembered` is
-/// stale on `path` (both identities known and different).
-template <class Path>
-inline bool path_changed(std::uint64_t remembered, const Path& path) noexcept {
-  const std::uint64_t now = path_id(path);
-  return remembered != 0 && now != 0 && remembered != now;
-}
-
-/// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
+  /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
   /// the discrete curvature measure of eq. 3.6 made independent of how densely
   /// this path is sampled.
   /// At most detail::kMaxCurvatureSamples samples are evaluated (see there).

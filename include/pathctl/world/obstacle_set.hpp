@@ -218,14 +218,10 @@ class ObstacleSet {
   template <class F>
   void for_each_within(const Vec2<S>& q, S r, F f) const noexcept {
     if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
-    // Clipped to the grid, so the loop is bounded by its cells whatever r is.
-    const long x0 = std::max(cell_coord(q.x - r, x0_), 0L);
-    const long x1 = std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1);
-    const long y0 = std::max(cell_coord(q.y - r, y0_), 0L);
-    const long y1 = std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1);
+    const CellRange c = cells_around(q, r);
     const S r2 = r * r;
-    for (long iy = y0; iy <= y1; ++iy) {
-      for (long ix = x0; ix <= x1; ++ix) {
+    for (long iy = c.y0; iy <= c.y1; ++iy) {
+      for (long ix = c.x0; ix <= c.x1; ++ix) {
         visit_cell(ix, iy, [&](std::size_t i) {
           if ((pts_[i] - q).squared_norm() <= r2) f(i);
         });
@@ -237,13 +233,10 @@ class ObstacleSet {
   bool any_within(const Vec2<S>& q, S r) const noexcept {
     if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return false;
     // As for_each_within, but stops at the first point found.
-    const long x0 = std::max(cell_coord(q.x - r, x0_), 0L);
-    const long x1 = std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1);
-    const long y0 = std::max(cell_coord(q.y - r, y0_), 0L);
-    const long y1 = std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1);
+    const CellRange cr = cells_around(q, r);
     const S r2 = r * r;
-    for (long iy = y0; iy <= y1; ++iy) {
-      for (long ix = x0; ix <= x1; ++ix) {
+    for (long iy = cr.y0; iy <= cr.y1; ++iy) {
+      for (long ix = cr.x0; ix <= cr.x1; ++ix) {
         const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
         for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) {
           if ((pts_[order_[k]] - q).squared_norm() <= r2) return true;
@@ -307,6 +300,16 @@ class ObstacleSet {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);  ///< "no index"
 
  private:
+  // Cells that can hold a point within r of q, clipped to the grid (so a
+  // loop over them is bounded by the grid whatever r is).
+  struct CellRange {
+    long x0, x1, y0, y1;
+  };
+  CellRange cells_around(const Vec2<S>& q, S r) const noexcept {
+    return {std::max(cell_coord(q.x - r, x0_), 0L), std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1),
+            std::max(cell_coord(q.y - r, y0_), 0L), std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1)};
+  }
+
   long cell_coord(S v, S origin) const noexcept {
     const S c = std::floor((v - origin) / cell_);
     if (!(c == c)) return 1000000000L;  // NaN (inf - inf): far outside, never cast
