@@ -63,21 +63,16 @@ foreach(name hbz slpinl pbr stanley input_scaling ackermann_pid omni planned)
   endif()
 endforeach()
 
-# The "Measured behaviour" table of docs/pure-pursuit.md comes from this
-# program; the test fails when the page and the program's output part.
-add_executable(pathctl_pure_pursuit_behaviour pure_pursuit_behaviour.cpp)
-target_link_libraries(pathctl_pure_pursuit_behaviour PRIVATE pathctl::pathctl pathctl_warnings)
-if(PATHCTL_BUILD_TESTS)
-  add_test(NAME docs_pure_pursuit_table
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:pathctl_pure_pursuit_behaviour>
-      -DDOC=${PROJECT_SOURCE_DIR}/docs/pure-pursuit.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_output.cmake)
-endif()
-
-# The figures of docs/your-robot.md come from this program.
-add_executable(pathctl_your_robot your_robot.cpp)
-target_link_libraries(pathctl_your_robot PRIVATE pathctl::pathctl pathctl_warnings)
-if(PATHCTL_BUILD_TESTS)
-  add_test(NAME docs_your_robot_table
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:pathctl_your_robot>
-      -DDOC=${PROJECT_SOURCE_DIR}/docs/your-robot.md -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_output.cmake)
-endif()
+# Programs that print a table of docs/: each is a test that fails when the
+# page and the program's output part (cmake/check_doc_output.cmake).
+function(pathctl_docs_table test_name name source doc)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE pathctl::pathctl pathctl_warnings)
+  if(PATHCTL_BUILD_TESTS)
+    add_test(NAME ${test_name}
+      COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:${name}> -DDOC=${PROJECT_SOURCE_DIR}/${doc}
+        -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_output.cmake)
+  endif()
+endfunction()
+pathctl_docs_table(docs_pure_pursuit_table pathctl_pure_pursuit_behaviour pure_pursuit_behaviour.cpp docs/pure-pursuit.md)
+pathctl_docs_table(docs_your_robot_table pathctl_your_robot your_robot.cpp docs/your-robot.md)
