@@ -76,3 +76,22 @@ function(pathctl_docs_table test_name name source doc)
 endfunction()
 pathctl_docs_table(docs_pure_pursuit_table pathctl_pure_pursuit_behaviour pure_pursuit_behaviour.cpp docs/pure-pursuit.md)
 pathctl_docs_table(docs_your_robot_table pathctl_your_robot your_robot.cpp docs/your-robot.md)
+
+# Firmware (docs/firmware.md): the closed loop of examples/firmware built for
+# the host, and the test that cross-builds it for a Cortex-M4F, runs it under
+# QEMU and compares the two (skipped, with the reason, without the toolchain).
+pathctl_add_example(pathctl_firmware_host firmware/host_main.cpp)
+target_compile_options(pathctl_firmware_host PRIVATE -fno-exceptions -fno-rtti)
+target_compile_definitions(pathctl_firmware_host PRIVATE PATHCTL_FLOAT_SHAPE_MATH)
+if(PATHCTL_BUILD_TESTS)
+  find_program(PATHCTL_ARM_GXX arm-none-eabi-g++)
+  find_program(PATHCTL_QEMU_ARM qemu-system-arm)
+  if(NOT PATHCTL_ARM_GXX OR NOT PATHCTL_QEMU_ARM)
+    message(STATUS "pathctl: firmware_qemu will be skipped: arm-none-eabi-g++ or qemu-system-arm not found "
+                   "(Debian: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)")
+  endif()
+  add_test(NAME firmware_qemu
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check.sh $<TARGET_FILE:pathctl_firmware_host>
+                   ${CMAKE_CURRENT_BINARY_DIR}/firmware-arm)
+  set_tests_properties(firmware_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

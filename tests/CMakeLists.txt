@@ -13,6 +13,8 @@ endfunction()
 
 pathctl_add_test(test_core core/test_core.cpp)
 pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp)
+pathctl_add_test(test_static_polyline path/test_static_polyline.cpp)
+pathctl_add_test(test_float_shape_math path/test_float_shape_math.cpp)
 pathctl_add_test(test_model model/test_models.cpp)
 pathctl_add_test(test_pure_pursuit control/test_pure_pursuit.cpp)
 pathctl_add_test(test_allocations test_allocations.cpp)
@@ -103,6 +105,7 @@ pathctl_add_test(test_generic control/test_generic.cpp)
 pathctl_add_test(test_hardening test_hardening.cpp)
 pathctl_add_test(test_battery test_battery.cpp)
 target_compile_options(test_battery PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+target_compile_options(test_static_polyline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 if(PATHCTL_SANITIZE)
   # 1e6 steps run in the optimised build; under the sanitizers 1e5 (the
   # same cases, a tenth of them) keep the test command within its budget.

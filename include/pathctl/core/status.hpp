@@ -27,6 +27,7 @@ enum class Status {
   fallback,          ///< a planner returned its fallback solution
   blocked,           ///< a planner found every option blocked; stop
   io_error,          ///< a file could not be read or written
+  capacity_exceeded, ///< fixed caller-provided storage is too small (StaticPolyline)
 };
 
 /// A short, stable, lower-case name for a Status.
@@ -45,6 +46,7 @@ inline const char* to_string(Status s) noexcept {
     case Status::fallback: return "fallback";
     case Status::blocked: return "blocked";
     case Status::io_error: return "io_error";
+    case Status::capacity_exceeded: return "capacity_exceeded";
   }
   return "unknown";
 }

@@ -10,6 +10,17 @@
 // members works with every controller):
 //   length(), direction(), size(), at(s, hint), project(point, hint, params),
 //   front(), back(), vertex(i).
+//
+// BasicPolyline<S, Storage> holds the geometry and the queries; the storage
+// decides where the arrays live:
+//   Polyline<S>          growable arrays on the heap (std::vector), with
+//                        create() returning a Result with a detailed message;
+//   StaticPolyline<S, N> fixed arrays of capacity N vertices inside the
+//                        object (no heap, no std::string, no exceptions), for
+//                        firmware; built with assign() / assign_samples() /
+//                        generate(), which return a BuildStatus (a status and
+//                        a static message).
+// Both run the same code for building and for every query.
 #pragma once
 
 #include <algorithm>
@@ -184,55 +195,177 @@ inline S curvature_sum(const Path& path, S s0, S lookahead, S spacing, Index hin
 
 }  // namespace detail
 
-/// A planar path made of straight segments between vertices.
-template <class S>
-class Polyline {
- public:
-  /// An empty path (size() == 0). Use create() to build a real one.
-  Polyline() = default;
+/// Outcome of building a path in place: a status, a static message and the
+/// index of the offending input. Allocates nothing (firmware-safe).
+struct BuildStatus {
+  Status status{Status::ok};  ///< Status::ok or why the build failed
+  const char* message{""};    ///< static text saying what was wrong ("" when ok)
+  Index index{static_cast<Index>(-1)};  ///< offending waypoint/sample, or Index(-1) when none
+  /// True when the build succeeded.
+  constexpr bool ok() const noexcept { return status == Status::ok; }
+  /// True when the build succeeded.
+  constexpr explicit operator bool() const noexcept { return ok(); }
+};
 
-  /// Build a path from waypoints [m]. Consecutive near-duplicates are dropped;
-  /// heading, curvature (Menger curvature, exact on circles for any spacing)
-  /// and its derivative are computed. Fails with a message when fewer than two
-  /// distinct finite points remain.
-  static Result<Polyline> create(const std::vector<Vec2<S>>& waypoints,
-                                 const PolylineOptions<S>& options = {}) {
-    std::vector<PathSample<S>> samples;
-    samples.reserve(waypoints.size());
-    for (Index i = 0; i < waypoints.size(); ++i) {
+namespace detail {
+
+/// A vector-like array of fixed capacity Cap stored inline (no heap). Only
+/// the members that BasicPolyline uses; callers check capacity() first.
+template <class T, Index Cap>
+class FixedArray {
+ public:
+  /// Number of elements.
+  Index size() const noexcept { return n_; }
+  /// Fixed capacity.
+  static constexpr Index capacity() noexcept { return Cap; }
+  /// True when there is no element.
+  bool empty() const noexcept { return n_ == 0; }
+  /// Remove every element.
+  void clear() noexcept { n_ = 0; }
+  /// No-op: the capacity is fixed.
+  void reserve(Index) noexcept {}
+  /// Set the size to n (<= Cap; larger values are cut to Cap).
+  void resize(Index n) noexcept { n_ = n < Cap ? n : Cap; }
+  /// Append; ignored when full (callers check the capacity first).
+  void push_back(const T& v) noexcept {
+    if (n_ < Cap) data_[n_++] = v;
+  }
+  /// Element i.
+  T& operator[](Index i) noexcept { return data_[i]; }
+  /// Element i.
+  const T& operator[](Index i) const noexcept { return data_[i]; }
+  /// Last element. Requires !empty().
+  T& back() noexcept { return data_[n_ - 1]; }
+  /// Last element. Requires !empty().
+  const T& back() const noexcept { return data_[n_ - 1]; }
+  /// First element.
+  const T* begin() const noexcept { return data_; }
+  /// One past the last element.
+  const T* end() const noexcept { return data_ + n_; }
+
+ private:
+  T data_[Cap > 0 ? Cap : 1]{};
+  Index n_{0};
+};
+
+/// Storage of Polyline: growable std::vector arrays (unbounded capacity).
+struct HeapStorage {
+  /// Array type for elements T; the capacity hint is unused.
+  template <class T, Index Cap>
+  using array = std::vector<T>;
+  /// 0: no fixed capacity.
+  static constexpr Index capacity = 0;
+};
+
+/// Storage of StaticPolyline: inline arrays for at most N vertices.
+template <Index N>
+struct FixedStorage {
+  static_assert(N >= 2, "pathctl: a StaticPolyline needs room for at least two vertices");
+  /// Array type for elements T with capacity Cap.
+  template <class T, Index Cap>
+  using array = FixedArray<T, Cap>;
+  /// Most vertices a path can hold.
+  static constexpr Index capacity = N;
+};
+
+/// The static message for a failed path build.
+inline const char* build_message(Status st) noexcept {
+  switch (st) {
+    case Status::ok: return "";
+    case Status::empty_path: return "no waypoints given";
+    case Status::invalid_params: return "PolylineOptions::min_spacing must be finite";
+    case Status::capacity_exceeded: return "more points than the path's fixed capacity";
+    case Status::degenerate_path: return "fewer than two distinct points (all within min_spacing of their predecessor)";
+    case Status::invalid_input:
+      return "the waypoints' geometry overflows: a segment length, the arc length or a curvature is not finite "
+             "(coordinates too large or too close together)";
+    default: return "the path could not be built";
+  }
+}
+
+}  // namespace detail
+
+/// A planar path made of straight segments between vertices, over the
+/// arrays of `Storage` (see Polyline and StaticPolyline).
+template <class S, class Storage>
+class BasicPolyline {
+ public:
+  /// An empty path (size() == 0).
+  BasicPolyline() = default;
+
+  /// Most vertices this path can hold (0: unbounded, heap storage).
+  static constexpr Index capacity = Storage::capacity;
+
+  /// Build this path in place from waypoints [m] (as Polyline::create):
+  /// near-duplicates dropped, heading and curvature computed. Allocates only
+  /// with heap storage (and not when reserve() made room). On failure the
+  /// path is left empty; the result names the status, a static message and
+  /// the offending waypoint.
+  BuildStatus assign(const Vec2<S>* waypoints, Index n,
+                     const PolylineOptions<S>& options = {}) noexcept(capacity != 0) {
+    clear_all();
+    if (capacity != 0 && n > capacity) return fail(Status::capacity_exceeded);
+    v_.reserve(n);
+    for (Index i = 0; i < n; ++i) {
       const auto& w = waypoints[i];
       if (!all_finite(w.x, w.y)) {
-        return make_error(Status::invalid_input,
-                          "waypoint " + std::to_string(i) + " is not finite");
+        return fail(Status::invalid_input, "a waypoint is not finite", i);
       }
-      samples.push_back({w.x, w.y, S(0), S(0), S(0)});
+      v_.push_back({w.x, w.y, S(0), S(0), S(0), S(0)});
     }
-    Polyline p;
-    const Status st = p.assign(samples.data(), samples.size(), options, /*exact_geometry=*/false);
-    if (st != Status::ok) {
-      return build_error(st, samples.size(), options);
-    }
-    return p;
+    return fail(finalize(n, options, /*exact_geometry=*/false));
   }
 
-  /// Build a path from samples whose heading, curvature and curvature
-  /// derivative are known exactly (analytic shapes, splines). Positions are
-  /// connected by straight segments; near-duplicates are dropped.
-  static Result<Polyline> create_from_samples(const std::vector<PathSample<S>>& samples,
-                                              const PolylineOptions<S>& options = {}) {
-    for (Index i = 0; i < samples.size(); ++i) {
+  /// Build this path in place from samples with exact heading, curvature and
+  /// curvature derivative (as Polyline::create_from_samples). Same failure
+  /// behaviour as assign().
+  BuildStatus assign_samples(const PathSample<S>* samples, Index n,
+                             const PolylineOptions<S>& options = {}) noexcept(capacity != 0) {
+    clear_all();
+    if (capacity != 0 && n > capacity) return fail(Status::capacity_exceeded);
+    v_.reserve(n);
+    for (Index i = 0; i < n; ++i) {
       const auto& w = samples[i];
       if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
-        return make_error(Status::invalid_input,
-                          "sample " + std::to_string(i) + " is not finite");
+        return fail(Status::invalid_input, "a sample is not finite", i);
       }
+      v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
     }
-    Polyline p;
-    const Status st = p.assign(samples.data(), samples.size(), options, /*exact_geometry=*/true);
-    if (st != Status::ok) {
-      return build_error(st, samples.size(), options);
+    return fail(finalize(n, options, /*exact_geometry=*/true));
+  }
+
+  /// Build this path in place from a generator of exact samples, without
+  /// an intermediate buffer: `gen(sink)` calls `sink(const PathSample<S>&)`
+  /// once per sample (sink returns false once the capacity is exhausted;
+  /// the generator should then stop) and returns a BuildStatus of its own
+  /// (for its parameter checks). Used by shapes:: and smooth_path.
+  template <class Generator>
+  BuildStatus generate(Generator&& gen, const PolylineOptions<S>& options = {}) noexcept(capacity != 0) {
+    clear_all();
+    Index count = 0;
+    bool overflow = false, bad = false;
+    Index bad_index = npos;
+    auto sink = [&](const PathSample<S>& w) noexcept(capacity != 0) {
+      if (capacity != 0 && v_.size() >= capacity) {
+        overflow = true;
+        return false;
+      }
+      if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
+        if (!bad) bad_index = count;
+        bad = true;
+      }
+      ++count;
+      v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
+      return true;
+    };
+    const BuildStatus g = gen(sink);
+    if (!g.ok()) {
+      clear_all();
+      return g;
     }
-    return p;
+    if (overflow) return fail(Status::capacity_exceeded);
+    if (bad) return fail(Status::invalid_input, "a sample is not finite", bad_index);
+    return fail(finalize(count, options, /*exact_geometry=*/true));
   }
 
   /// Rebuild this path in place from samples with exact geometry (as
@@ -241,18 +374,12 @@ class Polyline {
   /// planners that produce a new path every cycle. On failure the path is
   /// left empty and the status says why (empty_path, degenerate_path,
   /// invalid_input for non-finite samples).
-  Status rebuild(const PathSample<S>* samples, Index n, const PolylineOptions<S>& options = {}) noexcept {
-    for (Index i = 0; i < n; ++i) {
-      const auto& w = samples[i];
-      if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
-        clear_all();
-        return Status::invalid_input;
-      }
-    }
-    return assign(samples, n, options, /*exact_geometry=*/true);
+  Status rebuild(const PathSample<S>* samples, Index n, const PolylineOptions<S>& options = {}) noexcept(capacity != 0) {
+    return assign_samples(samples, n, options).status;
   }
 
-  /// Make room for n vertices so that rebuild() does not allocate.
+  /// Make room for n vertices so that building does not allocate (no-op for
+  /// fixed storage).
   void reserve(Index n) {
     v_.reserve(n);
     seg_.reserve(n);
@@ -401,37 +528,35 @@ class Polyline {
   };
   static constexpr Index kChunk = 32;
 
-  static Error build_error(Status st, Index given, const PolylineOptions<S>& opt) {
-    if (st == Status::empty_path) return make_error(st, "no waypoints given");
-    if (st == Status::invalid_params) return make_error(st, "PolylineOptions::min_spacing must be finite");
-    if (st == Status::invalid_input) {
-      return make_error(st, "the waypoints' geometry overflows: a segment length, the arc length or a "
-                            "curvature is not finite (coordinates too large or too close together)");
-    }
-    return make_error(st, "fewer than two distinct points (" + std::to_string(given) + " given, all within " +
-                              std::to_string(opt.min_spacing) + " m of their predecessor)");
+  // The failure result for st (the path is emptied), or success.
+  BuildStatus fail(Status st, const char* message = nullptr, Index index = npos) noexcept {
+    if (st == Status::ok) return {};
+    clear_all();
+    return {st, message ? message : detail::build_message(st), index};
   }
 
-  Status assign(const PathSample<S>* in, Index count, const PolylineOptions<S>& opt, bool exact_geometry) {
+  // Complete a build from the `given` raw vertices in v_ (x, y and, with
+  // exact geometry, theta/kappa/dkappa): drop consecutive near-duplicates in
+  // place, then arc length, segments, geometry, boxes and identity.
+  Status finalize(Index given, const PolylineOptions<S>& opt, bool exact_geometry) noexcept(capacity != 0) {
     direction_ = opt.direction;
     if (!is_finite(opt.min_spacing)) {
       clear_all();
       return Status::invalid_params;
     }
-    v_.clear();
-    v_.reserve(count);
-    const S min_d2 = sq(std::max(opt.min_spacing, S(0)));
-    for (Index k = 0; k < count; ++k) {
-      const auto& w = in[k];
-      if (!v_.empty() && sq(w.x - v_.back().x) + sq(w.y - v_.back().y) <= min_d2) {
-        continue;  // drop consecutive (near-)duplicates
-      }
-      v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
-    }
-    if (count == 0) {
+    if (given == 0) {
       clear_all();
       return Status::empty_path;
     }
+    const S min_d2 = sq(std::max(opt.min_spacing, S(0)));
+    Index kept = 0;
+    for (Index k = 0; k < v_.size(); ++k) {
+      if (kept > 0 && sq(v_[k].x - v_[kept - 1].x) + sq(v_[k].y - v_[kept - 1].y) <= min_d2) {
+        continue;  // drop consecutive (near-)duplicates
+      }
+      v_[kept++] = v_[k];
+    }
+    v_.resize(kept);
     if (v_.size() < 2) {
       clear_all();
       return Status::degenerate_path;
@@ -500,7 +625,7 @@ class Polyline {
   }
 
   // Heading, curvature and its derivative from positions only.
-  void compute_geometry() {
+  void compute_geometry() noexcept {
     const Index n = v_.size();
     auto seg_heading = [&](Index i) { return std::atan2(seg_[i].uy, seg_[i].ux); };
     v_[0].theta = seg_heading(0);
@@ -525,21 +650,24 @@ class Polyline {
     // matters when the spacing is uneven and the curvature varies. Re-locate
     // each estimate there and interpolate back to the vertices.
     if (n > 4) {
-      std::vector<S> located(n, S(0));
+      // located(i) for interior i; the interpolation at vertex i reads the
+      // original estimates k[a], k[a + 1] with a in {i - 1, i}, so the
+      // estimate of i - 1 is kept before it is overwritten (no scratch array).
+      auto located = [&](Index i) { return v_[i].s + (seg_[i].len - seg_[i - 1].len) / S(3); };
+      S k_prev = v_[0].kappa;  // original estimate of vertex i - 1
       for (Index i = 1; i + 1 < n; ++i) {
-        located[i] = v_[i].s + (seg_[i].len - seg_[i - 1].len) / S(3);
-      }
-      std::vector<S> k(n);
-      for (Index i = 0; i < n; ++i) k[i] = v_[i].kappa;
-      for (Index i = 1; i + 1 < n; ++i) {
-        Index a = v_[i].s >= located[i] ? i : i - 1;
+        const S k_i = v_[i].kappa;  // original estimate of vertex i
+        Index a = v_[i].s >= located(i) ? i : i - 1;
         if (a < 1) a = 1;
         if (a + 2 > n - 1) a = n - 3;
-        const S span = located[a + 1] - located[a];
+        const S span = located(a + 1) - located(a);
         if (span > S(0)) {
-          const S t = (v_[i].s - located[a]) / span;
-          v_[i].kappa = k[a] + t * (k[a + 1] - k[a]);
+          const S ka = a == i ? k_i : k_prev;
+          const S kb = a == i ? v_[i + 1].kappa : k_i;
+          const S t = (v_[i].s - located(a)) / span;
+          v_[i].kappa = ka + t * (kb - ka);
         }
+        k_prev = k_i;
       }
     }
     if (n > 2) {
@@ -564,7 +692,7 @@ class Polyline {
     }
   }
 
-  void build_boxes() {
+  void build_boxes() noexcept {
     const Index nseg = seg_.size();
     boxes_.clear();
     boxes_.reserve((nseg + kChunk - 1) / kChunk);
@@ -643,7 +771,7 @@ class Polyline {
     Index start = std::min(hint.segment, nseg - 1);
     // The hint's segment may be stale if the caller edited the hint; relocate.
     if (!(v_[start].s <= hint.s + tiny<S>() && hint.s <= v_[start + 1].s + tiny<S>())) {
-      start = locate(clamp(hint.s, S(0), length()), Polyline::npos);
+      start = locate(clamp(hint.s, S(0), length()), npos);
     }
     const S s_lo = hint.s - std::max(params.window_back, S(0));
     const S moved = distance(p, hint.position);
@@ -753,12 +881,72 @@ class Polyline {
     return r;
   }
 
-  std::vector<Vertex> v_;
-  std::vector<Segment> seg_;
-  std::vector<Box> boxes_;
+  static constexpr Index kVertexCap = Storage::capacity;
+  static constexpr Index kBoxCap = kVertexCap / kChunk + 2;
+  typename Storage::template array<Vertex, kVertexCap> v_;
+  typename Storage::template array<Segment, kVertexCap> seg_;
+  typename Storage::template array<Box, kBoxCap> boxes_;
   Direction direction_{Direction::forward};
   S max_abs_kappa_{0};
   std::uint64_t id_{0};
 };
+
+/// A path on the heap (std::vector storage), the type that host code, the
+/// simulator and the tools use. create() and create_from_samples() return a
+/// Result whose message names the offending waypoint and the numbers.
+template <class S>
+class Polyline : public BasicPolyline<S, detail::HeapStorage> {
+ public:
+  /// An empty path (size() == 0). Use create() to build a real one.
+  Polyline() = default;
+
+  /// Build a path from waypoints [m]. Consecutive near-duplicates are dropped;
+  /// heading, curvature (Menger curvature, exact on circles for any spacing)
+  /// and its derivative are computed. Fails with a message when fewer than two
+  /// distinct finite points remain.
+  static Result<Polyline> create(const std::vector<Vec2<S>>& waypoints,
+                                 const PolylineOptions<S>& options = {}) {
+    Polyline p;
+    const BuildStatus st = p.assign(waypoints.data(), waypoints.size(), options);
+    if (!st) {
+      return build_error(st, waypoints.size(), options, "waypoint");
+    }
+    return p;
+  }
+
+  /// Build a path from samples whose heading, curvature and curvature
+  /// derivative are known exactly (analytic shapes, splines). Positions are
+  /// connected by straight segments; near-duplicates are dropped.
+  static Result<Polyline> create_from_samples(const std::vector<PathSample<S>>& samples,
+                                              const PolylineOptions<S>& options = {}) {
+    Polyline p;
+    const BuildStatus st = p.assign_samples(samples.data(), samples.size(), options);
+    if (!st) {
+      return build_error(st, samples.size(), options, "sample");
+    }
+    return p;
+  }
+
+ private:
+  static Error build_error(const BuildStatus& st, Index given, const PolylineOptions<S>& opt, const char* noun) {
+    if (st.status == Status::degenerate_path) {
+      return make_error(st.status, "fewer than two distinct points (" + std::to_string(given) +
+                                       " given, all within " + std::to_string(opt.min_spacing) +
+                                       " m of their predecessor)");
+    }
+    if (st.index != Polyline::npos) {  // the input named by st.index is not finite
+      return make_error(st.status, std::string(noun) + " " + std::to_string(st.index) + " is not finite");
+    }
+    return make_error(st.status, st.message);
+  }
+};
+
+/// A path over inline storage for at most N vertices: no heap, no
+/// std::string, no exceptions, for firmware. Build it with assign(),
+/// assign_samples() or generate() (shapes:: and smooth_path write into it);
+/// every controller accepts it wherever it accepts a Polyline. Memory:
+/// about N * 10 scalars (vertices, segments, chunk boxes) inside the object.
+template <class S, Index N>
+using StaticPolyline = BasicPolyline<S, detail::FixedStorage<N>>;
 
 }  // namespace pathctl
