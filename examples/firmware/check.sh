@@ -97,7 +97,8 @@ echo "size added by the control code: flash $((text + data - etext - edata)) byt
      "RAM $((data + bss - edata - ebss)) bytes of which path storage $path_bytes bytes," \
      "RAM besides the path $((data + bss - edata - ebss - path_bytes)) bytes"
 echo "stack-usage: largest frames of pathctl functions (-fstack-usage, static):"
-cat "$work"/CMakeFiles/pathctl_fw.dir/arm/*.su | sort -t$'\t' -k2 -n -r | head -6 |
+# (awk, not head: an early-closed pipe would fail under pipefail)
+sort -t$'\t' -k2 -n -r "$work"/CMakeFiles/pathctl_fw.dir/arm/*.su | awk 'NR <= 6' |
   sed -E 's/^[^\t]*:[0-9]+:[0-9]+:([^(\t]*)[^\t]*\t([0-9]+)\t.*$/  \2 bytes  \1/'
 grep '^stack ' "$work/qemu.txt" | sed 's/^/measured /'
 

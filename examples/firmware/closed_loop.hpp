@@ -158,6 +158,25 @@ void report(Platform& pf, const char* name, const Figures& f) {
   pf.write(line);
 }
 
+/// Print why a law is invalid (static strings from validation(), no heap).
+template <class Platform>
+bool check_law(Platform& pf, const char* name, const pathctl::Validation& v) {
+  if (v.ok()) return true;
+  pf.write(name);
+  pf.write(": invalid ");
+  for (const char* w : v.within) {
+    if (w[0] != '\0') {
+      pf.write(w);
+      pf.write(".");
+    }
+  }
+  pf.write(v.field);
+  pf.write(" must be ");
+  pf.write(v.rule);
+  pf.write("\n");
+  return false;
+}
+
 /// The reference path, in static storage (no heap).
 inline Path g_path;
 
@@ -198,6 +217,7 @@ int main_loop(Platform& pf) {
     Hbz<SkidSteer<float>>::Params hp;
     hp.v_max = 1.5f;
     const Hbz<SkidSteer<float>> law(model, hp);
+    if (!check_law(pf, "hbz_skid_steer", law.validation())) return 1;
     pf.stack_paint();
     const Figures f = run(law, truth, g_path, Pose2<float>{0.0f, 0.1f, -0.785f}, dt, 4000, pf);
     const std::uint32_t stack = pf.stack_used();
@@ -215,6 +235,7 @@ int main_loop(Platform& pf) {
     PurePursuit<Bicycle<float>>::Params pp;
     pp.cruise.speed = 1.5f;
     const PurePursuit<Bicycle<float>> law(car, pp);
+    if (!check_law(pf, "pure_pursuit_bicycle", law.validation())) return 1;
     pf.stack_paint();
     const Figures f = run(law, car, g_path, Pose2<float>{0.0f, -0.1f, -0.785f}, dt, 4000, pf);
     const std::uint32_t stack = pf.stack_used();

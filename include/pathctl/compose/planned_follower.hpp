@@ -47,7 +47,17 @@ class PlannedFollower {
     bool stop_at_blocked_goal{true};
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept { return all_finite(replan_period, goal_distance) && replan_period > S(0) && goal_distance > S(0) && goal.valid(); }
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("PlannedFollower::Params")
+          .positive("replan_period", replan_period)
+          .positive("goal_distance", goal_distance)
+          .sub("goal", goal.validate())
+          .result();
+    }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.

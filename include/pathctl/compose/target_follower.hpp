@@ -56,11 +56,21 @@ class TargetFollower {
     std::size_t max_points{20000}; ///< capacity of the filtered scan
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(global_period, window, resolution, target_exclusion) && global_period > S(0) &&
-             window > S(2) * resolution && resolution > S(0) && target_exclusion >= S(0) && astar.valid() &&
-             planned.valid() && window / resolution <= S(4000);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("TargetFollower::Params")
+          .positive("global_period", global_period)
+          .positive("resolution", resolution)
+          .that(is_finite(window) && window > S(2) * resolution, "window", window, "greater than 2 resolution")
+          .that(window / resolution <= S(4000), "window", window, "at most 4000 resolution")
+          .nonnegative("target_exclusion", target_exclusion)
+          .sub("astar", astar.validate())
+          .sub("planned", planned.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.

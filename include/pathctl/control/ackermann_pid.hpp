@@ -54,10 +54,21 @@ class AckermannPid {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(k1, k2, dead_time, waypoint_spacing) && k1 >= S(0) && k2 >= S(0) && k1 + k2 > S(0) &&
-             dead_time >= S(0) && waypoint_spacing > S(0) && pid.valid() && cruise.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("AckermannPid::Params")
+          .nonnegative("k1", k1)
+          .nonnegative("k2", k2)
+          .that(k1 + k2 > S(0), "k2", k2, "such that k1 + k2 > 0")
+          .nonnegative("dead_time", dead_time)
+          .positive("waypoint_spacing", waypoint_spacing)
+          .sub("pid", pid.validate())
+          .sub("cruise", cruise.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// The default PID of the steering loop: kp 1, ki 1 [1/s], kd 0.05 [s],
@@ -89,6 +100,9 @@ class AckermannPid {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("AckermannPid", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

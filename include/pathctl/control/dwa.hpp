@@ -78,17 +78,38 @@ class Dwa {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(v_max, omega_max, accel_v, accel_w, brake_v, brake_w, window_time, horizon, rollout_step,
-                        heading_time, dist_max, alpha, beta, gamma, aim_distance) &&
-             v_max > S(0) && omega_max > S(0) && accel_v > S(0) && accel_w > S(0) && brake_v > S(0) &&
-             brake_w > S(0) && window_time > S(0) && samples_v >= 2 && samples_w >= 3 && samples_v <= 101 &&
-             samples_w <= 201 && horizon > S(0) && rollout_step > S(0) && heading_time > S(0) && dist_max > S(0) &&
-             alpha >= S(0) && beta >= S(0) && gamma >= S(0) && alpha + beta + gamma > S(0) && aim_distance > S(0) &&
-             footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) && goal.valid() &&
-             // Bounded work per step: at most 10,000 samples per rollout.
-             horizon <= S(100) && horizon / rollout_step <= S(10000);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Dwa::Params")
+          .positive("v_max", v_max)
+          .positive("omega_max", omega_max)
+          .positive("accel_v", accel_v)
+          .positive("accel_w", accel_w)
+          .positive("brake_v", brake_v)
+          .positive("brake_w", brake_w)
+          .positive("window_time", window_time)
+          .that(samples_v >= 2 && samples_v <= 101, "samples_v", samples_v, "in [2, 101]")
+          .that(samples_w >= 3 && samples_w <= 201, "samples_w", samples_w, "in [3, 201]")
+          .positive("horizon", horizon)
+          .positive("rollout_step", rollout_step)
+          .positive("heading_time", heading_time)
+          .positive("dist_max", dist_max)
+          .nonnegative("alpha", alpha)
+          .nonnegative("beta", beta)
+          .nonnegative("gamma", gamma)
+          .that(alpha + beta + gamma > S(0), "gamma", gamma, "such that alpha + beta + gamma > 0")
+          .positive("aim_distance", aim_distance)
+          .sub("footprint", footprint.validate())
+          .nonnegative("safety_margin", safety_margin)
+          .sub("goal", goal.validate())
+          // Bounded work per step: at most 10,000 samples per rollout.
+          .that(horizon <= S(100), "horizon", horizon, "at most 100 s")
+          .that(horizon / rollout_step <= S(10000), "rollout_step", rollout_step, "at least horizon / 10000")
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Samples whose rollout is kept between the two passes of a step.
@@ -122,6 +143,9 @@ class Dwa {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("Dwa", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

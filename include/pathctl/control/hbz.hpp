@@ -109,17 +109,28 @@ class Hbz {
     ProjectionParams<S> projection{};  ///< initial projection settings
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      const auto& g = gains;
-      return all_finite(g.gamma, g.zeta, g.sigma, g.theta_a, g.k_psi, g.delta, g.u_max) && g.gamma > S(0) &&
-             g.zeta > S(0) && g.sigma > S(0) && g.theta_a > S(0) && g.theta_a < pi<S>() / S(2) &&
-             g.k_psi > S(0) && g.delta > S(0) && g.u_max > S(0) && g.u_max < pi<S>() / S(2) &&
-             is_finite(v_max) && v_max > S(0) && is_finite(epsilon) && epsilon > S(0) &&
-             is_finite(speed_preview) && speed_preview >= S(0) && is_finite(omega_margin) &&
-             omega_margin >= S(0) && omega_margin <= S(1) &&
-             is_finite(max_omega) && max_omega > S(0) && is_finite(reset_distance) &&
-             reset_distance > S(0) && goal.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Hbz::Params")
+          .positive("gains.gamma", gains.gamma)
+          .positive("gains.zeta", gains.zeta)
+          .positive("gains.sigma", gains.sigma)
+          .that(is_finite(gains.theta_a) && gains.theta_a > S(0) && gains.theta_a < pi<S>() / S(2), "gains.theta_a", gains.theta_a, "in (0, pi/2)")
+          .positive("gains.k_psi", gains.k_psi)
+          .positive("gains.delta", gains.delta)
+          .that(is_finite(gains.u_max) && gains.u_max > S(0) && gains.u_max < pi<S>() / S(2), "gains.u_max", gains.u_max, "in (0, pi/2)")
+          .positive("v_max", v_max)
+          .positive("epsilon", epsilon)
+          .nonnegative("speed_preview", speed_preview)
+          .in("omega_margin", omega_margin, S(0), S(1), "in [0, 1]")
+          .positive("max_omega", max_omega)
+          .positive("reset_distance", reset_distance)
+          .sub("goal", goal.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state.
@@ -139,6 +150,9 @@ class Hbz {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("Hbz", model_, p_); }
 
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.

@@ -81,14 +81,31 @@ class HbzDynamic {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      typename Hbz<Model>::Params h;
-      h.gains = gains;
-      return h.valid() && all_finite(k_eps, k_v, tau_d, v_max, epsilon, max_omega, max_v_dot, max_omega_dot) &&
-             k_eps > S(0) && k_v > S(0) && tau_d > S(0) && v_max > S(0) && epsilon > S(0) && max_omega > S(0) &&
-             max_v_dot > S(0) && max_omega_dot > S(0) && goal.valid() && is_finite(reset_distance) &&
-             reset_distance > S(0);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("HbzDynamic::Params")
+          .positive("gains.gamma", gains.gamma)
+          .positive("gains.zeta", gains.zeta)
+          .positive("gains.sigma", gains.sigma)
+          .that(is_finite(gains.theta_a) && gains.theta_a > S(0) && gains.theta_a < pi<S>() / S(2), "gains.theta_a", gains.theta_a, "in (0, pi/2)")
+          .positive("gains.k_psi", gains.k_psi)
+          .positive("gains.delta", gains.delta)
+          .that(is_finite(gains.u_max) && gains.u_max > S(0) && gains.u_max < pi<S>() / S(2), "gains.u_max", gains.u_max, "in (0, pi/2)")
+          .positive("k_eps", k_eps)
+          .positive("k_v", k_v)
+          .positive("tau_d", tau_d)
+          .positive("v_max", v_max)
+          .positive("epsilon", epsilon)
+          .positive("max_omega", max_omega)
+          .positive("max_v_dot", max_v_dot)
+          .positive("max_omega_dot", max_omega_dot)
+          .sub("goal", goal.validate())
+          .positive("reset_distance", reset_distance)
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -110,6 +127,9 @@ class HbzDynamic {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("HbzDynamic", model_, p_); }
 
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.

@@ -60,10 +60,21 @@ class HbzFollow {
     ObstacleFactor<S> obstacle{};  ///< eq. 5.2
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return hbz.valid() && all_finite(distance, k_e, cos_min, min_gap) && distance > S(0) && k_e > S(0) &&
-             cos_min > S(0) && cos_min <= S(1) && min_gap >= S(0) && min_gap < distance && obstacle.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("HbzFollow::Params")
+          .sub("hbz", hbz.validate())
+          .positive("distance", distance)
+          .positive("k_e", k_e)
+          .that(is_finite(cos_min) && cos_min > S(0) && cos_min <= S(1), "cos_min", cos_min, "in (0, 1]")
+          .nonnegative("min_gap", min_gap)
+          .that(min_gap < distance, "min_gap", min_gap, "less than distance")
+          .sub("obstacle", obstacle.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -85,6 +96,9 @@ class HbzFollow {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("HbzFollow", model_, p_); }
 
   /// Unsupported models: the static_assert above names the supported ones;
   /// this overload only keeps its message the single error.

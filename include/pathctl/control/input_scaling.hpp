@@ -134,7 +134,16 @@ class InputScaling {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept { return is_finite(k) && k > S(0) && cruise.valid(); }
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("InputScaling::Params")
+          .positive("k", k)
+          .sub("cruise", cruise.validate())
+          .result();
+    }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -154,6 +163,9 @@ class InputScaling {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("InputScaling", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

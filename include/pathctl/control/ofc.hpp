@@ -74,11 +74,23 @@ class Ofc {
       return p;
     }
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(goal.x, goal.y, path_lookahead, max_speed, max_omega) && goal.norm() > S(1e-3) &&
-             path_lookahead > S(0) && max_speed > S(0) && max_omega > S(0) && angle_pid.valid() &&
-             distance_pid.valid() && cruise.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Ofc::Params")
+          .finite("goal.x", goal.x)
+          .finite("goal.y", goal.y)
+          .that(goal.norm() > S(1e-3), "goal.x", goal.x, "such that |goal| > 1e-3 m")
+          .positive("path_lookahead", path_lookahead)
+          .positive("max_speed", max_speed)
+          .positive("max_omega", max_omega)
+          .sub("angle_pid", angle_pid.validate())
+          .sub("distance_pid", distance_pid.validate())
+          .sub("cruise", cruise.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -99,6 +111,9 @@ class Ofc {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("Ofc", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

@@ -80,10 +80,24 @@ class OrthExp {
       return p;
     }
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(k, kp, kd, heading, look_at.x, look_at.y, k1, k2) && k > S(0) && kp > S(0) && kd >= S(0) &&
-             k1 > S(0) && k2 >= S(0) && cruise.valid() && steer_pid.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("OrthExp::Params")
+          .positive("k", k)
+          .positive("kp", kp)
+          .nonnegative("kd", kd)
+          .finite("heading", heading)
+          .finite("look_at.x", look_at.x)
+          .finite("look_at.y", look_at.y)
+          .positive("k1", k1)
+          .nonnegative("k2", k2)
+          .sub("cruise", cruise.validate())
+          .sub("steer_pid", steer_pid.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -104,6 +118,9 @@ class OrthExp {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("OrthExp", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

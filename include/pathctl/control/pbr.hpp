@@ -63,10 +63,20 @@ class Pbr {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(k1, k2, speed, max_omega) && k1 > S(0) && k2 > S(0) && speed > S(0) &&
-             max_omega > S(0) && ekf.valid() && goal.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Pbr::Params")
+          .positive("k1", k1)
+          .positive("k2", k2)
+          .positive("speed", speed)
+          .positive("max_omega", max_omega)
+          .sub("ekf", ekf.validate())
+          .sub("goal", goal.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -89,6 +99,9 @@ class Pbr {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("Pbr", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

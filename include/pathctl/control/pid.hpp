@@ -22,6 +22,7 @@
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 
 namespace pathctl {
 
@@ -43,10 +44,24 @@ class Pid {
     bool derivative_on_measurement{true};  ///< D from the measurement (else from the error)
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(kp, ki, kd, tau_d, out_min, out_max, i_min, i_max) && ki >= S(0) && kd >= S(0) &&
-             tau_d >= S(0) && out_min < out_max && i_min <= i_max;
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Pid::Params")
+          .finite("kp", kp)
+          .nonnegative("ki", ki)
+          .nonnegative("kd", kd)
+          .nonnegative("tau_d", tau_d)
+          .finite("out_min", out_min)
+          .finite("out_max", out_max)
+          .that(out_min < out_max, "out_max", out_max, "greater than out_min")
+          .finite("i_min", i_min)
+          .finite("i_max", i_max)
+          .that(i_min <= i_max, "i_max", i_max, "at least i_min")
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
   /// Caller-owned state of one PID channel.
   struct State {
@@ -63,6 +78,8 @@ class Pid {
   const Params& params() const noexcept { return p_; }
   /// True when the parameters passed validation; an invalid Pid outputs 0.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field (static strings); ok when valid.
+  Validation validation() const noexcept { return p_.validate(); }
 
   /// One update with setpoint and measurement over dt [s] (> 0). Returns the
   /// saturated output; non-finite input returns 0 and leaves the state.

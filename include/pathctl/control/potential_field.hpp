@@ -59,12 +59,27 @@ class PotentialField {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(k_att, k_rep, rho0, goal_distance, speed, k_heading, max_omega, brake, horizon) &&
-             k_att > S(0) && k_rep >= S(0) && rho0 > S(0) && goal_distance > S(0) && speed > S(0) &&
-             k_heading > S(0) && max_omega > S(0) && brake > S(0) && horizon > S(0) && footprint.valid() && is_finite(safety_margin) && safety_margin >= S(0) &&
-             goal.valid() && horizon <= S(100);  // bounded rollout: at most 1,000 samples of 0.1 m
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("PotentialField::Params")
+          .positive("k_att", k_att)
+          .nonnegative("k_rep", k_rep)
+          .positive("rho0", rho0)
+          .positive("goal_distance", goal_distance)
+          .positive("speed", speed)
+          .positive("k_heading", k_heading)
+          .positive("max_omega", max_omega)
+          .positive("brake", brake)
+          // Bounded rollout: at most 1,000 samples of 0.1 m.
+          .that(is_finite(horizon) && horizon > S(0) && horizon <= S(100), "horizon", horizon, "in (0, 100] m")
+          .sub("footprint", footprint.validate())
+          .nonnegative("safety_margin", safety_margin)
+          .sub("goal", goal.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -84,6 +99,9 @@ class PotentialField {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("PotentialField", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

@@ -51,11 +51,19 @@ class PurePursuit {
     ProjectionParams<S> projection{};  ///< windowed projection settings
 
     /// True when every parameter is in range.
-    bool valid() const noexcept {
-      return cruise.valid() && is_finite(lookahead_gain) && lookahead_gain >= S(0) &&
-             is_finite(lookahead_min) && lookahead_min > S(0) && is_finite(lookahead_max) &&
-             lookahead_max >= lookahead_min;
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("PurePursuit::Params")
+          .sub("cruise", cruise.validate())
+          .nonnegative("lookahead_gain", lookahead_gain)
+          .positive("lookahead_min", lookahead_min)
+          .finite("lookahead_max", lookahead_max)
+          .that(lookahead_max >= lookahead_min, "lookahead_max", lookahead_max, "at least lookahead_min")
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state.
@@ -75,6 +83,9 @@ class PurePursuit {
   /// True when model and parameters are valid; otherwise every step returns
   /// Status::invalid_params and a stop.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("PurePursuit", model_, p_); }
 
   /// One control step.
   template <class Path>

@@ -56,12 +56,25 @@ class Slpinl {
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(k1, k2, gamma, theta_a, k_delta, b, epsilon, v_max, max_omega, reset_distance) &&
-             k1 > S(0) && k2 > S(0) && gamma > S(0) && theta_a > S(0) && theta_a < pi<S>() / S(2) &&
-             k_delta > S(0) && b >= S(0) && epsilon > S(0) && v_max > S(0) && max_omega > S(0) &&
-             reset_distance > S(0) && goal.valid();
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("Slpinl::Params")
+          .positive("k1", k1)
+          .positive("k2", k2)
+          .positive("gamma", gamma)
+          .that(is_finite(theta_a) && theta_a > S(0) && theta_a < pi<S>() / S(2), "theta_a", theta_a, "in (0, pi/2)")
+          .positive("k_delta", k_delta)
+          .nonnegative("b", b)
+          .positive("epsilon", epsilon)
+          .positive("v_max", v_max)
+          .positive("max_omega", max_omega)
+          .positive("reset_distance", reset_distance)
+          .sub("goal", goal.validate())
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -79,6 +92,9 @@ class Slpinl {
   const Model& model() const noexcept { return model_; }
   /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
   bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: the first failing field of the model or of the
+  /// parameters, as static strings (firmware-safe); ok when valid.
+  Validation validation() const noexcept { return detail::law_validation("Slpinl", model_, p_); }
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>

@@ -19,6 +19,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/core/validation.hpp"
 
 namespace pathctl {
 
@@ -125,6 +126,14 @@ constexpr S sensor_fault_factor() noexcept {
 }
 
 namespace detail {
+
+/// The validation of a law: its model's (within "model"), then its
+/// parameters' (within "params"), reported for the law named `law`.
+template <class Model, class Params>
+inline Validation law_validation(const char* law, const Model& model, const Params& params) noexcept {
+  return Validator(law).sub("model", model.validate()).sub("params", params.validate()).result();
+}
+
 
 /// Validate an observation: finite pose, twist, steering and wheel speeds,
 /// |steering| <= pi, dt in [dt_min, dt_max].

@@ -30,6 +30,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/detail/icr_kinematics.hpp"
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/model/skid_steer.hpp"
@@ -72,13 +73,27 @@ class IcrEkf {
     S max_abs_x_icr{S(2.0)};  ///< [m]
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(y_icr_r0, y_icr_l0, x_icr0, sigma0_pose, sigma0_icr, q_xy, q_theta, q_icr, r_xy, r_theta,
-                        min_track, max_abs_x_icr) &&
-             y_icr_l0 - y_icr_r0 >= min_track && sigma0_pose > S(0) && sigma0_icr > S(0) && q_xy >= S(0) &&
-             q_theta >= S(0) && q_icr >= S(0) && r_xy > S(0) && r_theta > S(0) && min_track > S(0) &&
-             max_abs_x_icr > S(0);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("IcrEkf::Params")
+          .finite("y_icr_r0", y_icr_r0)
+          .finite("y_icr_l0", y_icr_l0)
+          .finite("x_icr0", x_icr0)
+          .positive("min_track", min_track)
+          .that(y_icr_l0 - y_icr_r0 >= min_track, "y_icr_l0", y_icr_l0, "at least y_icr_r0 + min_track")
+          .positive("sigma0_pose", sigma0_pose)
+          .positive("sigma0_icr", sigma0_icr)
+          .nonnegative("q_xy", q_xy)
+          .nonnegative("q_theta", q_theta)
+          .nonnegative("q_icr", q_icr)
+          .positive("r_xy", r_xy)
+          .positive("r_theta", r_theta)
+          .positive("max_abs_x_icr", max_abs_x_icr)
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Filter state: mean and covariance.

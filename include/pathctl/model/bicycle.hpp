@@ -66,23 +66,21 @@ class SteeredModel {
   /// Wheelbase [m].
   S wheelbase() const noexcept { return p_.wheelbase; }
 
-  /// Validate; the message names the offending field (Status::ok when valid).
-  Error check() const {
-    if (!positive_finite(p_.wheelbase)) {
-      return make_error(Status::invalid_params, "steered model: wheelbase must be > 0");
-    }
-    if (!positive_finite(l_.max_speed) || !positive_finite(l_.max_steer_rate) ||
-        !positive_finite(l_.max_accel)) {
-      return make_error(Status::invalid_params,
-                        "steered model: max_speed, max_steer_rate and max_accel must be > 0");
-    }
-    if (!(positive_finite(l_.max_steer) && l_.max_steer < pi<S>() / S(2))) {
-      return make_error(Status::invalid_params, "steered model: max_steer must be in (0, pi/2)");
-    }
-    return ok_error();
+  /// Field-by-field check of the parameters and limits (static messages).
+  Validation validate() const noexcept {
+    return Validator(K == 1 ? "Bicycle" : "BiSteer")
+        .positive("params.wheelbase", p_.wheelbase)
+        .positive("limits.max_speed", l_.max_speed)
+        .that(positive_finite(l_.max_steer) && l_.max_steer < pi<S>() / S(2), "limits.max_steer", l_.max_steer,
+              "in (0, pi/2)")
+        .positive("limits.max_steer_rate", l_.max_steer_rate)
+        .positive("limits.max_accel", l_.max_accel)
+        .result();
   }
+  /// validate() as an Error with a message naming the field (host code).
+  Error check() const { return to_error(validate()); }
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept { return check_fast(); }
+  bool valid() const noexcept { return validate().ok(); }
 
   /// Curvature of the reference point for a steering angle [1/m].
   S curvature(S steer) const noexcept { return S(K) * std::tan(steer) / p_.wheelbase; }
@@ -139,11 +137,6 @@ class SteeredModel {
   State make_state(const Pose2<S>& pose, S steer = S(0)) const noexcept { return {pose, steer}; }
 
  private:
-  bool check_fast() const noexcept {
-    return positive_finite(p_.wheelbase) && positive_finite(l_.max_speed) &&
-           positive_finite(l_.max_steer_rate) && positive_finite(l_.max_accel) &&
-           positive_finite(l_.max_steer) && l_.max_steer < pi<S>() / S(2);
-  }
   Params p_;
   Limits l_;
 };

@@ -57,18 +57,18 @@ class Omni {
   /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
-  /// Validate; the message names the offending field (Status::ok when valid).
-  Error check() const {
-    if (!valid()) {
-      return make_error(Status::invalid_params, "Omni: max_speed, max_omega, max_accel must be > 0");
-    }
-    return detail::ok_error();
+  /// Field-by-field check of the limits (static messages).
+  Validation validate() const noexcept {
+    return detail::Validator("Omni")
+        .positive("limits.max_speed", l_.max_speed)
+        .positive("limits.max_omega", l_.max_omega)
+        .positive("limits.max_accel", l_.max_accel)
+        .result();
   }
+  /// validate() as an Error with a message naming the field (host code).
+  Error check() const { return to_error(validate()); }
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return detail::positive_finite(l_.max_speed) && detail::positive_finite(l_.max_omega) &&
-           detail::positive_finite(l_.max_accel);
-  }
+  bool valid() const noexcept { return validate().ok(); }
 
   /// Body twist [m/s, m/s, rad/s] that command `c` produces.
   Twist2<S> body_twist(const State&, const Command& c) const noexcept { return {c.vx, c.vy, c.omega}; }

@@ -43,26 +43,22 @@ struct IcrParams {
   /// x_icr = 0, y_icr_l = -y_icr_r = track / 2 (the reduction below eq. 4.3).
   static IcrParams differential(S track) { return {S(0), track / S(2), -track / S(2), S(1), S(1)}; }
 
-  /// Validate: finite, y_icr_l - y_icr_r > 0, alpha > 0.
-  Error check() const {
-    if (!all_finite(x_icr, y_icr_l, y_icr_r, alpha_l, alpha_r)) {
-      return make_error(Status::invalid_params, "IcrParams: every parameter must be finite");
-    }
-    if (!(y_icr_l - y_icr_r > tiny<S>())) {
-      return make_error(Status::invalid_params,
-                        "IcrParams: y_icr_l must be greater than y_icr_r (eq. 4.3 divides by "
-                        "y_icr_r - y_icr_l)");
-    }
-    if (!(alpha_l > S(0) && alpha_r > S(0))) {
-      return make_error(Status::invalid_params, "IcrParams: alpha_l and alpha_r must be > 0");
-    }
-    return detail::ok_error();
+  /// Field-by-field check: finite, y_icr_l - y_icr_r > 0 (eq. 4.3 divides
+  /// by y_icr_r - y_icr_l), alpha > 0. Static messages (firmware-safe).
+  Validation validate() const noexcept {
+    return pathctl::detail::Validator("IcrParams")
+        .finite("x_icr", x_icr)
+        .finite("y_icr_l", y_icr_l)
+        .finite("y_icr_r", y_icr_r)
+        .that(y_icr_l - y_icr_r > tiny<S>(), "y_icr_l", y_icr_l, "greater than y_icr_r (eq. 4.3 divides by y_icr_r - y_icr_l)")
+        .positive("alpha_l", alpha_l)
+        .positive("alpha_r", alpha_r)
+        .result();
   }
+  /// validate() as an Error with a message (host code).
+  Error check() const { return to_error(validate()); }
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return all_finite(x_icr, y_icr_l, y_icr_r, alpha_l, alpha_r) && y_icr_l - y_icr_r > tiny<S>() &&
-           alpha_l > S(0) && alpha_r > S(0);
-  }
+  bool valid() const noexcept { return validate().ok(); }
 };
 
 /// Native command of a skid-steered vehicle: the tread speeds V_l, V_r.
@@ -109,22 +105,18 @@ class SkidSteer {
   /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
-  /// Validate; the message names the offending field (Status::ok when valid).
-  Error check() const {
-    Error e = p_.check();
-    if (e.code != Status::ok) {
-      return e;
-    }
-    if (!detail::positive_finite(l_.max_tread_speed) || !detail::positive_finite(l_.max_accel)) {
-      return make_error(Status::invalid_params, "SkidSteer: max_tread_speed and max_accel must be > 0");
-    }
-    return detail::ok_error();
+  /// Field-by-field check of the parameters and limits (static messages).
+  Validation validate() const noexcept {
+    return detail::Validator("SkidSteer")
+        .sub("params", p_.validate())
+        .positive("limits.max_tread_speed", l_.max_tread_speed)
+        .positive("limits.max_accel", l_.max_accel)
+        .result();
   }
+  /// validate() as an Error with a message naming the field (host code).
+  Error check() const { return to_error(validate()); }
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return p_.valid() && detail::positive_finite(l_.max_tread_speed) &&
-           detail::positive_finite(l_.max_accel);
-  }
+  bool valid() const noexcept { return validate().ok(); }
 
   /// Eq. 4.3: v_x = (a_l V_l y_r - a_r V_r y_l) / (y_r - y_l),
   /// v_y = x_icr (a_r V_r - a_l V_l) / (y_r - y_l), omega = (a_l V_l - a_r V_r) / (y_r - y_l).

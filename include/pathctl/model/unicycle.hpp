@@ -68,24 +68,20 @@ class Unicycle {
   /// The limits.
   const Limits& limits() const noexcept { return l_; }
 
-  /// Validate parameters and limits; the message names the offending field.
-  Error check() const {
-    if (!detail::positive_finite(p_.track_width)) {
-      return make_error(Status::invalid_params, "Unicycle: track_width must be > 0");
-    }
-    if (!detail::positive_finite(l_.max_speed) || !detail::positive_finite(l_.max_omega) ||
-        !detail::positive_finite(l_.max_wheel_speed) || !detail::positive_finite(l_.max_accel)) {
-      return make_error(Status::invalid_params,
-                        "Unicycle: max_speed, max_omega, max_wheel_speed, max_accel must be > 0");
-    }
-    return detail::ok_error();
+  /// Field-by-field check of the parameters and limits (static messages).
+  Validation validate() const noexcept {
+    return detail::Validator("Unicycle")
+        .positive("params.track_width", p_.track_width)
+        .positive("limits.max_speed", l_.max_speed)
+        .positive("limits.max_omega", l_.max_omega)
+        .positive("limits.max_wheel_speed", l_.max_wheel_speed)
+        .positive("limits.max_accel", l_.max_accel)
+        .result();
   }
+  /// validate() as an Error with a message naming the field (host code).
+  Error check() const { return to_error(validate()); }
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return detail::positive_finite(p_.track_width) && detail::positive_finite(l_.max_speed) &&
-           detail::positive_finite(l_.max_omega) && detail::positive_finite(l_.max_wheel_speed) &&
-           detail::positive_finite(l_.max_accel);
-  }
+  bool valid() const noexcept { return validate().ok(); }
 
   /// Body twist produced by a command: (v, 0, omega).
   Twist2<S> body_twist(const State&, const Command& c) const noexcept { return {c.v, S(0), c.omega}; }

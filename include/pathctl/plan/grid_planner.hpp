@@ -26,6 +26,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/world/occupancy_grid.hpp"
 
@@ -63,14 +64,28 @@ class KinematicAStar {
     S sample_spacing{S(0.1)};   ///< collision-check and output spacing [m]
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(step, min_turn_radius, state_cell, robot_radius, steer_cost, switch_cost, reverse_factor,
-                        cusp_cost, goal_tolerance, goal_heading_tolerance, sample_spacing) &&
-             step > S(0) && min_turn_radius > S(0) && curvatures_per_side >= 1 && curvatures_per_side <= 8 &&
-             heading_bins >= 8 && heading_bins <= 720 && state_cell > S(0) && robot_radius >= S(0) &&
-             steer_cost >= S(0) && switch_cost >= S(0) && reverse_factor >= S(1) && cusp_cost >= S(0) &&
-             goal_tolerance > S(0) && goal_heading_tolerance > S(0) && max_expansions > 0 && sample_spacing > S(0);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("KinematicAStar::Params")
+          .positive("step", step)
+          .positive("min_turn_radius", min_turn_radius)
+          .that(curvatures_per_side >= 1 && curvatures_per_side <= 8, "curvatures_per_side", curvatures_per_side, "in [1, 8]")
+          .that(heading_bins >= 8 && heading_bins <= 720, "heading_bins", heading_bins, "in [8, 720]")
+          .positive("state_cell", state_cell)
+          .nonnegative("robot_radius", robot_radius)
+          .nonnegative("steer_cost", steer_cost)
+          .nonnegative("switch_cost", switch_cost)
+          .that(is_finite(reverse_factor) && reverse_factor >= S(1), "reverse_factor", reverse_factor, "finite and >= 1")
+          .nonnegative("cusp_cost", cusp_cost)
+          .positive("goal_tolerance", goal_tolerance)
+          .positive("goal_heading_tolerance", goal_heading_tolerance)
+          .that(max_expansions > 0, "max_expansions", max_expansions, "> 0")
+          .positive("sample_spacing", sample_spacing)
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// A planner with the given parameters (check valid()).

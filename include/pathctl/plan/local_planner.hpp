@@ -48,6 +48,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/world/footprint.hpp"
@@ -112,19 +113,34 @@ class LocalPlanner {
     S sample_spacing{S(0.1)};    ///< spacing of the output path and of edge checks [m]
 
     /// True when every field is finite and within its documented range.
-    bool valid() const noexcept {
-      return all_finite(update_interval, min_step, max_step, max_steer, wheelbase, corridor, safety,
-                        front_margin_per_speed, sample_spacing) &&
-             update_interval > S(0) && min_step > S(0) && max_step >= min_step && max_steer > S(0) &&
-             max_steer < pi<S>() / S(2) && wheelbase > S(0) && depth >= 1 && depth <= 64 && max_nodes >= 4 &&
-             corridor > S(0) && footprint.valid() && safety >= S(0) && front_margin_per_speed >= S(0) &&
-             sample_spacing > S(0) && weights.distance >= S(0) && weights.distance_change >= S(0) &&
-             weights.curvature >= S(0) && weights.curvature_change >= S(0) && weights.obstacle >= S(0) &&
-             weights.k_obstacle >= S(0) &&
-             // Bounds on the work and memory sized from these (issue 15.4):
-             max_step <= S(100) && sample_spacing >= S(1e-3) && max_nodes <= 100000 &&
-             S(depth) * max_step / sample_spacing <= S(100000);
+    /// Field-by-field check: the first field out of its documented range
+    /// (static strings: firmware-safe).
+    Validation validate() const noexcept {
+      return detail::Validator("LocalPlanner::Params")
+          .positive("update_interval", update_interval)
+          .positive("min_step", min_step)
+          // Bounds on the work and memory sized from these (issue 15.4).
+          .that(is_finite(max_step) && max_step >= min_step && max_step <= S(100), "max_step", max_step, "in [min_step, 100] m")
+          .that(is_finite(max_steer) && max_steer > S(0) && max_steer < pi<S>() / S(2), "max_steer", max_steer, "in (0, pi/2)")
+          .positive("wheelbase", wheelbase)
+          .that(depth >= 1 && depth <= 64, "depth", depth, "in [1, 64]")
+          .that(max_nodes >= 4 && max_nodes <= 100000, "max_nodes", max_nodes, "in [4, 100000]")
+          .positive("corridor", corridor)
+          .sub("footprint", footprint.validate())
+          .nonnegative("safety", safety)
+          .nonnegative("front_margin_per_speed", front_margin_per_speed)
+          .that(is_finite(sample_spacing) && sample_spacing >= S(1e-3), "sample_spacing", sample_spacing, "finite and >= 1e-3 m")
+          .that(S(depth) * max_step / sample_spacing <= S(100000), "sample_spacing", sample_spacing, "at least depth * max_step / 100000")
+          .nonnegative("weights.distance", weights.distance)
+          .nonnegative("weights.distance_change", weights.distance_change)
+          .nonnegative("weights.curvature", weights.curvature)
+          .nonnegative("weights.curvature_change", weights.curvature_change)
+          .nonnegative("weights.obstacle", weights.obstacle)
+          .nonnegative("weights.k_obstacle", weights.k_obstacle)
+          .result();
     }
+    /// True when every field is finite and within its documented range (validate().ok()).
+    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// A tree node.

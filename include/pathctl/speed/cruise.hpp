@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/speed/goal.hpp"
 
 namespace pathctl {
@@ -20,11 +21,16 @@ struct Cruise {
   S max_lateral_accel{S(0)};    ///< v <= sqrt(a / |kappa|) when > 0 [m/s^2]; 0 disables
   GoalApproach<S> goal{};       ///< stop at the end of the path
 
-  /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return is_finite(speed) && speed > S(0) && is_finite(max_lateral_accel) && max_lateral_accel >= S(0) &&
-           goal.valid();
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("Cruise")
+        .positive("speed", speed)
+        .nonnegative("max_lateral_accel", max_lateral_accel)
+        .sub("goal", goal.validate())
+        .result();
   }
+  /// True when every field is finite and within its documented range.
+  bool valid() const noexcept { return validate().ok(); }
   /// Speed [m/s] in [0, min(speed, v_limit)] for the remaining length [m]
   /// and the curvature [1/m] the robot is driving.
   S operator()(S v_limit, S remaining, S kappa) const noexcept {

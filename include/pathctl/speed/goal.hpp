@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 
 namespace pathctl {
 
@@ -17,11 +18,16 @@ struct GoalApproach {
   S min_speed{S(0.05)};      ///< creep speed until the goal tolerance is reached [m/s], >= 0
   S tolerance{S(0.05)};      ///< distance to the goal counted as reached [m], > 0
 
-  /// True when the parameters are usable.
-  bool valid() const noexcept {
-    return is_finite(max_decel) && max_decel > S(0) && is_finite(min_speed) && min_speed >= S(0) &&
-           is_finite(tolerance) && tolerance > S(0);
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("GoalApproach")
+        .positive("max_decel", max_decel)
+        .nonnegative("min_speed", min_speed)
+        .positive("tolerance", tolerance)
+        .result();
   }
+  /// True when the parameters are usable (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
   /// True when `remaining` [m] is within the tolerance.
   bool reached(S remaining) const noexcept { return remaining <= tolerance; }
   /// Largest speed [m/s] from which the robot stops within `remaining` [m]:

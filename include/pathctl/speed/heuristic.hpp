@@ -24,6 +24,7 @@
 #include "pathctl/core/contract.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/speed/policy.hpp"
 
 namespace pathctl {
@@ -44,11 +45,21 @@ struct HeuristicSpeed {
   struct State {};
 
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return all_finite(k_curvature, lookahead, sample_spacing, k_omega, k_obstacle, obstacle_range, k_goal, goal_cap) &&
-           k_curvature >= S(0) && lookahead >= S(0) && sample_spacing > S(0) && k_omega >= S(0) &&
-           k_obstacle >= S(0) && obstacle_range > S(0) && k_goal >= S(0) && goal_cap > S(0) &&
-           lookahead <= S(1000) && lookahead / sample_spacing <= S(10000);  // bounded work per step
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("HeuristicSpeed")
+        .nonnegative("k_curvature", k_curvature)
+        .in("lookahead", lookahead, S(0), S(1000), "in [0, 1000] m")
+        .positive("sample_spacing", sample_spacing)
+        // Bounded work per step.
+        .that(lookahead / sample_spacing <= S(10000), "sample_spacing", sample_spacing, "at least lookahead / 10000")
+        .nonnegative("k_omega", k_omega)
+        .nonnegative("k_obstacle", k_obstacle)
+        .positive("obstacle_range", obstacle_range)
+        .nonnegative("k_goal", k_goal)
+        .positive("goal_cap", goal_cap)
+        .result();
   }
 
   /// Eq. 3.6: exp(-K_k sum |k_i|).

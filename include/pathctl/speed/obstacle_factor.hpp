@@ -12,6 +12,7 @@
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 
 namespace pathctl {
 
@@ -22,7 +23,11 @@ struct ObstacleFactor {
   S range{S(2.0)};   ///< obstacles farther than this are ignored [m]
 
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept { return is_finite(k_o) && k_o >= S(0) && is_finite(range) && range > S(0); }
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("ObstacleFactor").nonnegative("k_o", k_o).positive("range", range).result();
+  }
 
   /// Factor in (0, 1] for the nearest obstacle (1 when there is none).
   S operator()(const ObstacleObservation<S>& o) const noexcept {

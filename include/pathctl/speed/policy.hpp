@@ -23,6 +23,7 @@
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
 #include "pathctl/model/skid_steer.hpp"
@@ -68,9 +69,13 @@ struct SpeedLimit {
   /// Caller-owned state (this one holds nothing).
   struct State {};
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return max_speed > S(0) && !std::isnan(max_speed) && is_finite(fraction) && fraction >= S(0) &&
-           fraction <= S(1);
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("SpeedLimit")
+        .that(max_speed > S(0) && !std::isnan(max_speed), "max_speed", max_speed, "> 0 (infinite allowed)")
+        .in("fraction", fraction, S(0), S(1), "in [0, 1]")
+        .result();
   }
   /// The speed factor in [0, 1] for this step.
   template <class Path>
@@ -89,7 +94,9 @@ struct GoalPolicy {
   /// Caller-owned state (this one holds nothing).
   struct State {};
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept { return goal.valid(); }
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept { return detail::Validator("GoalPolicy").sub("goal", goal.validate()).result(); }
   /// The speed factor in [0, 1] for this step.
   template <class Path>
   S operator()(const Observation<S>&, const Path&, const Diagnostics<S>& d, State&) const noexcept {
@@ -107,7 +114,11 @@ struct ObstaclePolicy {
   /// Caller-owned state (this one holds nothing).
   struct State {};
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept { return factor.valid(); }
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("ObstaclePolicy").sub("factor", factor.validate()).result();
+  }
   /// The speed factor in [0, 1] for this step.
   template <class Path>
   S operator()(const Observation<S>& o, const Path&, const Diagnostics<S>&, State&) const noexcept {

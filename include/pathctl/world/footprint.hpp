@@ -12,6 +12,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/core/validation.hpp"
 
 namespace pathctl {
 
@@ -25,9 +26,16 @@ struct Footprint {
   S front_margin_per_speed{S(0)};  ///< extra front margin per m/s of speed [s], >= 0
 
   /// True when every field is finite and within its documented range.
-  bool valid() const noexcept {
-    return all_finite(length, width, center_offset, margin, front_margin_per_speed) && length > S(0) &&
-           width > S(0) && margin >= S(0) && front_margin_per_speed >= S(0);
+  bool valid() const noexcept { return validate().ok(); }
+  /// Field-by-field check: the first field out of its documented range.
+  Validation validate() const noexcept {
+    return detail::Validator("Footprint")
+        .positive("length", length)
+        .positive("width", width)
+        .finite("center_offset", center_offset)
+        .nonnegative("margin", margin)
+        .nonnegative("front_margin_per_speed", front_margin_per_speed)
+        .result();
   }
 
   /// Body-frame bounds {x_min, x_max, y_min, y_max} at speed |v| [m/s].

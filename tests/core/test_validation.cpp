@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// Validation with static messages (issues 14 and 19): every Params, model,
+// footprint and speed structure names the first field that breaks its
+// documented range, the rule and the value, without allocating; valid() is
+// validate().ok(); a law's validation() names "model" or "params" first.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "pathctl/pathctl.hpp"
+
+using namespace pathctl;
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// `edit(p)` breaks one field of a default `P`; validate() must name `field`
+// (and `within`, outermost first, if given) and valid() must be false.
+template <class P, class Edit>
+void expect_field(Edit edit, const char* field, const char* within0 = "", const char* within1 = "") {
+  P p{};
+  REQUIRE(p.validate().ok());
+  REQUIRE(p.valid());
+  edit(p);
+  const Validation v = p.validate();
+  INFO("expected " << field << ", got " << v.field << " (" << v.owner << ")");
+  CHECK(v.status == Status::invalid_params);
+  CHECK(std::string(v.field) == field);
+  CHECK(std::string(v.within[0]) == within0);
+  CHECK(std::string(v.within[1]) == within1);
+  CHECK(std::strlen(v.rule) > 0);
+  CHECK(!p.valid());
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("validate(): each Params names the broken field", "[validation]", float, double) {
+  using S = TestType;
+  const S nan = static_cast<S>(kNaN);
+  expect_field<GoalApproach<S>>([&](auto& p) { p.tolerance = S(0); }, "tolerance");
+  expect_field<GoalApproach<S>>([&](auto& p) { p.max_decel = nan; }, "max_decel");
+  expect_field<Cruise<S>>([&](auto& p) { p.speed = S(-1); }, "speed");
+  expect_field<Cruise<S>>([&](auto& p) { p.goal.min_speed = S(-1); }, "min_speed", "goal");
+  expect_field<HeuristicSpeed<S>>([&](auto& p) { p.sample_spacing = S(1e-6); }, "sample_spacing");
+  expect_field<HeuristicSpeed<S>>([&](auto& p) { p.lookahead = S(2000); }, "lookahead");
+  expect_field<SpeedLimit<S>>([&](auto& p) { p.fraction = S(1.5); }, "fraction");
+  expect_field<Footprint<S>>([&](auto& p) { p.width = S(0); }, "width");
+
+  using HbzP = typename Hbz<SkidSteer<S>>::Params;
+  expect_field<HbzP>([&](auto& p) { p.gains.zeta = S(0); }, "gains.zeta");
+  expect_field<HbzP>([&](auto& p) { p.gains.theta_a = S(2); }, "gains.theta_a");
+  expect_field<HbzP>([&](auto& p) { p.omega_margin = S(1.5); }, "omega_margin");
+  expect_field<HbzP>([&](auto& p) { p.goal.tolerance = nan; }, "tolerance", "goal");
+  expect_field<typename HbzDynamic<SkidSteer<S>>::Params>([&](auto& p) { p.tau_d = S(0); }, "tau_d");
+  expect_field<typename HbzFollow<SkidSteer<S>>::Params>([&](auto& p) { p.min_gap = p.distance; }, "min_gap");
+  expect_field<typename HbzFollow<SkidSteer<S>>::Params>([&](auto& p) { p.hbz.gains.gamma = S(-1); },
+                                                         "gains.gamma", "hbz");
+  expect_field<typename Slpinl<SkidSteer<S>>::Params>([&](auto& p) { p.k_delta = nan; }, "k_delta");
+  expect_field<typename Pbr<SkidSteer<S>>::Params>([&](auto& p) { p.k2 = S(0); }, "k2");
+  expect_field<typename Pbr<SkidSteer<S>>::Params>([&](auto& p) { p.ekf.r_xy = S(0); }, "r_xy", "ekf");
+  expect_field<typename PurePursuit<Unicycle<S>>::Params>([&](auto& p) { p.lookahead_max = S(0.1); },
+                                                          "lookahead_max");
+  expect_field<typename PurePursuit<Unicycle<S>>::Params>([&](auto& p) { p.cruise.goal.max_decel = S(0); },
+                                                          "max_decel", "cruise", "goal");
+  expect_field<typename Stanley<Bicycle<S>>::Params>([&](auto& p) { p.k_soft = S(0); }, "k_soft");
+  expect_field<typename InputScaling<Unicycle<S>>::Params>([&](auto& p) { p.k = nan; }, "k");
+  expect_field<typename OrthExp<Unicycle<S>>::Params>([&](auto& p) { p.kd = S(-1); }, "kd");
+  expect_field<typename AckermannPid<Bicycle<S>>::Params>([&](auto& p) { p.k1 = p.k2 = S(0); }, "k2");
+  expect_field<typename AckermannPid<Bicycle<S>>::Params>([&](auto& p) { p.pid.tau_d = S(-1); }, "tau_d", "pid");
+  expect_field<typename Pid<S>::Params>([&](auto& p) { p.out_max = p.out_min; }, "out_max");
+  expect_field<typename Ofc<Unicycle<S>>::Params>([&](auto& p) { p.max_omega = S(0); }, "max_omega");
+  expect_field<typename Dwa<Unicycle<S>>::Params>([&](auto& p) { p.samples_w = 2; }, "samples_w");
+  expect_field<typename Dwa<Unicycle<S>>::Params>([&](auto& p) { p.footprint.length = nan; }, "length",
+                                                  "footprint");
+  expect_field<typename PotentialField<Unicycle<S>>::Params>([&](auto& p) { p.horizon = S(500); }, "horizon");
+  expect_field<typename IcrEkf<S>::Params>([&](auto& p) { p.y_icr_l0 = p.y_icr_r0; }, "y_icr_l0");
+  expect_field<typename LocalPlanner<Bicycle<S>>::Params>([&](auto& p) { p.depth = 0; }, "depth");
+  expect_field<typename LocalPlanner<Bicycle<S>>::Params>([&](auto& p) { p.weights.obstacle = S(-1); }, "weights.obstacle");
+  expect_field<typename KinematicAStar<S>::Params>([&](auto& p) { p.heading_bins = 4; }, "heading_bins");
+  expect_field<IcrParams<S>>([&](auto& p) { p.y_icr_l = p.y_icr_r; }, "y_icr_l");
+}
+
+TEST_CASE("validate(): models, laws and the host message", "[validation]") {
+  IcrParams<double> ip = IcrParams<double>::grass();
+  ip.alpha_r = 0.0;
+  const SkidSteer<double> skid(ip);
+  CHECK(!skid.valid());
+  CHECK(std::string(skid.validate().field) == "alpha_r");
+  CHECK(std::string(skid.validate().within[0]) == "params");
+  CHECK(skid.check().message == "params.alpha_r (IcrParams) = 0: must be finite and > 0");
+
+  Bicycle<double>::Limits lim;
+  lim.max_steer = 2.0;
+  const Bicycle<double> car({0.5}, lim);
+  CHECK(car.check().message == "limits.max_steer (Bicycle) = 2: must be in (0, pi/2)");
+  CHECK(!Unicycle<double>({-1.0}).valid());
+  Omni<double>::Limits ol;
+  ol.max_omega = 0.0;
+  CHECK(std::string(Omni<double>({}, ol).validate().field) == "limits.max_omega");
+
+  // A law: the model first, then the parameters, with the law's own name.
+  const Hbz<SkidSteer<double>> bad_model(skid);
+  const Validation vm = bad_model.validation();
+  CHECK(!bad_model.valid());
+  CHECK(std::string(vm.within[0]) == "model");
+  CHECK(std::string(vm.within[1]) == "params");
+  CHECK(std::string(vm.field) == "alpha_r");
+  CHECK(to_error(vm).message == "model.params.alpha_r (IcrParams) = 0: must be finite and > 0");
+
+  PurePursuit<Bicycle<double>>::Params pp;
+  pp.cruise.goal.max_decel = kNaN;
+  const PurePursuit<Bicycle<double>> law(Bicycle<double>{}, pp);
+  CHECK(to_error(law.validation()).message ==
+        "params.cruise.goal.max_decel (GoalApproach) = nan: must be finite and > 0");
+  // A valid law reports ok, and its steps are normal.
+  const PurePursuit<Bicycle<double>> good(Bicycle<double>{}, {});
+  CHECK(good.validation().ok());
+  CHECK(good.valid());
+  // An invalid law still answers every step with invalid_params and a stop.
+  PurePursuit<Bicycle<double>>::State st;
+  const auto path = shapes::line<double>(5.0).value();
+  const auto out = law(Observation<double>{}, path, st);
+  CHECK(out.status == Status::invalid_params);
+  CHECK(out.command.v == 0.0);
+}
