@@ -83,7 +83,7 @@ pathctl_add_test(test_sim sim/test_sim.cpp)
 pathctl_add_test(test_hbz control/test_hbz.cpp)
 pathctl_add_test(test_icr_ekf estimate/test_icr_ekf.cpp)
 pathctl_add_test(test_icr_fit estimate/test_icr_fit.cpp)
-pathctl_add_test(test_slpinl_pbr control/test_slpinl_pbr.cpp)
+pathctl_add_test(test_slpinl_pbr control/test_slpinl_pbr.cpp control/test_pbr_exact.cpp)
 pathctl_add_test(test_hbz_dynamic_follow control/test_hbz_dynamic_follow.cpp)
 pathctl_add_test(test_reference_defects test_reference_defects.cpp)
 

@@ -155,36 +155,139 @@ TEST_CASE("InputScaling satisfies the chained form eq. 6.3 along closed-loop tra
   SECTION("bi-steer (2 tan(phi) / l, eq. 6.11)") { check_chained_form(BiSteer<double>({0.5}, bsl), true, 2.0, 112); }
 }
 
-TEMPLATE_TEST_CASE("InputScaling guards its singularities", "[input_scaling][bad-input]", float, double) {
+namespace {
+
+// Closed loop of an InputScaling law from `start` (measured steering
+// `steer0`): the number of steps with each status and with a command that
+// drives against the path's direction.
+struct IsRun {
+  int steps{0}, singular{0}, fallback{0}, against{0};
+  bool goal{false};
+};
+template <class Model>
+IsRun run_input_scaling(const InputScaling<Model>& law, const Model& m, const Polyline<double>& path,
+                        const Pose2<double>& start, double steer0 = 0.0) {
+  typename InputScaling<Model>::State st;
+  auto x = m.make_state(start, steer0);
+  typename Model::Command last = m.stop(x);
+  IsRun r;
+  const double sgn = direction_sign<double>(path.direction());
+  for (int k = 0; k < 20000; ++k) {
+    Observation<double> o;
+    o.pose = x.pose;
+    o.twist = m.body_twist(x, last);
+    o.steering = steering_of(x);
+    o.dt = 0.02;
+    const auto out = law(o, path, st);
+    ++r.steps;
+    if (out.status == Status::goal_reached) {
+      r.goal = true;
+      break;
+    }
+    if (out.status == Status::singular) ++r.singular;
+    if (out.status == Status::fallback) ++r.fallback;
+    if (!is_operational(out.status)) break;
+    if (sgn * out.diag.v < -1e-9) ++r.against;
+    last = out.command;
+    x = m.integrate(x, out.command, o.dt);
+  }
+  return r;
+}
+
+}  // namespace
+
+// Issue 14.1: the chained form is singular only at 1 - d c = 0, cos(theta_e)
+// = 0 and cos(phi) = 0. Before, InputScaling stopped with Status::singular
+// for |phi| > 1.521 rad (inside a model's allowed range, max_steer < pi/2),
+// |cos theta_e| < 0.1 and |1 - d c| < 0.05, and stayed stopped for good; and
+// a car facing against a forward path followed it backwards.
+TEST_CASE("InputScaling: a steering inside the model's range is never singular", "[input_scaling][issue14]") {
+  const auto oval = shapes::oval<double>(15.0, 5.0).value();
+  Bicycle<double>::Limits lim;
+  lim.max_steer = 1.55;  // 89 degrees (the rear-wheel course of the report: 86)
+  lim.max_steer_rate = 3.0;
+  const Bicycle<double> car({0.5}, lim);
+  InputScaling<Bicycle<double>>::Params p;
+  p.cruise.speed = 1.0;
+  const InputScaling<Bicycle<double>> law(car, p);
+  const PathPoint<double> s0 = oval.at(0.0);
+  // The reported state: measured steering 1.53 rad, on the path.
+  Observation<double> o;
+  o.pose = {s0.x, s0.y + 0.1, s0.theta};
+  o.steering = 1.53;
+  InputScaling<Bicycle<double>>::State st;
+  const auto first = law(o, oval, st);
+  CHECK(first.status != Status::singular);
+  CHECK(is_operational(first.status));
+  const IsRun r = run_input_scaling(law, car, oval, o.pose, 1.53);
+  CHECK(r.goal);
+  CHECK(r.singular == 0);
+  // The true singular set: a measured steering of pi/2 (no valid model
+  // reaches it) stops with Status::singular and a finite command.
+  o.steering = pi<double>() / 2.0;
+  InputScaling<Bicycle<double>>::State st2;
+  const auto sing = law(o, oval, st2);
+  CHECK(sing.status == Status::singular);
+  CHECK(sing.command.v == 0.0);
+  CHECK(std::isfinite(sing.command.steer));
+}
+
+TEST_CASE("InputScaling leaves the chart's edges by its manoeuvres and completes the path",
+          "[input_scaling][issue14]") {
+  const auto oval = shapes::oval<double>(15.0, 5.0).value();
+  const auto circle = shapes::arc<double>(2.0, 3.0).value();
+  const PathPoint<double> s0 = oval.at(0.0);
+  const Bicycle<double> car({0.5}, {});
+  const Unicycle<double> uni;
+  InputScaling<Bicycle<double>>::Params pc;
+  pc.cruise.speed = 1.0;
+  const InputScaling<Bicycle<double>> car_law(car, pc);
+  const InputScaling<Unicycle<double>> uni_law(uni, {});
+  SECTION("facing against a forward path: turn around, never drive it backwards") {
+    for (double back : {2.6, 3.0, -2.8}) {
+      const Pose2<double> start{s0.x, s0.y, wrap_angle(s0.theta + back)};
+      const IsRun rc = run_input_scaling(car_law, car, oval, start);
+      CHECK(rc.goal);
+      CHECK(rc.against == 0);
+      CHECK(rc.fallback > 0);
+      const IsRun ru = run_input_scaling(uni_law, uni, oval, start);
+      CHECK(ru.goal);
+      CHECK(ru.against == 0);
+    }
+  }
+  SECTION("perpendicular to the path (cos theta_e = 0)") {
+    const Pose2<double> start{s0.x, s0.y + 0.1, wrap_angle(s0.theta + pi<double>() / 2.0)};
+    CHECK(run_input_scaling(car_law, car, oval, start).goal);
+    CHECK(run_input_scaling(uni_law, uni, oval, start).goal);
+  }
+  SECTION("at the centre of curvature (1 - d c = 0)") {
+    const IsRun rc = run_input_scaling(car_law, car, circle, {0.0, 2.0, 0.0});
+    CHECK(rc.goal);
+    CHECK(rc.singular == 0);
+    const IsRun ru = run_input_scaling(uni_law, uni, circle, {0.0, 2.0, 0.0});
+    CHECK(ru.goal);
+    CHECK(ru.singular == 0);
+  }
+  SECTION("a reverse path with the car facing against its tangent is driven backwards, no manoeuvre") {
+    shapes::ShapeOptions<double> ro;
+    ro.direction = Direction::reverse;
+    const auto rev = shapes::oval<double>(15.0, 5.0, 1, ro).value();
+    const PathPoint<double> r0 = rev.at(0.0);
+    const IsRun r = run_input_scaling(car_law, car, rev, {r0.x, r0.y, wrap_angle(r0.theta + pi<double>())});
+    CHECK(r.goal);
+    CHECK(r.fallback == 0);
+    CHECK(r.against == 0);
+  }
+}
+
+TEMPLATE_TEST_CASE("InputScaling rejects invalid parameters", "[input_scaling][bad-input]", float, double) {
   using S = TestType;
-  const auto circle = shapes::arc<S>(S(2), S(3)).value();
-  const InputScaling<Bicycle<S>> c;
-  // At the centre of curvature: 1 - d c = 0.
-  typename InputScaling<Bicycle<S>>::State st;
-  Observation<S> o;
-  o.pose = {S(0), S(2), S(0)};
-  o.steering = S(0.2);
-  auto out = c(o, circle, st);
-  REQUIRE(out.status == Status::singular);
-  REQUIRE(out.command.v == S(0));
-  REQUIRE(out.command.steer == Approx(S(0.2)));
-  // Perpendicular to the path: cos(theta_e) = 0.
-  typename InputScaling<Bicycle<S>>::State st2;
-  o.pose = {S(0), S(0.1), pi<S>() / S(2)};
-  out = c(o, circle, st2);
-  REQUIRE(out.status == Status::singular);
-  REQUIRE(std::isfinite(out.command.steer));
-  // Steering at +-pi/2 (cos(phi) = 0).
-  typename Bicycle<S>::Limits lim;
-  lim.max_steer = S(1.5);
-  const InputScaling<Bicycle<S>> c2(Bicycle<S>({}, lim), {});
-  typename InputScaling<Bicycle<S>>::State st3;
-  o.pose = {S(0), S(0.05), S(0)};
-  o.steering = pi<S>() / S(2);
-  REQUIRE(c2(o, circle, st3).status == Status::singular);
   typename InputScaling<Bicycle<S>>::Params bad;
   bad.k = S(0);
   REQUIRE_FALSE(InputScaling<Bicycle<S>>(Bicycle<S>{}, bad).valid());
+  typename InputScaling<Bicycle<S>>::Params bad_turn;
+  bad_turn.turn_heading = S(1.6);
+  REQUIRE(std::string(InputScaling<Bicycle<S>>(Bicycle<S>{}, bad_turn).validation().field) == "turn_heading");
 }
 
 TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and reverse", "[car_like][closed-loop]") {

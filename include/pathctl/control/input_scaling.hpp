@@ -42,9 +42,27 @@
 // with the path tangent as reference, theta_e ~ pi gives v < 0 for u1 > 0
 // and the law with |u1| is stable for the real vehicle.
 //
-// Guards (Status::singular and the safe command, stop and hold the
-// steering): |1 - d c| < 0.05 (the robot at the centre of curvature),
-// |cos theta_e| < 0.1, |cos phi| < 0.05.
+// Where the chained form is defined. The transformation eqs. 6.4 / 6.14 is
+// singular exactly on: 1 - d c = 0 (the robot at the centre of curvature),
+// cos theta_e = 0 (perpendicular to the path) and cos phi = 0 (steering at
+// +-pi/2, outside every valid model: max_steer < pi/2). Only the last can
+// occur with a valid model and a measured steering beyond pi/2; it returns
+// Status::singular with the safe command. The first two are left by a
+// recovery manoeuvre instead of a stop (Status::fallback while it runs):
+//  - heading: when the heading error against the driving direction of the
+//    path, |theta_d| (theta_d = theta_e, or theta_e - pi on a reverse
+//    path), exceeds Params::turn_heading (default 1.2 rad, 69 deg; the
+//    chart ends at pi/2), the robot turns toward the driving direction
+//    first (a unicycle turns in place; a car drives at Params::turn_speed
+//    on full lock towards it) until |theta_d| < turn_heading - 0.2. So a
+//    car that starts facing against a forward path turns around and then
+//    drives forward, instead of following the path backwards;
+//  - centre of curvature: while 1 - d c < 0.1 (within 10 % of the radius
+//    of curvature of the centre, or beyond it), the robot heads for its
+//    projection on the path (unicycle: turn, then drive; car: drive on
+//    the steering that points at it) until 1 - d c > 0.2.
+// The steering angle itself is never treated as singular inside the
+// model's range.
 #pragma once
 
 #include <algorithm>
@@ -132,6 +150,12 @@ class InputScaling {
     S k{S(3.0)};
     Cruise<S> cruise{};   ///< desired path speed u1, goal approach
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+    /// |heading error| against the driving direction beyond which the robot
+    /// turns toward it before the law takes over [rad], in (0, pi/2).
+    S turn_heading{S(1.2)};
+    /// Speed of the recovery manoeuvre of steered models [m/s], > 0 (capped
+    /// by the model's limit and the cruise speed).
+    S turn_speed{S(0.3)};
 
     /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
@@ -140,6 +164,9 @@ class InputScaling {
       return detail::Validator("InputScaling::Params")
           .positive("k", k)
           .sub("cruise", cruise.validate())
+          .that(is_finite(turn_heading) && turn_heading > S(0.2) && turn_heading < pi<S>() / S(2), "turn_heading",
+                turn_heading, "in (0.2, pi/2)")
+          .positive("turn_speed", turn_speed)
           .result();
     }
     /// True when every field is finite and within its documented range (validate().ok()).
@@ -151,6 +178,9 @@ class InputScaling {
     ProjectionHint<S> hint{};  ///< windowed projection hint
     S steer_cmd{0};        ///< integrated steering angle [rad]
     bool started{false};  ///< false until the first step
+    bool turning{false};   ///< the heading manoeuvre is running (hysteresis)
+    bool centring{false};  ///< the centre-of-curvature manoeuvre is running
+    S centring_heading{0}; ///< heading the centring manoeuvre drives along (fixed at its start) [rad]
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -187,13 +217,62 @@ class InputScaling {
     const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
     const S th = angle_diff(obs.pose.theta, pr.theta);
     const S g = S(1) - d * c, ct = std::cos(th);
-    // Singular path coordinates: stop with the errors as diagnostics.
+    // The true singular set (cos phi = 0): stop with the errors as diagnostics.
     auto singular = [&] {
       Output o = detail::safe_output_as<Output>(model_, x, Status::singular);
       o.diag = out.diag;
       return o;
     };
-    if (std::abs(g) < S(0.05) || std::abs(ct) < S(0.1)) return singular();
+    // Outside the chart of the chained form: the recovery manoeuvres.
+    const Direction dir = path.direction();
+    const S sgn = direction_sign<S>(dir);
+    const S th_d = dir == Direction::forward ? th : angle_diff(th, pi<S>());
+    const S drive_heading = dir == Direction::forward ? obs.pose.theta : wrap_angle(obs.pose.theta + pi<S>());
+    const bool was_centring = st.centring;
+    st.centring = g < (st.centring ? S(0.2) : S(0.1));
+    if (st.centring && !was_centring) {
+      // Towards the projection, fixed for the whole manoeuvre: near the
+      // centre of curvature every path point is nearly equidistant and the
+      // projection may move from step to step.
+      const Vec2<S> to_path = pr.point - obs.pose.position();
+      st.centring_heading = to_path.squared_norm() > tiny<S>() ? std::atan2(to_path.y, to_path.x) : drive_heading;
+    }
+    st.turning = !st.centring && std::abs(th_d) > (st.turning ? p_.turn_heading - S(0.2) : p_.turn_heading);
+    if (st.turning || st.centring) {
+      // Target heading in the driving frame: the path's, or the centring one.
+      const S target = st.turning ? drive_heading - th_d : st.centring_heading;
+      const S e = angle_diff(drive_heading, target);  // > 0: turn right (in the driving frame)
+      const S v_turn = std::min(std::min(p_.turn_speed, p_.cruise.speed), model_.max_speed());
+      if constexpr (!steered) {
+        const S w = clamp(S(-2) * e, -model_.limits().max_omega, model_.limits().max_omega);
+        const S v = std::abs(e) < S(0.3) ? sgn * v_turn : S(0);  // turn in place, then drive
+        out.command = {v, w};
+        out.diag.v = v;
+        out.diag.omega = w;
+      } else {
+        // Steering that turns the driving direction towards the target
+        // (driving backwards mirrors it), full lock for large errors.
+        // Full lock, but at most a yaw rate of 1.5 rad/s at the manoeuvre
+        // speed (a steering near pi/2 would spin the car on the spot).
+        const S lock = std::min(model_.limits().max_steer, model_.steer_for_curvature(S(1.5) / std::max(v_turn, S(0.05))));
+        const S want = clamp(S(-4) * e * sgn, -lock, lock);
+        if (!st.started) {
+          st.steer_cmd = clamp(obs.steering, -lock, lock);
+          st.started = true;
+        }
+        const S step = model_.limits().max_steer_rate * obs.dt;
+        const S change = clamp(want - st.steer_cmd, -step, step);
+        st.steer_cmd += change;
+        const S v = sgn * v_turn;
+        out.command = {v, st.steer_cmd};
+        out.steer_rate = change / obs.dt;
+        out.diag.v = v;
+        out.diag.omega = v * model_.curvature(obs.steering);
+      }
+      out.status = Status::fallback;
+      detail::finalize(model_, x, out);
+      return out;
+    }
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
     // stays within the model's speed limit.
     S u1 = p_.cruise(model_.max_speed(), out.diag.remaining, c);
@@ -212,7 +291,7 @@ class InputScaling {
       const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
       const S L = model_.wheelbase();
       const S phi = obs.steering;
-      if (std::abs(std::cos(phi)) < S(0.05)) return singular();
+      if (!(std::abs(std::cos(phi)) > S(1e-6))) return singular();
       // c'' by a central difference of c' along the path.
       const S h = S(0.05);
       const S ddc = (path.at(pr.s + h, pr.segment).dkappa - path.at(pr.s - h, pr.segment).dkappa) / (S(2) * h);

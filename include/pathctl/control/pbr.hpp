@@ -14,8 +14,13 @@
 // midpoint, which is what the geometry of Figure 4.6 gives.
 // The path is offset by the same vector in its own frame,
 //   P'(s) = p(s) + q_x t(s) + q_y n(s),
-// and P is projected onto P' by Newton iterations on (P - P'(s)) . P''(s) = 0
-// started at the robot's windowed projection. The offset is recomputed from
+// with p(s) and the heading of t(s) exactly as the path interpolates them
+// (linear in each segment), and P is projected onto P' exactly: on each
+// segment D(tau) = |P - P'(tau)|^2 is minimised by a safeguarded Newton
+// iteration on D'(tau) = 0 with its exact derivatives, and the search walks
+// from segment to segment from a warm start (the last foot point, or the
+// robot's projection shifted by q_x) to the local minimum of D(s), to 1e-12
+// in tau (detail::offset_foot). The offset is recomputed from
 // the current estimate every step (the reference implementation appended the
 // offset path each cycle but indexed it from the start, freezing q at its
 // first estimate).
@@ -28,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/estimate/icr_ekf.hpp"
@@ -37,6 +43,174 @@
 #include "pathctl/speed/hbz_speed.hpp"
 
 namespace pathctl {
+
+namespace detail {
+
+/// The exact foot point of a point on the offset path of a path.
+template <class S>
+struct OffsetFoot {
+  S s{0};              ///< arc length of the foot on the path [m]
+  Index segment{0};    ///< segment holding it
+  Vec2<S> point{};     ///< P'(s) [m]
+  Vec2<S> tangent{};   ///< dP'/ds at the foot (not normalised)
+  S theta{0};          ///< path heading at s [rad]
+  S kappa{0};          ///< path curvature at s [1/m]
+};
+
+/// On segment i (vertices a, b; heading a.theta + tau dth), the offset
+/// point P'(tau) = a + tau (b - a) + R(theta(tau)) q, its derivative in tau
+/// and g = D'(tau) / 2, gp = D''(tau) / 2 for D = |P - P'|^2.
+template <class S>
+struct OffsetEval {
+  Vec2<S> off, der;
+  S g, gp;
+};
+template <class S>
+inline OffsetEval<S> offset_eval(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
+                                 const Vec2<S>& P, S tau) noexcept {
+  const S th = a.theta + tau * dth;
+  const S c = std::cos(th), sn = std::sin(th);
+  const Vec2<S> w{c * q.x - sn * q.y, sn * q.x + c * q.y};  // R(theta) q
+  const Vec2<S> jw{-w.y, w.x};                              // d/dtheta of R(theta) q
+  const Vec2<S> d{b.x - a.x, b.y - a.y};
+  OffsetEval<S> e;
+  e.off = Vec2<S>{a.x + tau * d.x + w.x, a.y + tau * d.y + w.y};
+  e.der = d + jw * dth;
+  const Vec2<S> r = P - e.off;
+  e.g = -r.dot(e.der);
+  e.gp = e.der.squared_norm() + dth * dth * r.dot(w);
+  return e;
+}
+
+/// Minimiser of D on [0, 1] of segment i: tau and the side it lies on
+/// (-1 at tau = 0 with D increasing, +1 at tau = 1 with D decreasing, 0
+/// inside). Safeguarded Newton on g = 0 within a sign bracket, to 1e-12.
+template <class S>
+inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
+                               const Vec2<S>& P, int& side) noexcept {
+  const S g0 = offset_eval(a, b, dth, q, P, S(0)).g;
+  const S g1 = offset_eval(a, b, dth, q, P, S(1)).g;
+  if (g0 >= S(0) && g1 >= S(0)) {
+    side = -1;
+    return S(0);
+  }
+  if (g0 <= S(0) && g1 <= S(0)) {
+    side = 1;
+    return S(1);
+  }
+  side = 0;
+  if (!(g0 < S(0) && g1 > S(0))) {
+    // g decreasing through zero: a maximum inside; the minimum is at an end.
+    const S d0 = (P - offset_eval(a, b, dth, q, P, S(0)).off).squared_norm();
+    const S d1 = (P - offset_eval(a, b, dth, q, P, S(1)).off).squared_norm();
+    side = d0 <= d1 ? -1 : 1;
+    return d0 <= d1 ? S(0) : S(1);
+  }
+  S lo = S(0), hi = S(1);
+  S tau = g0 / (g0 - g1);
+  for (int it = 0; it < 60; ++it) {
+    const OffsetEval<S> e = offset_eval(a, b, dth, q, P, tau);
+    if (e.g < S(0)) lo = tau; else hi = tau;
+    S next = e.gp > S(0) ? tau - e.g / e.gp : S(0.5) * (lo + hi);
+    if (!(next > lo && next < hi)) next = S(0.5) * (lo + hi);  // keep the bracket
+    const S step = std::abs(next - tau);
+    tau = next;
+    if (step < S(1e-12) || hi - lo < S(1e-12)) break;
+  }
+  return tau;
+}
+
+/// The foot of P on the offset path P'(s) = p(s) + R(theta(s)) q: the
+/// nearest point of the offset path on the pass of the path that holds the
+/// local minimum of |P - P'(s)| reached by walking segments from arc length
+/// `s_start` (at most `max_segments` segments). Every segment within
+/// pi (d + |q|) of arc length of that minimum (d its distance; a closer
+/// point on the same pass lies within 2 (d + |q|) in space) is then solved
+/// exactly too, skipping those whose chord is farther than d + |q|, and the
+/// nearest wins: a polyline's offset has several local minima where the
+/// point is inside a curve.
+template <class S, class Path>
+inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<S>& q, S s_start, Index hint,
+                                 Index max_segments) noexcept {
+  const Index nseg = path.size() - 1;
+  Index i = path.at(clamp(s_start, S(0), path.length()), hint).segment;
+  if (i >= nseg) i = nseg - 1;
+  int last_dir = 0;
+  bool at_vertex = false;  // the walk turned back: the foot is the vertex between two segments
+  S tau = S(0);
+  for (Index walked = 0; walked < max_segments; ++walked) {
+    const PathPoint<S> a = path.vertex(i), b = path.vertex(i + 1);
+    int side = 0;
+    tau = offset_min_on_segment(a, b, angle_diff(b.theta, a.theta), q, P, side);
+    if (side < 0 && i > 0 && last_dir <= 0) {
+      --i;  // the minimum lies before this segment
+      last_dir = -1;
+      continue;
+    }
+    if (side > 0 && i + 1 < nseg && last_dir >= 0) {
+      ++i;  // ... or after it
+      last_dir = 1;
+      continue;
+    }
+    at_vertex = (side < 0 && last_dir > 0) || (side > 0 && last_dir < 0);
+    break;  // inside this segment, at a path end, or at the vertex between two walks
+  }
+  {
+    // The other local minima near this one.
+    const PathPoint<S> a0 = path.vertex(i), b0 = path.vertex(i + 1);
+    S best = (P - offset_eval(a0, b0, angle_diff(b0.theta, a0.theta), q, P, tau).off).squared_norm();
+    const S qn = q.norm();
+    const S reach = pi<S>() * (std::sqrt(best) + qn) + S(1e-9);
+    const S s0 = a0.s + tau * (b0.s - a0.s);
+    Index lo = i, hi = i;
+    while (lo > 0 && path.vertex(lo).s > s0 - reach && i - lo < max_segments) --lo;
+    while (hi + 1 < nseg && path.vertex(hi + 1).s < s0 + reach && hi - i < max_segments) ++hi;
+    for (Index j = lo; j <= hi; ++j) {
+      if (j == i) continue;
+      const PathPoint<S> a = path.vertex(j), b = path.vertex(j + 1);
+      // Lower bound: |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
+      const Vec2<S> ab{b.x - a.x, b.y - a.y}, ap{P.x - a.x, P.y - a.y};
+      const S t = clamp(ap.dot(ab) / std::max(ab.squared_norm(), tiny<S>()), S(0), S(1));
+      const S chord = (ap - ab * t).norm();
+      if (chord - qn > S(0) && sq(chord - qn) >= best) continue;
+      int side = 0;
+      const S dth = angle_diff(b.theta, a.theta);
+      const S tj = offset_min_on_segment(a, b, dth, q, P, side);
+      const S dj = (P - offset_eval(a, b, dth, q, P, tj).off).squared_norm();
+      if (dj < best) {
+        best = dj;
+        i = j;
+        tau = tj;
+        // A minimum at a segment end is a vertex foot when the neighbour
+        // agrees (its own minimum is at the shared vertex).
+        at_vertex = side != 0 && ((side < 0 && j > 0) || (side > 0 && j + 1 < nseg));
+      }
+    }
+  }
+  const PathPoint<S> a = path.vertex(i), b = path.vertex(i + 1);
+  const S dth = angle_diff(b.theta, a.theta);
+  OffsetEval<S> e = offset_eval(a, b, dth, q, P, tau);
+  if (at_vertex) {
+    // At the vertex the offset path has a kink: its tangent is the mean of
+    // the two one-sided unit tangents (the neighbour is i - 1 when the walk
+    // came back from it, i + 1 otherwise).
+    const Index j = tau < S(0.5) ? i - 1 : i + 1;
+    const PathPoint<S> c = path.vertex(j), d = path.vertex(j + 1);
+    const OffsetEval<S> n = offset_eval(c, d, angle_diff(d.theta, c.theta), q, P, tau < S(0.5) ? S(1) : S(0));
+    const S la = e.der.norm(), ln = n.der.norm();
+    if (la > tiny<S>() && ln > tiny<S>()) e.der = e.der * (S(1) / la) + n.der * (S(1) / ln);
+  }
+  OffsetFoot<S> f;
+  f.s = a.s + tau * (b.s - a.s);
+  f.segment = i;
+  f.point = e.off;
+  f.tangent = e.der;
+  f.theta = wrap_angle(a.theta + tau * dth);
+  f.kappa = a.kappa + tau * (b.kappa - a.kappa);
+  return f;
+}
+
+}  // namespace detail
 
 /// Path following with the ICR offset path (PBR, thesis eqs. 4.55-4.58) and its IcrEkf; SkidSteer.
 template <class Model>
@@ -85,7 +259,9 @@ class Pbr {
     ProjectionHint<S> hint{};         ///< projection of the robot on the path
     Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     TreadSpeeds<S> last{};            ///< previous command (EKF input without encoders)
-    S s_offset{0};                    ///< arc length on the offset path [m]
+    S s_offset{0};                    ///< arc length of the foot point on the offset path [m]
+    bool foot_valid{false};           ///< s_offset holds a foot point (warm start)
+    std::uint64_t foot_path{0};       ///< identity of the path s_offset belongs to
     bool started{false};  ///< false until the first step
   };
 
@@ -130,28 +306,24 @@ class Pbr {
     const Vec2<S> q{icr.x_icr, (icr.y_icr_l + icr.y_icr_r) / S(2)};
     const Vec2<S> P = to_world(drive, q);
 
-    // Projection of P onto the offset path, from the robot's projection.
+    // Exact projection of P onto the offset path: warm-started from the
+    // last foot point while the robot stays on the same pass of the path,
+    // else from the robot's projection shifted by q_x along the path.
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
-    S s = pr.s;
+    const bool warm = st.foot_valid && !detail::path_changed(st.foot_path, path) && !pr.reacquired &&
+                      std::abs(st.s_offset - pr.s) < S(2) * (std::abs(q.x) + std::abs(q.y)) + S(1);
+    const S s_start = warm ? st.s_offset : pr.s + q.x;
+    const detail::OffsetFoot<S> foot = detail::offset_foot(path, P, q, s_start, st.segment, Index(4096));
+    st.segment = foot.segment;
+    st.s_offset = foot.s;
+    st.foot_valid = true;
+    st.foot_path = detail::path_id(path);
     PathPoint<S> pt{};
-    pt.segment = st.segment;
-    Vec2<S> off{}, tan{};
-    for (int it = 0; it < 4; ++it) {
-      pt = path.at(s, pt.segment);
-      const Vec2<S> t{std::cos(pt.theta), std::sin(pt.theta)}, n{-t.y, t.x};
-      off = pt.position() + t * q.x + n * q.y;
-      tan = t * (S(1) - q.y * pt.kappa) + n * (q.x * pt.kappa);  // dP'/ds
-      const S g2 = tan.squared_norm();
-      if (!(g2 > tiny<S>())) break;
-      const S ds = clamp((P - off).dot(tan) / g2, S(-0.5), S(0.5));
-      s = clamp(s + ds, S(0), path.length());
-      if (std::abs(ds) < S(1e-6)) break;
-    }
-    st.segment = pt.segment;
-    st.s_offset = s;
-    const S th_t = std::atan2(tan.y, tan.x);
-    const Vec2<S> r = P - off;
-    const Vec2<S> tn = tan.norm() > tiny<S>() ? tan * (S(1) / tan.norm()) : Vec2<S>{std::cos(pt.theta), std::sin(pt.theta)};
+    pt.kappa = foot.kappa;
+    const Vec2<S> tan = foot.tangent;
+    const S th_t = tan.squared_norm() > tiny<S>() ? std::atan2(tan.y, tan.x) : foot.theta;
+    const Vec2<S> r = P - foot.point;
+    const Vec2<S> tn = tan.norm() > tiny<S>() ? tan * (S(1) / tan.norm()) : Vec2<S>{std::cos(foot.theta), std::sin(foot.theta)};
     const S d = tn.cross(r);  // signed, positive left
     const S th_e = angle_diff(drive.theta, th_t);
 

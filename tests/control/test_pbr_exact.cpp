@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// Issue 14.1: Pbr projects the virtual drive's point P onto the offset path
+// P'(s) = p(s) + R(theta(s)) q exactly. Checked against a brute-force
+// minimisation of |P - P'(s)| that uses only the path's at(s), on seeded
+// states around arcs and a lemniscate: the foot agrees to 1e-9 m and the
+// commanded yaw rate of eq. 4.57 to 1e-6 rad/s. (Before: at most four
+// Gauss-Newton steps on the curve's tangent, errors up to 0.15 rad/s.)
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "pathctl/pathctl.hpp"
+
+#include "test_support.hpp"
+
+using namespace pathctl;
+
+namespace {
+
+Vec2<double> offset_point(const Polyline<double>& path, double s, const Vec2<double>& q) {
+  const PathPoint<double> p = path.at(s);
+  const double c = std::cos(p.theta), sn = std::sin(p.theta);
+  return {p.x + c * q.x - sn * q.y, p.y + sn * q.x + c * q.y};
+}
+
+// dP'/ds on segment i at s, from the definition: the chord direction plus
+// the rotation of q at the segment's heading rate.
+Vec2<double> offset_tangent(const Polyline<double>& path, Index i, double s, const Vec2<double>& q) {
+  const PathPoint<double> a = path.vertex(i), b = path.vertex(i + 1);
+  const double len = b.s - a.s, dth = angle_diff(b.theta, a.theta) / len;
+  const double th = path.at(s, i).theta;
+  const Vec2<double> rq{std::cos(th) * q.x - std::sin(th) * q.y, std::sin(th) * q.x + std::cos(th) * q.y};
+  return Vec2<double>{(b.x - a.x) / len - rq.y * dth, (b.y - a.y) / len + rq.x * dth};
+}
+
+// Local minimiser of |P - P'(s)| near s0: a 0.1 mm grid over s0 +- 1 m,
+// then bisection on the sign change of (P - P'(s)) . dP'/ds (central
+// differences inside a segment), which also finds a minimum at a vertex
+// (where that product jumps through zero).
+double brute_force_foot(const Polyline<double>& path, const Vec2<double>& P, const Vec2<double>& q, double s0) {
+  auto dist = [&](double s) { return (P - offset_point(path, s, q)).squared_norm(); };
+  auto slope = [&](double s) {  // -D'(s) / 2
+    return (P - offset_point(path, s, q)).dot(offset_tangent(path, path.at(s).segment, s, q));
+  };
+  const double lo = std::max(0.0, s0 - 1.0), hi = std::min(path.length(), s0 + 1.0);
+  double best = lo, best_d = dist(lo);
+  for (double s = lo; s <= hi; s += 1e-4) {
+    const double d = dist(s);
+    if (d < best_d) {
+      best_d = d;
+      best = s;
+    }
+  }
+  double a = std::max(lo, best - 2e-4), b = std::min(hi, best + 2e-4);
+  if (!(slope(a) > 0.0 && slope(b) < 0.0)) return best;  // a path end
+  for (int k = 0; k < 200 && b - a > 1e-14; ++k) {
+    const double m = 0.5 * (a + b);
+    if (slope(m) > 0.0) a = m; else b = m;
+  }
+  return 0.5 * (a + b);
+}
+
+struct Case {
+  Polyline<double> path;
+  double s, lateral, heading;
+};
+
+}  // namespace
+
+TEST_CASE("Pbr: the foot point on the offset path and w are exact (brute force)", "[pbr][issue14]") {
+  const SkidSteer<double> m(IcrParams<double>::grass());
+  Pbr<SkidSteer<double>>::Params p;
+  const Pbr<SkidSteer<double>> law(m, p);
+  pathctl_test::Rng rng(1401);
+  const auto arc = shapes::arc<double>(2.0, 3.0).value();
+  const auto tight = shapes::arc<double>(1.2, -2.5).value();
+  const auto lem = shapes::lemniscate<double>(30.0, 1).value();
+  int checked = 0;
+  double worst_s = 0, worst_w = 0;
+  for (int k = 0; k < pathctl_test::count(300); ++k) {
+    const Polyline<double>& path = k % 3 == 0 ? arc : (k % 3 == 1 ? tight : lem);
+    // The reported case first: 0.77 m inside the 2 m arc.
+    const double s = k == 0 ? 1.5 : rng.uniform(0.5, path.length() - 1.5);
+    const double lat = k == 0 ? 0.77 : rng.uniform(-0.5, 0.5);
+    const double dth = k == 0 ? 0.0 : rng.uniform(-0.6, 0.6);
+    const PathPoint<double> on = path.at(s);
+    Observation<double> o;
+    o.pose = {on.x - std::sin(on.theta) * lat, on.y + std::cos(on.theta) * lat, wrap_angle(on.theta + dth)};
+    o.dt = 0.02;
+    Pbr<SkidSteer<double>>::State st;
+    const auto out = law(o, path, st);
+    REQUIRE(is_operational(out.status));
+    const IcrParams<double> icr = law.estimate(st);
+    const Vec2<double> q{icr.x_icr, (icr.y_icr_l + icr.y_icr_r) / 2.0};
+    const Vec2<double> P = to_world(o.pose, q);
+    const double s_ref = brute_force_foot(path, P, q, st.s_offset);
+    // The law of eq. 4.57 at the brute-force foot; at a vertex (a kink of
+    // the offset path) the tangent is the mean of the two unit tangents.
+    const Index seg = path.at(s_ref).segment;
+    Vec2<double> t = offset_tangent(path, seg, s_ref, q);
+    for (Index j : {seg, seg + 1}) {
+      if (j > 0 && j + 1 < path.size() && std::abs(path.vertex(j).s - s_ref) < 1e-9) {
+        const Vec2<double> t0 = offset_tangent(path, j - 1, path.vertex(j).s, q);
+        const Vec2<double> t1 = offset_tangent(path, j, path.vertex(j).s, q);
+        t = t0 * (1.0 / t0.norm()) + t1 * (1.0 / t1.norm());
+      }
+    }
+    const Vec2<double> r = P - offset_point(path, s_ref, q);
+    const Vec2<double> tn = t * (1.0 / t.norm());
+    const double d = tn.cross(r);
+    const double th_e = angle_diff(o.pose.theta, std::atan2(t.y, t.x));
+    const double v = out.diag.v - q.y * out.diag.omega;  // v_P from v_x = v_P + q_y w
+    const double w_ref = clamp(-p.k1 * v * d * sinc(th_e) - p.k2 * std::abs(v) * th_e, -p.max_omega, p.max_omega);
+    INFO("case " << k << " s " << s << " lateral " << lat << " foot " << st.s_offset << " ref " << s_ref);
+    CHECK(std::abs(st.s_offset - s_ref) < 1e-9);
+    CHECK(std::abs(out.diag.omega - w_ref) < 1e-6);
+    worst_s = std::max(worst_s, std::abs(st.s_offset - s_ref));
+    worst_w = std::max(worst_w, std::abs(out.diag.omega - w_ref));
+    ++checked;
+  }
+  INFO("worst foot error " << worst_s << " m, worst w error " << worst_w << " rad/s over " << checked);
+  CHECK(checked > 0);
+}
