@@ -77,6 +77,7 @@ template <class S, class Model>
   pathctl::PurePursuit<Model> c;
   typename pathctl::PurePursuit<Model>::State st;
   pathctl::Observation<S> o;
+  o.dt = S(0.02);  // [s]
   (void)c(o, path, st);
 }
 }  // namespace
@@ -95,6 +96,7 @@ template <class S, template <class> class C, class Model>
   C<Model> c;
   typename C<Model>::State st;
   pathctl::Observation<S> o;
+  o.dt = S(0.02);  // [s]
   (void)c(o, path, st);
 }
 

@@ -30,6 +30,7 @@ long allocations_in_steps(const Controller& c, const Model& m, const Path& path,
   g_counting = true;
   for (int k = 0; k < steps; ++k) {
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = x.pose;
     o.steering = steering_of(x);
     const PathPoint<S> ahead = path.at(S(0.02) * S(k) + S(3));
@@ -113,6 +114,7 @@ TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][
   long allocs = 0;
   for (int k = 0; k < 300; ++k) {
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = x.pose;
     o.obstacles = &set;
     if (k == 1) {
@@ -150,6 +152,7 @@ TEMPLATE_TEST_CASE("PlannedFollower allocates nothing after its first call, even
     long allocs = 0;
     for (int k = 0; k < 200; ++k) {
       Observation<S> o;
+      o.dt = S(0.02);  // [s]
       o.pose = x.pose;
       o.obstacles = &set;
       o.dt = k < 3 ? S(0) : S(0.02);  // three rejected calls first

@@ -98,6 +98,7 @@ void check_chained_form(const Model& model, bool car, double K, std::uint64_t sa
       path.truth.kappa = path.kappa(x.s);
       path.truth.dkappa = path.dkappa(x.s);
       Observation<double> o;
+      o.dt = double(0.02);  // [s]
       o.pose = {0, 0, wrap_angle(path.heading(x.s) + x.th)};
       o.steering = x.phi;
       const auto out = c(o, path, st);
@@ -174,6 +175,7 @@ IsRun run_input_scaling(const InputScaling<Model>& law, const Model& m, const Po
   const double sgn = direction_sign<double>(path.direction());
   for (int k = 0; k < 20000; ++k) {
     Observation<double> o;
+    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.steering = steering_of(x);
@@ -213,6 +215,7 @@ TEST_CASE("InputScaling: a steering inside the model's range is never singular",
   const PathPoint<double> s0 = oval.at(0.0);
   // The reported state: measured steering 1.53 rad, on the path.
   Observation<double> o;
+  o.dt = double(0.02);  // [s]
   o.pose = {s0.x, s0.y + 0.1, s0.theta};
   o.steering = 1.53;
   InputScaling<Bicycle<double>>::State st;
@@ -392,6 +395,7 @@ TEMPLATE_TEST_CASE("Stanley stays finite at v = 0 and saturates the steering", "
   const Stanley<Bicycle<S>> c(m, p);
   typename Stanley<Bicycle<S>>::State st;
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   o.pose = {S(1), S(3), S(2)};  // far left, heading away
   const auto out = c(o, path, st);
   REQUIRE(std::isfinite(out.command.steer));
@@ -401,6 +405,7 @@ TEMPLATE_TEST_CASE("Stanley stays finite at v = 0 and saturates the steering", "
   zero.cruise.goal.min_speed = S(0);
   typename Stanley<Bicycle<S>>::State st2;
   Observation<S> near_goal;
+  near_goal.dt = S(0.02);  // [s]
   near_goal.pose = {S(9.96), S(0.02), S(0)};
   const auto g = Stanley<Bicycle<S>>(m, zero)(near_goal, path, st2);
   REQUIRE(std::isfinite(g.command.steer));
@@ -421,6 +426,7 @@ TEST_CASE("AckermannPid advances waypoints and handles the path end", "[ackerman
   bool goal = false;
   for (int k = 0; k < 2000 && !goal; ++k) {
     Observation<double> o;
+    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.steering = x.steer;
     const auto out = c(o, path, st);
@@ -505,6 +511,7 @@ TEST_CASE("Stanley and PurePursuit use the measured speed in their equations (is
   auto steer_at = [&](const auto& law, double vx, Pose2<double> pose = {0, 5, 0.349}) {
     typename std::decay_t<decltype(law)>::State st{};
     Observation<double> o;
+    o.dt = double(0.02);  // [s]
     o.pose = pose;
     o.twist = {vx, 0, 0};
     o.dt = 0.1;

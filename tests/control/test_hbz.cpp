@@ -74,6 +74,7 @@ TEMPLATE_TEST_CASE("HBZ: V does not increase (eq. 4.16) on the nominal model", "
         S worst_rise = 0;
         for (int k = 0; k < 2500; ++k) {
           Observation<S> o;
+          o.dt = S(0.02);  // [s]
           o.pose = x.pose;
           o.dt = dt;
           const auto out = c(o, *path, st);
@@ -168,6 +169,7 @@ TEMPLATE_TEST_CASE("HBZ law is finite at u = 0, u = +-pi/2, theta_e = +-pi/2 and
   for (S th : cases) {
     typename Hbz<SkidSteer<S>>::State st;
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = {S(1), y, th};
     const auto out = c(o, path, st);
     REQUIRE(out.status == Status::ok);
@@ -198,6 +200,7 @@ TEMPLATE_TEST_CASE("HBZ speed scheme: eq. 4.33 values, V_m capped, treads never 
   auto x = m.make_state({S(0.2), S(-0.1), S(-0.5)});
   for (int k = 0; k < 1500; ++k) {
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = x.pose;
     const auto a = c6(o, path, s6), b = c3(o, path, s3);
     REQUIRE(a.command.left == b.command.left);
@@ -215,6 +218,7 @@ TEMPLATE_TEST_CASE("HBZ speed scheme: eq. 4.33 values, V_m capped, treads never 
   x = m.make_state({S(0.5), S(0.5), S(1.0)});
   for (int k = 0; k < 1000; ++k) {
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = x.pose;
     const auto a = c1(o, path, s1);
     REQUIRE(std::max(std::abs(a.command.left), std::abs(a.command.right)) <= S(1.2) + S(1e-5));
@@ -241,6 +245,7 @@ TEMPLATE_TEST_CASE("HBZ drives reverse sub-paths without oscillation", "[hbz][re
     bool goal = false;
     for (int k = 0; k < 3000; ++k) {
       Observation<S> ob;
+      ob.dt = S(0.02);  // [s]
       ob.pose = x.pose;
       const auto out = c(ob, path, st);
       if (out.status == Status::goal_reached) {
@@ -269,6 +274,7 @@ TEMPLATE_TEST_CASE("HBZ rejects bad input with a safe command", "[hbz][bad-input
   const Hbz<SkidSteer<S>> c;
   typename Hbz<SkidSteer<S>>::State st;
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   o.pose.x = std::numeric_limits<S>::quiet_NaN();
   auto out = c(o, path, st);
   REQUIRE(out.status == Status::invalid_input);
@@ -277,9 +283,14 @@ TEMPLATE_TEST_CASE("HBZ rejects bad input with a safe command", "[hbz][bad-input
   o.dt = S(0);
   REQUIRE(c(o, path, st).status == Status::invalid_input);
   o = {};
+  o.dt = S(0.02);
   o.wheels = {true, std::numeric_limits<S>::infinity(), S(0)};
   REQUIRE(c(o, path, st).status == Status::invalid_input);
-  REQUIRE(c(Observation<S>{}, Polyline<S>{}, st).status == Status::empty_path);
+  // dt left unset (NaN by default) is invalid input, never a silent 0.02 s.
+  REQUIRE(c(Observation<S>{}, path, st).status == Status::invalid_input);
+  o = {};
+  o.dt = S(0.02);
+  REQUIRE(c(o, Polyline<S>{}, st).status == Status::empty_path);
   for (int which = 0; which < 6; ++which) {
     typename Hbz<SkidSteer<S>>::Params p;
     if (which == 0) p.gains.gamma = S(0);
@@ -348,6 +359,7 @@ Hbz<SkidSteer<double>>::Output step_at(const Hbz<SkidSteer<double>>& c, const Po
   st.target.on_path = path.id();
   st.omega_prev = w_prev;
   Observation<double> o;
+  o.dt = double(0.02);  // [s]
   o.pose = {q.x - behind * ct - left * sn, q.y - behind * sn + left * ct, wrap_angle(q.theta + dth)};
   o.dt = 0.02;
   return c(o, path, st);

@@ -133,6 +133,7 @@ TEMPLATE_TEST_CASE("Pure pursuit slows down and stops at the goal", "[control]",
   bool reached = false;
   for (int k = 0; k < 3000 && !reached; ++k) {
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = x.pose;
     const auto out = pp(o, path, st);
     if (out.status == Status::goal_reached) {
@@ -160,6 +161,7 @@ TEMPLATE_TEST_CASE("Pure pursuit rejects bad input with a safe command", "[contr
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const S inf = std::numeric_limits<S>::infinity();
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   o.steering = S(0.3);
   auto expect_safe = [&](const Observation<S>& obs, const Polyline<S>& pth, Status want) {
     const auto out = pp(obs, pth, st);
@@ -213,6 +215,7 @@ TEMPLATE_TEST_CASE("Pure pursuit commands are finite at exotic poses", "[control
   for (int i = 0; i < pathctl_test::count(500); ++i) {
     typename PurePursuit<SkidSteer<S>>::State st;
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = {rng.uniform<S>(-1e3, 1e3), rng.uniform<S>(-1e3, 1e3), rng.uniform<S>(-1e3, 1e3)};
     if (i % 3 == 0) o.pose = {S(0), S(0), S(0)};  // exactly on the crossing
     o.dt = rng.uniform<S>(S(1e-6), S(10));

@@ -57,6 +57,7 @@ TEMPLATE_TEST_CASE("SLPINL: V of eq. 4.52 does not increase on the nominal unicy
     const S dt = S(0.002);
     for (int k = 0; k < 3000; ++k) {
       Observation<S> o;
+      o.dt = S(0.02);  // [s]
       o.pose = x.pose;
       o.dt = dt;
       const auto out = c(o, circle, st);
@@ -81,6 +82,7 @@ TEMPLATE_TEST_CASE("SLPINL is finite at theta_e = delta and on SkidSteer", "[slp
     const S delta = -p.theta_a * std::tanh(p.k_delta * y);
     typename Slpinl<Unicycle<S>>::State st;
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = {S(1), y, delta};
     const auto out = c(o, path, st);
     REQUIRE(out.status == Status::ok);
@@ -138,6 +140,7 @@ TEMPLATE_TEST_CASE("PBR: sin(theta_e)/theta_e is finite at theta_e = 0 and the o
   // Exactly on the path and aligned: theta_e = 0 (NaN in the reference code).
   typename Pbr<SkidSteer<S>>::State st;
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   o.pose = {S(1), S(0), S(0)};
   auto out = c(o, line, st);
   REQUIRE(out.status == Status::ok);
@@ -151,6 +154,7 @@ TEMPLATE_TEST_CASE("PBR: sin(theta_e)/theta_e is finite at theta_e = 0 and the o
   // -0.5 m right of it. Change the estimate between two steps of the same
   // state: the command follows.
   Observation<S> ob;
+  ob.dt = S(0.02);  // [s]
   ob.pose = {S(2), S(0), S(0.3)};
   ob.wheels = {true, S(0), S(0)};
   typename Pbr<SkidSteer<S>>::State s2;
@@ -214,6 +218,7 @@ TEMPLATE_TEST_CASE("SLPINL drives reverse sub-paths and is finite at v = 0", "[s
   // At the goal the speed is 0: the law stays finite there.
   typename Slpinl<Unicycle<S>>::State st;
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   o.pose = {rev.back().x, rev.back().y, wrap_angle(rev.back().theta + pi<S>())};
   const auto out = Slpinl<Unicycle<S>>(m, p)(o, rev, st);
   REQUIRE(out.status == Status::goal_reached);

@@ -127,3 +127,41 @@ TEST_CASE("validate(): models, laws and the host message", "[validation]") {
   CHECK(out.status == Status::invalid_params);
   CHECK(out.command.v == 0.0);
 }
+
+// Issue 14.2: parameters that cannot be silently wrong.
+TEST_CASE("A command reduced by a model limit is flagged; dt has no silent default", "[issue14][limited]") {
+  const auto path = shapes::line<double>(20.0).value();
+  Observation<double> o;
+  o.pose = {0.0, 0.05, 0.0};
+  o.dt = 0.02;
+  // A Bicycle limited to 1.5 m/s asked for 8 m/s: driven at 1.5 with the flag.
+  PurePursuit<Bicycle<double>>::Params fast;
+  fast.cruise.speed = 8.0;
+  Bicycle<double>::Limits lim;
+  lim.max_speed = 1.5;
+  const Bicycle<double> car({0.5}, lim);
+  PurePursuit<Bicycle<double>>::State s1;
+  const auto a = PurePursuit<Bicycle<double>>(car, fast)(o, path, s1);
+  CHECK(a.status == Status::ok);
+  CHECK(a.diag.limited);
+  CHECK(a.command.v == Approx(1.5));
+  // Within the limits: not flagged.
+  PurePursuit<Bicycle<double>>::Params slow;
+  slow.cruise.speed = 1.0;
+  PurePursuit<Bicycle<double>>::State s2;
+  const auto b = PurePursuit<Bicycle<double>>(car, slow)(o, path, s2);
+  CHECK(b.status == Status::ok);
+  CHECK(!b.diag.limited);
+  // HBZ: v_max above the tread limit.
+  Hbz<SkidSteer<double>>::Params hp;
+  hp.v_max = 5.0;
+  const SkidSteer<double> skid(IcrParams<double>::grass());
+  Hbz<SkidSteer<double>>::State hs;
+  CHECK(Hbz<SkidSteer<double>>(skid, hp)(o, path, hs).diag.limited);
+  // Observation::dt left unset is invalid input, not 0.02 s.
+  Observation<double> unset;
+  unset.pose = o.pose;
+  CHECK(std::isnan(unset.dt));
+  PurePursuit<Bicycle<double>>::State s3;
+  CHECK(PurePursuit<Bicycle<double>>(car, slow)(unset, path, s3).status == Status::invalid_input);
+}

@@ -170,6 +170,7 @@ TEMPLATE_TEST_CASE("StaticPolyline: every controller drives the same commands on
     auto x = model.make_state(Pose2<S>{S(0.2), S(-0.3), S(-0.6)});
     for (int k = 0; k < 800; ++k) {
       Observation<S> o;
+      o.dt = S(0.02);  // [s]
       o.pose = x.pose;
       o.steering = steering_of(x);
       const auto oa = law(o, hp, a);

@@ -58,6 +58,7 @@ TEMPLATE_TEST_CASE("Eq. 3.10 on a path: curvature sum independent of the path's 
   d.remaining = a.length() - S(1);
   d.omega = S(0.5);
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   typename HeuristicSpeed<S>::State st;
   const S f = h(o, a, d, st);
   REQUIRE(f == Approx(std::exp(-(S(0.05) * S(3) + S(0.5) * S(0.5) + S(0.4) / d.remaining))).epsilon(1e-3));
@@ -67,6 +68,7 @@ TEMPLATE_TEST_CASE("Goal approach, speed limit, obstacle policy and composition"
   using S = TestType;
   const auto path = shapes::line<S>(S(10)).value();
   Observation<S> o;
+  o.dt = S(0.02);  // [s]
   Diagnostics<S> d;
   d.v = S(2);
   d.remaining = S(5);
@@ -113,6 +115,7 @@ TEMPLATE_TEST_CASE("WithSpeedPolicy scales every model's command and keeps its c
     typename Law::State s1;
     typename decltype(wrapped)::State s2;
     Observation<S> o;
+    o.dt = S(0.02);  // [s]
     o.pose = {S(0.1), S(0.1), S(0.1)};
     const auto a = law(o, path, s1);
     const auto b = wrapped(o, path, s2);

@@ -124,6 +124,7 @@ class AckermannPid {
     if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
       return detail::stop_at_goal(model_, x, out);
     }
+    detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
     // Prediction over the dead time with the current steering (flipped
     // frame when reversing: the robot seen backwards moves forwards with

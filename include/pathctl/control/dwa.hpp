@@ -164,6 +164,7 @@ class Dwa {
     }
     const PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
     st.segment = aim.segment;
+    detail::model_capped(p_.v_max, model_.max_speed(), out.diag);
     const S v_lim = std::min({p_.v_max, model_.max_speed(), p_.goal.limit(out.diag.remaining, p_.v_max)});
     const S w_lim = p_.omega_max;
     const S vc = p_.use_measured_velocity ? obs.twist.vx : st.v;

@@ -190,7 +190,7 @@ class Hbz {
 
     // Speed scheme (eq. 4.33) with V of the current errors and the turn
     // direction of the previous command; one refinement if w changes sign.
-    const S v_m = std::min(p_.v_max, model_.limits().max_tread_speed);
+    const S v_m = detail::model_capped(p_.v_max, model_.limits().max_tread_speed, out.diag);
     S c_speed = c;
     if (p_.speed_preview > S(0)) {
       const S ahead = v_m * p_.speed_preview;

@@ -175,7 +175,7 @@ class HbzDynamic {
     // Desired speed: eq. 4.33 through a first-order filter (v_d' exact).
     const detail::HbzTerms<S> now = detail::hbz_law<S, S>(p_.gains, icr.x_icr, e.x_e, e.y_e, e.th_e, c, dc, v, w);
     const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, now.u, p_.gains.sigma);
-    const S v_m = std::min(p_.v_max, model_.limits().max_tread_speed);
+    const S v_m = detail::model_capped(p_.v_max, model_.limits().max_tread_speed, out.diag);
     S v_target = hbz_speed(icr, v_m, lyap, p_.epsilon, w, c);
     v_target = std::min(v_target, p_.goal.limit(remaining, v_m));
     const S v_d_dot = (v_target - st.v_d) / p_.tau_d;

@@ -169,7 +169,7 @@ class HbzFollow {
     const S cos_g = std::max(std::cos(e.th_e), p_.cos_min);
     S v_x = (obs.target.speed - icr.x_icr * wp * std::sin(e.th_e) - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
             cos_g;
-    const S v_cap = std::min(hp.v_max, model_.max_speed());
+    const S v_cap = detail::model_capped(hp.v_max, model_.max_speed(), out.diag);
     v_x = clamp(v_x, S(0), v_cap);
     if (gap < p_.min_gap) v_x = S(0);
     // V_m for eq. 4.33 such that its small-error branch returns v_x.

@@ -275,6 +275,7 @@ class InputScaling {
     }
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
     // stays within the model's speed limit.
+    detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     S u1 = p_.cruise(model_.max_speed(), out.diag.remaining, c);
     u1 = std::min(u1, model_.max_speed() * std::abs(ct) / std::abs(g));
     const S k = p_.k;

@@ -154,7 +154,7 @@ class Ofc {
     S v = (p_.target_speed_feedforward || p_.mode == Mode::path ? object_speed : S(0));
     if (p_.mode == Mode::target) v += pid_dist().update(e_dist, -e_dist, obs.dt, st.dist);
     if (st.angle.fault || st.dist.fault) return detail::safe_output(model_, x, Status::numerical_error);
-    v = clamp(v, p_.allow_reverse ? -p_.max_speed : S(0), std::min(p_.max_speed, model_.max_speed()));
+    v = clamp(v, p_.allow_reverse ? -p_.max_speed : S(0), detail::model_capped(p_.max_speed, model_.max_speed(), out.diag));
     if constexpr (steered) {
       out.command = std::abs(v) > tiny<S>() ? model_.from_curvature(v, w / v, x) : model_.stop(x);
     } else {

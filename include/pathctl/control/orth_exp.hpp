@@ -139,6 +139,7 @@ class OrthExp {
       return detail::stop_at_goal(model_, x, out);
     }
     const S phi_c = std::atan(-p_.k * pr.lateral);  // eq. 3.2
+    detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
     const S sgn = fwd ? S(1) : S(-1);
     if constexpr (omni) {

@@ -337,6 +337,7 @@ class Pbr {
       return out;
     }
     const S v_lim = model_.max_speed();
+    detail::model_capped(p_.speed, v_lim, out.diag);
     S v = std::min(std::min(p_.speed, v_lim), p_.goal.limit(remaining, v_lim));
     S w = -p_.k1 * v * d * sinc(th_e) - p_.k2 * std::abs(v) * th_e;  // eq. 4.57
     if (p_.curvature_feedforward) w += v * pt.kappa;

@@ -144,6 +144,7 @@ class PotentialField {
     }
     const S heading_d = std::atan2(F.y, F.x);
     const S err = angle_diff(heading_d, obs.pose.theta);
+    detail::model_capped(p_.speed, model_.max_speed(), out.diag);
     S v = std::min({p_.speed, model_.max_speed(), p_.goal.limit(out.diag.remaining, p_.speed)});
     if constexpr (omni) {
       // Translate along F; keep the heading along the path.

@@ -106,6 +106,7 @@ class PurePursuit {
       return detail::stop_at_goal(model_, x, out);
     }
 
+    detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     S v = p_.cruise(model_.max_speed(), remaining, S(0));
     const S l = clamp(p_.lookahead_gain * detail::law_speed(p_.speed_source, obs, v), p_.lookahead_min,
                       p_.lookahead_max);

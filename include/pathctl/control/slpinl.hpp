@@ -121,7 +121,7 @@ class Slpinl {
       return detail::stop_at_goal(model_, x, out);
     }
     // Speed, eq. 4.54 (and the goal approach).
-    const S v_m = std::min(p_.v_max, model_.max_speed());
+    const S v_m = detail::model_capped(p_.v_max, model_.max_speed(), out.diag);
     S v = out.diag.lyapunov >= p_.epsilon ? v_m / S(2) : v_m / (S(1) + p_.b * std::abs(c));
     v = std::min(v, p_.goal.limit(remaining, v_m));
     // Law, eq. 4.53.

@@ -104,6 +104,7 @@ class Stanley {
     }
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const S theta_e = angle_diff(drive.theta, pa.theta);
+    detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     S v = p_.cruise(model_.max_speed(), out.diag.remaining, pa.kappa);
     const S v_law = detail::law_speed(p_.speed_source, obs, v);
     const S phi_drive = -p_.k_heading * theta_e - std::atan(p_.k * pa.lateral / (p_.k_soft + v_law));  // eq. 6.21

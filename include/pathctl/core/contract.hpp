@@ -13,6 +13,8 @@
 // ok and the model's safe command (stop, hold steering).
 #pragma once
 
+#include <limits>
+
 #include <cmath>
 
 #include "pathctl/core/angles.hpp"
@@ -56,7 +58,10 @@ struct Observation {
   Pose2<S> pose{};    ///< measured pose of the model's reference point [m, m, rad]
   Twist2<S> twist{};  ///< measured body twist [m/s, m/s, rad/s]
   S steering{0};      ///< measured front steering angle, car-like models [rad]
-  S dt{S(0.02)};      ///< time since the previous call [s], > 0
+  /// Time since the previous call [s], in [dt_min(), dt_max()]. No usable
+  /// default: left unset (NaN) every step returns Status::invalid_input, so
+  /// a loop that forgets it cannot run on a silent 0.02 s.
+  S dt{std::numeric_limits<S>::quiet_NaN()};
   ObstacleObservation<S> obstacle{};  ///< nearest obstacle, if any
   TargetObservation<S> target{};      ///< followed target, if any
   WheelObservation<S> wheels{};       ///< measured wheel/tread speeds, if any
@@ -89,6 +94,13 @@ struct Diagnostics {
   S v{0};          ///< commanded forward speed of the reference point [m/s]
   S omega{0};      ///< commanded yaw rate [rad/s]
   bool reacquired{false};  ///< the projection fell back to a global search
+  /// A model limit reduced this step's command: the law's desired speed is
+  /// above the model's speed limit, or saturate() changed the command (a
+  /// speed, steering, yaw-rate or tread limit). The status stays what it
+  /// is (ok): this flag is how the caller sees that the robot is asked for
+  /// less than the parameters say (for example a cruise speed of 8 m/s on a
+  /// model limited to 1.5 m/s).
+  bool limited{false};
 };
 
 /// Result of a control step: the model's native command, a Status and
@@ -213,10 +225,29 @@ inline bool command_finite(const Command& c) noexcept {
 template <class Model, class S = typename Model::Scalar>
 inline void finalize(const Model& model, const typename Model::State& x,
                      Output<typename Model::Command, S>& out) noexcept {
+  const typename Model::Command wanted = out.command;
   out.command = model.saturate(out.command, x);
+  {
+    const auto a = wanted.to_array();
+    const auto b = out.command.to_array();
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (std::abs(a[k] - b[k]) > S(1e-6) * (S(1) + std::abs(a[k]))) out.diag.limited = true;
+    }
+  }
   if (!command_finite(out.command) || !diagnostics_finite(out.diag)) {
     out = safe_output(model, x, Status::numerical_error);
   }
+}
+
+/// `want` capped at the model's `limit`, with d.limited set when the limit
+/// is the smaller (the law's parameters ask for more than the model allows).
+template <class S>
+inline S model_capped(S want, S limit, Diagnostics<S>& d) noexcept {
+  if (want > limit) {
+    d.limited = true;
+    return limit;
+  }
+  return want;
 }
 
 /// The checks every law makes before it computes anything, in this order:
