@@ -20,6 +20,7 @@
 
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
+#include "pathctl/model/presets.hpp"
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/model/unicycle.hpp"
 

@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "pathctl/model/presets.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
 #include "pathctl/model/skid_steer.hpp"
@@ -70,17 +71,14 @@ struct Scenario {
 
 namespace robots {
 
-/// Robotnik Summit XL (section 4.9.1): skid-steered, 50 kg, tread limit
-/// 3 m/s (the thesis: "can theoretically reach 3 m/s ... practical maximum
-/// 2.5 m/s"). Footprint 0.72 m x 0.61 m (manufacturer's outer dimensions).
-/// Tread acceleration limit 4 m/s^2 (chosen: reaches 2.5 m/s in 0.6 s).
-template <class S>
-SkidSteer<S> summit_xl(const IcrParams<S>& terrain) {
-  typename SkidSteer<S>::Limits l;
-  l.max_tread_speed = S(3.0);
-  l.max_accel = S(4.0);
-  return SkidSteer<S>(terrain, l);
-}
+// The named robots live in pathctl/model/presets.hpp (firmware-safe); the
+// simulator's scenarios use them under these names.
+using presets::arnie;
+using presets::gloin;
+using presets::rmp440;
+using presets::summit_xl;
+
+/// The Summit XL's footprint: 0.72 m x 0.61 m (manufacturer's outer dimensions).
 template <class S>
 Footprint<S> summit_xl_footprint() {
   Footprint<S> f;
@@ -88,17 +86,7 @@ Footprint<S> summit_xl_footprint() {
   f.width = S(0.61);
   return f;
 }
-
-/// Segway RMP 440 (section 4.9.2): skid-steered, 150 kg, up to about 8 m/s,
-/// ICR eq. 4.62. Footprint 1.12 m x 0.76 m (manufacturer's outer
-/// dimensions). Tread acceleration limit 3 m/s^2 (chosen for a 150 kg robot).
-template <class S>
-SkidSteer<S> rmp440(const IcrParams<S>& terrain = IcrParams<S>::rmp440()) {
-  typename SkidSteer<S>::Limits l;
-  l.max_tread_speed = S(8.0);
-  l.max_accel = S(3.0);
-  return SkidSteer<S>(terrain, l);
-}
+/// The RMP 440's footprint: 1.12 m x 0.76 m (manufacturer's outer dimensions).
 template <class S>
 Footprint<S> rmp440_footprint() {
   Footprint<S> f;
@@ -106,24 +94,8 @@ Footprint<S> rmp440_footprint() {
   f.width = S(0.76);
   return f;
 }
-
-/// Gloin, the reconfigurable Ackermann / bi-steerable lab robot of chapter 3.
-/// The thesis gives no dimensions; these are chosen for a small lab car:
-/// wheelbase 0.36 m, 0.5 m x 0.32 m footprint, steering limit 0.42 rad
-/// (24 deg), steering rate 1.2 rad/s, top speed 1.0 m/s (the experiments ran
-/// at 0.6-0.8 m/s).
-template <class Model>
-Model gloin() {
-  using S = typename Model::Scalar;
-  typename Model::Params p;
-  p.wheelbase = S(0.36);
-  typename Model::Limits l;
-  l.max_speed = S(1.0);
-  l.max_steer = S(0.42);
-  l.max_steer_rate = S(1.2);
-  l.max_accel = S(1.0);
-  return Model(p, l);
-}
+/// Gloin's footprint: 0.5 m x 0.32 m, centred 0.18 m ahead of the rear axle
+/// when the rear axle is the reference point.
 template <class S>
 Footprint<S> gloin_footprint(bool rear_axle_reference) {
   Footprint<S> f;
@@ -132,17 +104,7 @@ Footprint<S> gloin_footprint(bool rear_axle_reference) {
   f.center_offset = rear_axle_reference ? S(0.18) : S(0);
   return f;
 }
-
-/// Arnie, the omnidirectional RoboCup-based robot of chapter 3 (Li 2009):
-/// about 0.5 m across; top speed 2.0 m/s (the thesis reached 1.73 m/s).
-template <class S>
-Omni<S> arnie() {
-  typename Omni<S>::Limits l;
-  l.max_speed = S(2.0);
-  l.max_omega = S(3.0);
-  l.max_accel = S(2.5);
-  return Omni<S>({}, l);
-}
+/// Arnie's footprint: 0.5 m x 0.5 m.
 template <class S>
 Footprint<S> arnie_footprint() {
   Footprint<S> f;
