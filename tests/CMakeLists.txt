@@ -12,7 +12,7 @@ function(pathctl_add_test name)
 endfunction()
 
 pathctl_add_test(test_core core/test_core.cpp)
-pathctl_add_test(test_validation core/test_validation.cpp)
+pathctl_add_test(test_validation core/test_validation.cpp core/test_validation_rules.cpp)
 pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp)
 pathctl_add_test(test_static_polyline path/test_static_polyline.cpp)
 pathctl_add_test(test_float_shape_math path/test_float_shape_math.cpp)
