@@ -180,6 +180,27 @@ bool check_law(Platform& pf, const char* name, const pathctl::Validation& v) {
 /// The reference path, in static storage (no heap).
 inline Path g_path;
 
+/// One trial: check the law, run it with the stack painted, print its
+/// figures and its stack high-water mark. Returns 1 on a failure (invalid
+/// law, missed goal, NaN), else 0.
+template <class Law, class Model, class Platform>
+int trial(Platform& pf, const char* name, const Law& law, const Model& truth, const pathctl::Pose2<float>& start) {
+  if (!check_law(pf, name, law.validation())) return 1;
+  pf.stack_paint();
+  const Figures f = run(law, truth, g_path, start, 0.02f, 4000, pf);
+  const std::uint32_t stack = pf.stack_used();
+  report(pf, name, f);
+  char line[96];
+  char* p = append_str(line, "stack law=");
+  p = append_str(p, name);
+  p = append_str(p, " bytes=");
+  p = append_int(p, stack);
+  append_str(p, "\n");
+  pf.write(line);
+  return (f.goal != 1 || f.nan != 0) ? 1 : 0;
+}
+
+
 /// The whole program: build the lemniscate into static storage, then run
 /// Hbz<SkidSteer<float>> and PurePursuit<Bicycle<float>> around it at 50 Hz.
 /// Returns 0 when both laws reach the goal without NaN.
@@ -204,7 +225,6 @@ int main_loop(Platform& pf) {
   append_str(p, "\n");
   pf.write(line);
 
-  const float dt = 0.02f;
   int failures = 0;
   {
     // Summit XL on grass (eq. 4.59) as the controller's model; the plant's
@@ -217,16 +237,7 @@ int main_loop(Platform& pf) {
     Hbz<SkidSteer<float>>::Params hp;
     hp.v_max = 1.5f;
     const Hbz<SkidSteer<float>> law(model, hp);
-    if (!check_law(pf, "hbz_skid_steer", law.validation())) return 1;
-    pf.stack_paint();
-    const Figures f = run(law, truth, g_path, Pose2<float>{0.0f, 0.1f, -0.785f}, dt, 4000, pf);
-    const std::uint32_t stack = pf.stack_used();
-    report(pf, "hbz_skid_steer", f);
-    p = append_str(line, "stack law=hbz_skid_steer bytes=");
-    p = append_int(p, stack);
-    append_str(p, "\n");
-    pf.write(line);
-    failures += (f.goal != 1 || f.nan != 0) ? 1 : 0;
+    failures += trial(pf, "hbz_skid_steer", law, truth, Pose2<float>{0.0f, 0.1f, -0.785f});
   }
   {
     Bicycle<float>::Limits lim;
@@ -235,16 +246,7 @@ int main_loop(Platform& pf) {
     PurePursuit<Bicycle<float>>::Params pp;
     pp.cruise.speed = 1.5f;
     const PurePursuit<Bicycle<float>> law(car, pp);
-    if (!check_law(pf, "pure_pursuit_bicycle", law.validation())) return 1;
-    pf.stack_paint();
-    const Figures f = run(law, car, g_path, Pose2<float>{0.0f, -0.1f, -0.785f}, dt, 4000, pf);
-    const std::uint32_t stack = pf.stack_used();
-    report(pf, "pure_pursuit_bicycle", f);
-    p = append_str(line, "stack law=pure_pursuit_bicycle bytes=");
-    p = append_int(p, stack);
-    append_str(p, "\n");
-    pf.write(line);
-    failures += (f.goal != 1 || f.nan != 0) ? 1 : 0;
+    failures += trial(pf, "pure_pursuit_bicycle", law, car, Pose2<float>{0.0f, -0.1f, -0.785f});
   }
   pf.write(failures == 0 ? "result ok\n" : "result FAILED\n");
   return failures == 0 ? 0 : 1;

@@ -51,14 +51,14 @@ TEMPLATE_TEST_CASE("validate(): each Params names the broken field", "[validatio
   expect_field<Footprint<S>>([&](auto& p) { p.width = S(0); }, "width");
 
   using HbzP = typename Hbz<SkidSteer<S>>::Params;
-  expect_field<HbzP>([&](auto& p) { p.gains.zeta = S(0); }, "gains.zeta");
-  expect_field<HbzP>([&](auto& p) { p.gains.theta_a = S(2); }, "gains.theta_a");
+  expect_field<HbzP>([&](auto& p) { p.gains.zeta = S(0); }, "zeta", "gains");
+  expect_field<HbzP>([&](auto& p) { p.gains.theta_a = S(2); }, "theta_a", "gains");
   expect_field<HbzP>([&](auto& p) { p.omega_margin = S(1.5); }, "omega_margin");
   expect_field<HbzP>([&](auto& p) { p.goal.tolerance = nan; }, "tolerance", "goal");
   expect_field<typename HbzDynamic<SkidSteer<S>>::Params>([&](auto& p) { p.tau_d = S(0); }, "tau_d");
   expect_field<typename HbzFollow<SkidSteer<S>>::Params>([&](auto& p) { p.min_gap = p.distance; }, "min_gap");
   expect_field<typename HbzFollow<SkidSteer<S>>::Params>([&](auto& p) { p.hbz.gains.gamma = S(-1); },
-                                                         "gains.gamma", "hbz");
+                                                         "gamma", "hbz", "gains");
   expect_field<typename Slpinl<SkidSteer<S>>::Params>([&](auto& p) { p.k_delta = nan; }, "k_delta");
   expect_field<typename Pbr<SkidSteer<S>>::Params>([&](auto& p) { p.k2 = S(0); }, "k2");
   expect_field<typename Pbr<SkidSteer<S>>::Params>([&](auto& p) { p.ekf.r_xy = S(0); }, "r_xy", "ekf");

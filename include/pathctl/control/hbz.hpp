@@ -113,13 +113,7 @@ class Hbz {
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
       return detail::Validator("Hbz::Params")
-          .positive("gains.gamma", gains.gamma)
-          .positive("gains.zeta", gains.zeta)
-          .positive("gains.sigma", gains.sigma)
-          .that(is_finite(gains.theta_a) && gains.theta_a > S(0) && gains.theta_a < pi<S>() / S(2), "gains.theta_a", gains.theta_a, "in (0, pi/2)")
-          .positive("gains.k_psi", gains.k_psi)
-          .positive("gains.delta", gains.delta)
-          .that(is_finite(gains.u_max) && gains.u_max > S(0) && gains.u_max < pi<S>() / S(2), "gains.u_max", gains.u_max, "in (0, pi/2)")
+          .sub("gains", gains.validate())
           .positive("v_max", v_max)
           .positive("epsilon", epsilon)
           .nonnegative("speed_preview", speed_preview)

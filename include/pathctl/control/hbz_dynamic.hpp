@@ -85,13 +85,7 @@ class HbzDynamic {
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
       return detail::Validator("HbzDynamic::Params")
-          .positive("gains.gamma", gains.gamma)
-          .positive("gains.zeta", gains.zeta)
-          .positive("gains.sigma", gains.sigma)
-          .that(is_finite(gains.theta_a) && gains.theta_a > S(0) && gains.theta_a < pi<S>() / S(2), "gains.theta_a", gains.theta_a, "in (0, pi/2)")
-          .positive("gains.k_psi", gains.k_psi)
-          .positive("gains.delta", gains.delta)
-          .that(is_finite(gains.u_max) && gains.u_max > S(0) && gains.u_max < pi<S>() / S(2), "gains.u_max", gains.u_max, "in (0, pi/2)")
+          .sub("gains", gains.validate())
           .positive("k_eps", k_eps)
           .positive("k_v", k_v)
           .positive("tau_d", tau_d)

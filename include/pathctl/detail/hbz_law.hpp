@@ -43,6 +43,7 @@
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/core/validation.hpp"
 #include "pathctl/detail/jet.hpp"
 
 namespace pathctl {
@@ -59,6 +60,19 @@ struct HbzGains {
   bool crab_compensation{true};  ///< add the steady-state crab angle atan(x_icr c) to psi
   S delta{S(0.005)};      ///< width of the smooth sign near u = 0 [-]
   S u_max{S(1.5)};        ///< u is clamped to this for cos u in F [rad]
+
+  /// Field-by-field check: the first gain out of its documented range.
+  Validation validate() const noexcept {
+    return Validator("HbzGains")
+        .positive("gamma", gamma)
+        .positive("zeta", zeta)
+        .positive("sigma", sigma)
+        .that(is_finite(theta_a) && theta_a > S(0) && theta_a < pi<S>() / S(2), "theta_a", theta_a, "in (0, pi/2)")
+        .positive("k_psi", k_psi)
+        .positive("delta", delta)
+        .that(is_finite(u_max) && u_max > S(0) && u_max < pi<S>() / S(2), "u_max", u_max, "in (0, pi/2)")
+        .result();
+  }
 };
 
 /// Result of evaluating the law.
