@@ -21,7 +21,7 @@ static void BM_CarStep(benchmark::State& state) {
   auto x = m.make_state({q.x, q.y, q.theta});
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.steering = steering_of(x);
     const auto out = c(o, path, st);

@@ -59,7 +59,7 @@ static void BM_PurePursuitStep(benchmark::State& state) {
   auto x = m.make_state({0.1, -0.1, -0.7});
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.steering = steering_of(x);
     const auto out = pp(o, path, st);

@@ -49,7 +49,7 @@ static void run(benchmark::State& state, const Controller& c, bool with_obstacle
   double t = 0;
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.steering = steering_of(x);
     o.target = {true, {x.pose.x + 2 * std::cos(t), x.pose.y + 2 * std::sin(t), 0}, 0.5};

@@ -105,7 +105,7 @@ static void BM_PlannedHbzStep(benchmark::State& state) {
   auto x = m.make_state({q0.x, q0.y, q0.theta});
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.twist = {1.5, 0, 0};
     o.obstacles = &obstacles(2000);
@@ -188,7 +188,7 @@ static void BM_PlannedHbzStepLaps(benchmark::State& state) {
   SkidSteer<double>::Command last = m.stop(x);
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.obstacles = &set;

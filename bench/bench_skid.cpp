@@ -26,7 +26,7 @@ static void run_steps(benchmark::State& state, const Controller& c) {
   auto x = m.make_state({0.05, -0.05, -0.75});
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, {1.0, 1.0});
     o.wheels = {true, 1.0, 1.0};
@@ -61,7 +61,7 @@ static void BM_HbzFollowStep(benchmark::State& state) {
   double s_t = 3.5;
   for (auto _ : state) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     const auto q = path.at(s_t);
     o.target = {true, {q.x, q.y, q.theta}, 1.0};

@@ -152,7 +152,6 @@ TEMPLATE_TEST_CASE("PlannedFollower allocates nothing after its first call, even
     long allocs = 0;
     for (int k = 0; k < 200; ++k) {
       Observation<S> o;
-      o.dt = S(0.02);  // [s]
       o.pose = x.pose;
       o.obstacles = &set;
       o.dt = k < 3 ? S(0) : S(0.02);  // three rejected calls first

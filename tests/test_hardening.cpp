@@ -22,7 +22,6 @@ typename C::Output one_step(const C& c, const M& m, const Polyline<double>& path
                             double dt = 0.02) {
   typename C::State st{};
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
   o.pose = pose;
   o.dt = dt;
   (void)m;
@@ -75,7 +74,6 @@ TEST_CASE("dt outside the documented range is rejected before any state changes"
   for (double bad : {std::numeric_limits<double>::denorm_min(), 1e-300, 1e-6, 10.5, 1e9, kNaN, 0.0, -0.02}) {
     AckermannPid<Bicycle<double>>::State st{};
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = {0, 0.5, 0};
     o.dt = 0.02;
     (void)c(o, path, st);
@@ -91,7 +89,6 @@ TEST_CASE("dt outside the documented range is rejected before any state changes"
   for (double good : {1e-5, 0.001, 0.02, 1.0, 10.0}) {
     AckermannPid<Bicycle<double>>::State st{};
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = {0, 0.5, 0};
     o.dt = good;
     INFO("dt = " << good);
@@ -113,7 +110,6 @@ TEST_CASE("One denormal dt does not poison AckermannPid's filter (issue 15.2)", 
   int full_lock_ok = 0;
   for (int k = 0; k < 600; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.steering = x.steer;
     o.dt = k == 50 ? std::numeric_limits<double>::denorm_min() : 0.02;
@@ -172,7 +168,6 @@ TEST_CASE("HbzDynamic: one huge dt does not leave a wild desired speed (issue 22
     double s = 0;
     for (int k = 0; k < 400; ++k) {
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
       o.pose = x.pose;
       o.twist = m.body_twist(x, st.started ? m.from_body(st.v_cmd, st.w_cmd, x) : m.stop(x));
       o.dt = k == 20 ? bad_dt : 0.02;
@@ -269,7 +264,7 @@ TEST_CASE("A measured twist far beyond the model's limit is a sensor fault", "[h
   const auto path = shapes::line<double>(10.0).value();
   for (double v : {1e308, 1e12, -1e6}) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = {0, 0.2, 0};
     o.twist = {v, 0, 0};
     Hbz<SkidSteer<double>>::State st{};
@@ -288,7 +283,7 @@ TEST_CASE("A measured twist far beyond the model's limit is a sensor fault", "[h
   const PF pf(LocalPlanner<SkidSteer<double>>({}, m), Hbz<SkidSteer<double>>(m, {}));
   PF::State st{};
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   o.pose = {0, 0.2, 0};
   o.twist = {1e308, 0, 0};
   o.obstacles = &obs;
@@ -357,7 +352,6 @@ TEST_CASE("A State reused on another path resets itself (issue 15.8)", "[hardeni
   auto x = m.make_state({0, 0, 0});
   for (int k = 0; k < 600; ++k) {  // drive 20-odd metres along the long path
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.dt = 0.02;
     const auto out = c(o, long_path, st);
@@ -370,7 +364,6 @@ TEST_CASE("A State reused on another path resets itself (issue 15.8)", "[hardeni
   so.origin = {x.pose.x, x.pose.y, x.pose.theta + 1.5707963};
   const auto short_path = shapes::line<double>(2.5, so).value();
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
   o.pose = x.pose;
   o.dt = 0.02;
   const auto out = c(o, short_path, st);
@@ -469,7 +462,7 @@ TEST_CASE("A speed policy with invalid parameters gives the model's safe stop (f
   REQUIRE_FALSE(c.valid());
   decltype(c)::State st{};
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   o.pose = {0, 1.0, 0.3};
   o.steering = 0.2;
   const auto out = c(o, path, st);
@@ -488,7 +481,6 @@ void poisoned_state_recovers(const C& c, const M& m, const Polyline<double>& pat
   typename M::Command last = m.stop(x);
   for (int k = 0; k < 5; ++k) {  // a few good steps first
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.dt = 0.02;
@@ -500,7 +492,6 @@ void poisoned_state_recovers(const C& c, const M& m, const Polyline<double>& pat
   int operational_after = 0, bad_outputs = 0;
   for (int k = 0; k < 5; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.dt = 0.02;

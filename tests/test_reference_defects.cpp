@@ -33,7 +33,7 @@ TEST_CASE("Defect: SLPINL (sin th_e - sin delta) / (th_e - delta) was NaN at th_
   const Slpinl<Unicycle<double>> c;
   Slpinl<Unicycle<double>>::State st;
   Observation<double> o;  // on the path, aligned: y_e = 0, delta = 0 = th_e
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   const auto out = c(o, path, st);
   REQUIRE(out.status == Status::ok);
   REQUIRE(std::isfinite(out.command.omega));
@@ -46,7 +46,7 @@ TEST_CASE("Defect: PBR sin(th_e) / th_e was NaN at th_e = 0", "[defect][pbr]") {
   const Pbr<SkidSteer<double>> c;
   Pbr<SkidSteer<double>>::State st;
   Observation<double> o;  // aligned with the path: th_e = 0
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   const auto out = c(o, path, st);
   REQUIRE(std::isfinite(out.command.left));
   REQUIRE(std::isfinite(out.command.right));
@@ -71,7 +71,7 @@ TEST_CASE("Defect: PBR's path offset was frozen at its first estimate", "[defect
   TreadSpeeds<double> applied{};
   for (int k = 0; k < 6000; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.wheels = {true, applied.left, applied.right};
     const auto out = c(o, path, st);

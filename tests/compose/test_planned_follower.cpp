@@ -39,7 +39,7 @@ TEST_CASE("PlannedFollower bad input and a boxed-in robot give a stop with a cle
   const auto path = shapes::line<double>(10.0).value();
   C::State st;
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   o.pose = {std::numeric_limits<double>::quiet_NaN(), 0, 0};
   auto out = c(o, path, st);
   REQUIRE(out.status == Status::invalid_input);
@@ -101,7 +101,7 @@ TEST_CASE("TargetFollower keeps the following distance behind a moving target ar
   for (int k = 0; k < 1500; ++k) {
     const double t = 0.02 * k;
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.obstacles = &set;
@@ -119,14 +119,14 @@ TEST_CASE("TargetFollower keeps the following distance behind a moving target ar
   // Target lost: the robot drives to the end of the last global path and stops.
   for (int k = 0; k < 500; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.obstacles = &set;
     const auto out = tf(o, st);
     x = m.integrate(x, out.command, 0.02);
   }
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   o.pose = x.pose;
   const auto out = tf(o, st);
   REQUIRE(out.command.left == Approx(0).margin(1e-9));

@@ -98,7 +98,7 @@ void check_chained_form(const Model& model, bool car, double K, std::uint64_t sa
       path.truth.kappa = path.kappa(x.s);
       path.truth.dkappa = path.dkappa(x.s);
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.pose = {0, 0, wrap_angle(path.heading(x.s) + x.th)};
       o.steering = x.phi;
       const auto out = c(o, path, st);
@@ -175,7 +175,6 @@ IsRun run_input_scaling(const InputScaling<Model>& law, const Model& m, const Po
   const double sgn = direction_sign<double>(path.direction());
   for (int k = 0; k < 20000; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = x.pose;
     o.twist = m.body_twist(x, last);
     o.steering = steering_of(x);
@@ -215,7 +214,7 @@ TEST_CASE("InputScaling: a steering inside the model's range is never singular",
   const PathPoint<double> s0 = oval.at(0.0);
   // The reported state: measured steering 1.53 rad, on the path.
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
+  o.dt = 0.02;  // [s]
   o.pose = {s0.x, s0.y + 0.1, s0.theta};
   o.steering = 1.53;
   InputScaling<Bicycle<double>>::State st;
@@ -426,7 +425,7 @@ TEST_CASE("AckermannPid advances waypoints and handles the path end", "[ackerman
   bool goal = false;
   for (int k = 0; k < 2000 && !goal; ++k) {
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.steering = x.steer;
     const auto out = c(o, path, st);
@@ -511,7 +510,6 @@ TEST_CASE("Stanley and PurePursuit use the measured speed in their equations (is
   auto steer_at = [&](const auto& law, double vx, Pose2<double> pose = {0, 5, 0.349}) {
     typename std::decay_t<decltype(law)>::State st{};
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = pose;
     o.twist = {vx, 0, 0};
     o.dt = 0.1;

@@ -54,7 +54,7 @@ TEST_CASE("OrthExp omni heading modes", "[orth_exp]") {
     auto x = m.make_state({0, 0.5, -0.5});
     for (int k = 0; k < 300; ++k) {
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.pose = x.pose;
       x = m.integrate(x, c(o, line, st).command, o.dt);
     }
@@ -81,7 +81,7 @@ TEST_CASE("Ofc keeps its goal offset to a target moving on a circle", "[ofc][clo
       const double t = 0.02 * k;
       const double a = w * t;
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.pose = x.pose;
       o.target = {true, {R * std::cos(a), R * std::sin(a), a + (w > 0 ? 1.5708 : -1.5708)}, R * std::abs(w)};
       const Polyline<double> none;
@@ -157,7 +157,7 @@ TEST_CASE("Dwa and PotentialField never exceed the braking-distance speed", "[dw
     auto xp = xd;
     for (int k = 0; k < 600; ++k) {
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.obstacles = &set;
       o.pose = xd.pose;
       const auto a = dwa(o, path, ds);
@@ -205,7 +205,7 @@ TEST_CASE("Dwa chooses the best admissible sample of eq. 5.14 (brute force), gri
       st.w = rng.uniform(-1.0, 1.0);
       const D::State before = st;
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.obstacles = &set;
       o.pose = {rng.uniform(0.0, 6.0), rng.uniform(-0.5, 0.5), rng.uniform(-0.4, 0.4)};
       const auto out = dwa(o, path, st);
@@ -292,7 +292,7 @@ TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dw
     double closest = 1e9;
     for (int k = 0; k < 4000 && !goal; ++k) {
       Observation<double> o;
-      o.dt = double(0.02);  // [s]
+      o.dt = 0.02;  // [s]
       o.pose = x.pose;
       o.obstacles = &set;
       const auto out = which == 0 ? Dwa<Unicycle<double>>(m, dp)(o, path, ds) : PotentialField<Unicycle<double>>(m, pp)(o, path, ps);
@@ -309,7 +309,7 @@ TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dw
 TEST_CASE("Generic laws reject bad input", "[generic][bad-input]") {
   const auto path = shapes::line<double>(5).value();
   Observation<double> bad;
-  bad.dt = double(0.02);  // [s]
+  bad.dt = 0.02;  // [s]
   bad.pose.y = std::numeric_limits<double>::infinity();
   OrthExp<Bicycle<double>>::State s1;
   REQUIRE(OrthExp<Bicycle<double>>{}(bad, path, s1).status == Status::invalid_input);
@@ -336,7 +336,7 @@ TEST_CASE("Generic laws reject bad input", "[generic][bad-input]") {
       if (std::max(std::abs(i), std::abs(j)) == 20) wall.add({0.02 * i, 0.02 * j});
   wall.build();
   Observation<double> boxed;
-  boxed.dt = double(0.02);  // [s]
+  boxed.dt = 0.02;  // [s]
   boxed.obstacles = &wall;
   Dwa<Unicycle<double>>::State s5;
   const auto out = Dwa<Unicycle<double>>{}(boxed, path, s5);

@@ -74,7 +74,6 @@ TEMPLATE_TEST_CASE("HBZ: V does not increase (eq. 4.16) on the nominal model", "
         S worst_rise = 0;
         for (int k = 0; k < 2500; ++k) {
           Observation<S> o;
-          o.dt = S(0.02);  // [s]
           o.pose = x.pose;
           o.dt = dt;
           const auto out = c(o, *path, st);
@@ -359,7 +358,6 @@ Hbz<SkidSteer<double>>::Output step_at(const Hbz<SkidSteer<double>>& c, const Po
   st.target.on_path = path.id();
   st.omega_prev = w_prev;
   Observation<double> o;
-  o.dt = double(0.02);  // [s]
   o.pose = {q.x - behind * ct - left * sn, q.y - behind * sn + left * ct, wrap_angle(q.theta + dth)};
   o.dt = 0.02;
   return c(o, path, st);

@@ -32,7 +32,6 @@ struct AccelPlant {
   }
   Observation<S> observe(S dt) const {
     Observation<S> o;
-    o.dt = S(0.02);  // [s]
     o.pose = pose;
     o.twist = {v, -icr.x_icr * w, w};
     o.dt = dt;
@@ -202,7 +201,7 @@ TEST_CASE("HbzFollow: guarded cos(theta_e) and the obstacle factor", "[hbz_follo
   for (double th : {1.5707963267948966, -1.5707963267948966, 1.57, 3.0}) {
     HbzFollow<SkidSteer<double>>::State st;
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.pose = {0, 0, th};
     o.target = {true, {10, 0, 0}, 2.0};
     const auto out = c(o, path, st);
@@ -214,7 +213,7 @@ TEST_CASE("HbzFollow: guarded cos(theta_e) and the obstacle factor", "[hbz_follo
   auto speed_with = [&](ObstacleObservation<double> ob) {
     HbzFollow<SkidSteer<double>>::State st;
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
+    o.dt = 0.02;  // [s]
     o.target = {true, {8, 0, 0}, 1.5};
     o.obstacle = ob;
     return c(o, path, st).diag.v;

@@ -85,7 +85,6 @@ TEST_CASE("Pbr: the foot point on the offset path and w are exact (brute force)"
     const double dth = k == 0 ? 0.0 : rng.uniform(-0.6, 0.6);
     const PathPoint<double> on = path.at(s);
     Observation<double> o;
-    o.dt = double(0.02);  // [s]
     o.pose = {on.x - std::sin(on.theta) * lat, on.y + std::cos(on.theta) * lat, wrap_angle(on.theta + dth)};
     o.dt = 0.02;
     Pbr<SkidSteer<double>>::State st;

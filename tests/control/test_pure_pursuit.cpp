@@ -215,7 +215,6 @@ TEMPLATE_TEST_CASE("Pure pursuit commands are finite at exotic poses", "[control
   for (int i = 0; i < pathctl_test::count(500); ++i) {
     typename PurePursuit<SkidSteer<S>>::State st;
     Observation<S> o;
-    o.dt = S(0.02);  // [s]
     o.pose = {rng.uniform<S>(-1e3, 1e3), rng.uniform<S>(-1e3, 1e3), rng.uniform<S>(-1e3, 1e3)};
     if (i % 3 == 0) o.pose = {S(0), S(0), S(0)};  // exactly on the crossing
     o.dt = rng.uniform<S>(S(1e-6), S(10));

@@ -57,7 +57,6 @@ TEMPLATE_TEST_CASE("SLPINL: V of eq. 4.52 does not increase on the nominal unicy
     const S dt = S(0.002);
     for (int k = 0; k < 3000; ++k) {
       Observation<S> o;
-      o.dt = S(0.02);  // [s]
       o.pose = x.pose;
       o.dt = dt;
       const auto out = c(o, circle, st);

@@ -21,7 +21,7 @@ int main() {
   double max_error = 0.0;
   for (int k = 0; k < 5000; ++k) {
     Observation<double> obs;
-    obs.dt = double(0.02);  // [s]
+    obs.dt = 0.02;  // [s]
     obs.pose = x.pose;
     obs.steering = x.steer;
     const auto out = controller(obs, *path, state);

@@ -318,8 +318,6 @@ class Pbr {
     st.s_offset = foot.s;
     st.foot_valid = true;
     st.foot_path = detail::path_id(path);
-    PathPoint<S> pt{};
-    pt.kappa = foot.kappa;
     const Vec2<S> tan = foot.tangent;
     const S th_t = tan.squared_norm() > tiny<S>() ? std::atan2(tan.y, tan.x) : foot.theta;
     const Vec2<S> r = P - foot.point;
@@ -340,7 +338,7 @@ class Pbr {
     detail::model_capped(p_.speed, v_lim, out.diag);
     S v = std::min(std::min(p_.speed, v_lim), p_.goal.limit(remaining, v_lim));
     S w = -p_.k1 * v * d * sinc(th_e) - p_.k2 * std::abs(v) * th_e;  // eq. 4.57
-    if (p_.curvature_feedforward) w += v * pt.kappa;
+    if (p_.curvature_feedforward) w += v * foot.kappa;
     w = clamp(w, -p_.max_omega, p_.max_omega);
     // Body speed of Q from the virtual drive's speed: v_x = v_P + q_y w.
     const S vx = v + q.y * w;
