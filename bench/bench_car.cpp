@@ -14,7 +14,7 @@ BENCHMARK(BM_BaselineKernel);
 template <class Controller, class Model>
 static void BM_CarStep(benchmark::State& state) {
   static const Polyline<double> path = shapes::lemniscate<double>(40.0, 30).value();
-  const Model m;
+  const Model m = presets::lab<Model>();
   const Controller c(m, {});
   typename Controller::State st;
   const auto q = path.at(2.0);

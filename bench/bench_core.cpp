@@ -53,7 +53,7 @@ BENCHMARK(BM_ProjectionMoving)->Arg(1000)->Arg(10000)->Arg(100000);
 template <class Model>
 static void BM_PurePursuitStep(benchmark::State& state) {
   const Polyline<double> path = path_with_points(20000);
-  const Model m;
+  const Model m = presets::lab<Model>();
   const PurePursuit<Model> pp(m, {});
   typename PurePursuit<Model>::State st;
   auto x = m.make_state({0.1, -0.1, -0.7});

@@ -42,7 +42,7 @@ const ObstacleSet<double>& obstacles() {
 template <class Controller, class Model>
 static void run(benchmark::State& state, const Controller& c, bool with_obstacles, bool use_path = true) {
   static const Polyline<double> none;
-  const Model m;
+  const Model m = presets::lab<Model>();
   typename Controller::State st;
   const auto q0 = path30().at(2.0);
   auto x = m.make_state({q0.x, q0.y, q0.theta});
@@ -66,32 +66,32 @@ static void run(benchmark::State& state, const Controller& c, bool with_obstacle
 }
 
 template <class Model>
-static void BM_OrthExpStep(benchmark::State& s) { run<OrthExp<Model>, Model>(s, OrthExp<Model>{}, false); }
+static void BM_OrthExpStep(benchmark::State& s) { run<OrthExp<Model>, Model>(s, OrthExp<Model>(presets::lab<Model>()), false); }
 BENCHMARK_TEMPLATE(BM_OrthExpStep, Omni<double>);
 BENCHMARK_TEMPLATE(BM_OrthExpStep, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_OrthExpStep, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_OrthExpStep, BiSteer<double>);
 
 static void BM_OrthExpWithHeuristicSpeed(benchmark::State& s) {
-  const auto c = with_speed_policy(OrthExp<Omni<double>>{}, HeuristicSpeed<double>{});
+  const auto c = with_speed_policy(OrthExp<Omni<double>>(presets::lab<Omni<double>>()), HeuristicSpeed<double>{});
   run<std::decay_t<decltype(c)>, Omni<double>>(s, c, false);
 }
 BENCHMARK(BM_OrthExpWithHeuristicSpeed);
 
 // Object following of a target circling the robot (no path: target mode).
 static void BM_OfcStep(benchmark::State& s) {
-  run<Ofc<Unicycle<double>>, Unicycle<double>>(s, Ofc<Unicycle<double>>{}, false, false);
+  run<Ofc<Unicycle<double>>, Unicycle<double>>(s, Ofc<Unicycle<double>>(presets::lab<Unicycle<double>>()), false, false);
 }
 BENCHMARK(BM_OfcStep);
 
 static void BM_PotentialFieldStep(benchmark::State& s) {
-  run<PotentialField<Unicycle<double>>, Unicycle<double>>(s, PotentialField<Unicycle<double>>{}, true);
+  run<PotentialField<Unicycle<double>>, Unicycle<double>>(s, PotentialField<Unicycle<double>>(presets::lab<Unicycle<double>>()), true);
 }
 BENCHMARK(BM_PotentialFieldStep);
 
 // DWA: 9 x 21 = 189 samples, each rolled out up to 4 m every 0.1 m (two
 // passes), among 2000 obstacle points.
-static void BM_DwaStep_9x21(benchmark::State& s) { run<Dwa<Unicycle<double>>, Unicycle<double>>(s, Dwa<Unicycle<double>>{}, true); }
+static void BM_DwaStep_9x21(benchmark::State& s) { run<Dwa<Unicycle<double>>, Unicycle<double>>(s, Dwa<Unicycle<double>>(presets::lab<Unicycle<double>>()), true); }
 BENCHMARK(BM_DwaStep_9x21);
 
 static void BM_ObstacleSetRebuild2000(benchmark::State& state) {

@@ -98,9 +98,9 @@ BENCHMARK(BM_ObstacleSetRebuild)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicros
 // The composed controller at 50 Hz: a replan every 10th step, HBZ every step.
 static void BM_PlannedHbzStep(benchmark::State& state) {
   using C = PlannedFollower<LocalPlanner<SkidSteer<double>>, Hbz<SkidSteer<double>>>;
-  const C c(LocalPlanner<SkidSteer<double>>{}, Hbz<SkidSteer<double>>{});
+  const C c(LocalPlanner<SkidSteer<double>>({}, presets::lab<SkidSteer<double>>()), Hbz<SkidSteer<double>>(presets::lab<SkidSteer<double>>()));
   C::State st;
-  const SkidSteer<double> m;
+  const SkidSteer<double> m = presets::lab<SkidSteer<double>>();
   const auto q0 = global_path().at(2.0);
   auto x = m.make_state({q0.x, q0.y, q0.theta});
   for (auto _ : state) {
@@ -176,7 +176,7 @@ static void BM_PlannedHbzStepLaps(benchmark::State& state) {
   using C = PlannedFollower<LocalPlanner<SkidSteer<double>>, Hbz<SkidSteer<double>>>;
   C::Params cp;
   cp.replan_period = 0.2;  // every 10th step at 50 Hz
-  const SkidSteer<double> m;
+  const SkidSteer<double> m = presets::lab<SkidSteer<double>>();
   Hbz<SkidSteer<double>>::Params hp;
   hp.v_max = 1.5;
   const C c(LocalPlanner<SkidSteer<double>>({}, m), Hbz<SkidSteer<double>>(m, hp), cp);

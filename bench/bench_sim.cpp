@@ -12,6 +12,7 @@ using namespace pathctl;
 template <class Model>
 static void BM_PlantStep(benchmark::State& state) {
   sim::PlantParams<Model> p;
+  p.truth = presets::lab<Model>();
   p.with_lag(0.15);
   p.delay_periods = 1;
   p.substeps = 10;

@@ -20,7 +20,7 @@ const Polyline<double>& lemniscate_path() {
 
 template <class Controller>
 static void run_steps(benchmark::State& state, const Controller& c) {
-  const SkidSteer<double> m;
+  const SkidSteer<double> m = presets::lab<SkidSteer<double>>();
   const auto& path = lemniscate_path();
   typename Controller::State st;
   auto x = m.make_state({0.05, -0.05, -0.75});
@@ -41,10 +41,10 @@ static void run_steps(benchmark::State& state, const Controller& c) {
   }
 }
 
-static void BM_HbzStep(benchmark::State& s) { run_steps(s, Hbz<SkidSteer<double>>{}); }
-static void BM_HbzDynamicStep(benchmark::State& s) { run_steps(s, HbzDynamic<SkidSteer<double>>{}); }
-static void BM_SlpinlStep(benchmark::State& s) { run_steps(s, Slpinl<SkidSteer<double>>{}); }
-static void BM_PbrStepWithEkf(benchmark::State& s) { run_steps(s, Pbr<SkidSteer<double>>{}); }
+static void BM_HbzStep(benchmark::State& s) { run_steps(s, Hbz<SkidSteer<double>>(presets::lab<SkidSteer<double>>())); }
+static void BM_HbzDynamicStep(benchmark::State& s) { run_steps(s, HbzDynamic<SkidSteer<double>>(presets::lab<SkidSteer<double>>())); }
+static void BM_SlpinlStep(benchmark::State& s) { run_steps(s, Slpinl<SkidSteer<double>>(presets::lab<SkidSteer<double>>())); }
+static void BM_PbrStepWithEkf(benchmark::State& s) { run_steps(s, Pbr<SkidSteer<double>>(presets::lab<SkidSteer<double>>())); }
 BENCHMARK(BM_HbzStep);
 BENCHMARK(BM_HbzDynamicStep);
 BENCHMARK(BM_SlpinlStep);
@@ -53,9 +53,9 @@ BENCHMARK(BM_PbrStepWithEkf);
 // HbzFollow needs the target ahead on the path: the robot follows a
 // target placed 3.5 m ahead along the path.
 static void BM_HbzFollowStep(benchmark::State& state) {
-  const SkidSteer<double> m;
+  const SkidSteer<double> m = presets::lab<SkidSteer<double>>();
   const auto& path = lemniscate_path();
-  const HbzFollow<SkidSteer<double>> c;
+  const HbzFollow<SkidSteer<double>> c(presets::lab<SkidSteer<double>>());
   HbzFollow<SkidSteer<double>>::State st;
   auto x = m.make_state({0.05, -0.05, -0.75});
   double s_t = 3.5;

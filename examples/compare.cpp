@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   add(cmp, opt, sc::sine(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::u_curve(rb::arnie<double>(), rb::arnie_footprint<double>()), omni_controllers(), {0.8, 1.3},
       {1.3});
-  add(cmp, opt, sc::lemniscate(Unicycle<double>{}, Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5},
+  add(cmp, opt, sc::lemniscate(presets::lab<Unicycle<double>>(), Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5},
       {1.0});
   cmp.print_tables(stdout);
   const auto files = cmp.write_pictures();

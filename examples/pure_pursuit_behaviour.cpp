@@ -46,10 +46,10 @@ int main() {
   using namespace pathctl;
   const auto path = shapes::lemniscate<double>(22.15, 2).value();
   std::printf("| model | mean \\|e\\| [m] | max \\|e\\| [m] (incl. start) | goal |\n|---|---|---|---|\n");
-  row("unicycle", Unicycle<double>{}, path);
-  row("skid_steer (grass ICR)", SkidSteer<double>{}, path);
-  row("bicycle", Bicycle<double>{}, path);
-  row("bi_steer", BiSteer<double>{}, path);
-  row("omni", Omni<double>{}, path);
+  row("unicycle", presets::lab<Unicycle<double>>(), path);
+  row("skid_steer (grass ICR)", presets::lab<SkidSteer<double>>(), path);
+  row("bicycle", presets::lab<Bicycle<double>>(), path);
+  row("bi_steer", presets::lab<BiSteer<double>>(), path);
+  row("omni", presets::lab<Omni<double>>(), path);
   return 0;
 }

@@ -13,6 +13,9 @@ endfunction()
 
 pathctl_add_test(test_core core/test_core.cpp)
 pathctl_add_test(test_validation core/test_validation.cpp core/test_validation_rules.cpp)
+# The parameter defaults that docs/ tables state, against the code.
+pathctl_add_test(test_doc_defaults test_doc_defaults.cpp)
+target_compile_definitions(test_doc_defaults PRIVATE PATHCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp)
 pathctl_add_test(test_static_polyline path/test_static_polyline.cpp)
 pathctl_add_test(test_float_shape_math path/test_float_shape_math.cpp)

@@ -74,7 +74,7 @@ namespace {
 template <class S, class Model>
 [[maybe_unused]] void use_step() {
   const auto path = pathctl::shapes::lemniscate<S>(S(20)).value();
-  pathctl::PurePursuit<Model> c;
+  const pathctl::PurePursuit<Model> c(pathctl::presets::lab<Model>());
   typename pathctl::PurePursuit<Model>::State st;
   pathctl::Observation<S> o;
   o.dt = S(0.02);  // [s]
@@ -93,7 +93,7 @@ template <class S>
 template <class S, template <class> class C, class Model>
 [[maybe_unused]] void use_law() {
   const auto path = pathctl::shapes::lemniscate<S>(S(20)).value();
-  C<Model> c;
+  const C<Model> c(pathctl::presets::lab<Model>());
   typename C<Model>::State st;
   pathctl::Observation<S> o;
   o.dt = S(0.02);  // [s]
@@ -139,11 +139,11 @@ void pathctl_instantiate_steps() {
   use_law<float, pathctl::PotentialField, pathctl::Omni<float>>();
   use_law<double, pathctl::PotentialField, pathctl::Bicycle<double>>();
   {
-    auto law = pathctl::with_speed_policy(pathctl::OrthExp<pathctl::Omni<float>>{}, pathctl::HeuristicSpeed<float>{});
+    auto law = pathctl::with_speed_policy(pathctl::OrthExp<pathctl::Omni<float>>(pathctl::presets::lab<pathctl::Omni<float>>()), pathctl::HeuristicSpeed<float>{});
     decltype(law)::State st;
     const auto path = pathctl::shapes::line<float>(5.0f).value();
     (void)law(pathctl::Observation<float>{}, path, st);
-    auto both = pathctl::with_speed_policy(pathctl::Hbz<pathctl::SkidSteer<double>>{},
+    auto both = pathctl::with_speed_policy(pathctl::Hbz<pathctl::SkidSteer<double>>(pathctl::presets::lab<pathctl::SkidSteer<double>>()),
                                            pathctl::Compose<pathctl::SpeedLimit<double>, pathctl::GoalPolicy<double>,
                                                             pathctl::ObstaclePolicy<double>>{});
     decltype(both)::State st2;
@@ -155,15 +155,15 @@ void pathctl_instantiate_steps() {
     const auto path = pathctl::shapes::line<float>(5.0f).value();
     pathctl::ObstacleSet<float> set;
     pathctl::LocalPlanner<pathctl::Bicycle<float>>::Workspace ws;
-    (void)pathctl::LocalPlanner<pathctl::Bicycle<float>>{}.plan(pathctl::Pose2<float>{}, 1.0f, path, set, ws);
+    (void)pathctl::LocalPlanner<pathctl::Bicycle<float>>({}, pathctl::presets::lab<pathctl::Bicycle<float>>()).plan(pathctl::Pose2<float>{}, 1.0f, path, set, ws);
     using PF = pathctl::PlannedFollower<pathctl::LocalPlanner<pathctl::SkidSteer<double>>, pathctl::Hbz<pathctl::SkidSteer<double>>>;
     PF::State pst;
     const auto p2 = pathctl::shapes::line<double>(5.0).value();
-    (void)PF(pathctl::LocalPlanner<pathctl::SkidSteer<double>>{}, pathctl::Hbz<pathctl::SkidSteer<double>>{})(
+    (void)PF(pathctl::LocalPlanner<pathctl::SkidSteer<double>>({}, pathctl::presets::lab<pathctl::SkidSteer<double>>()), pathctl::Hbz<pathctl::SkidSteer<double>>(pathctl::presets::lab<pathctl::SkidSteer<double>>()))(
         pathctl::Observation<double>{}, p2, pst);
     using TF = pathctl::TargetFollower<pathctl::SkidSteer<float>>;
     TF::State tst;
-    (void)TF(pathctl::LocalPlanner<pathctl::SkidSteer<float>>{}, pathctl::HbzFollow<pathctl::SkidSteer<float>>{})(
+    (void)TF(pathctl::LocalPlanner<pathctl::SkidSteer<float>>({}, pathctl::presets::lab<pathctl::SkidSteer<float>>()), pathctl::HbzFollow<pathctl::SkidSteer<float>>(pathctl::presets::lab<pathctl::SkidSteer<float>>()))(
         pathctl::Observation<float>{}, path, tst);
     auto grid = pathctl::OccupancyGrid<float>::create(10, 10, 0.1f).value();
     (void)pathctl::KinematicAStar<float>{}.plan(grid, pathctl::Pose2<float>{0.2f, 0.2f, 0}, pathctl::Pose2<float>{0.8f, 0.2f, 0});

@@ -56,24 +56,24 @@ TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double)
   g_counting = false;
   REQUIRE(g_allocations.load() == 1);
 
-  REQUIRE(allocations_in_steps(PurePursuit<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(PurePursuit<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(PurePursuit<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(PurePursuit<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(PurePursuit<Omni<S>>{}, Omni<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(Hbz<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(HbzDynamic<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(HbzFollow<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(Slpinl<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(Slpinl<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(Stanley<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(Stanley<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(InputScaling<Unicycle<S>>{}, Unicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(InputScaling<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(InputScaling<BiSteer<S>>{}, BiSteer<S>{}, path, 500) == 0);
-  REQUIRE(allocations_in_steps(AckermannPid<Bicycle<S>>{}, Bicycle<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<BiSteer<S>>(pathctl_test::robot<BiSteer<S>>()), pathctl_test::robot<BiSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(PurePursuit<Omni<S>>(pathctl_test::robot<Omni<S>>()), pathctl_test::robot<Omni<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(Hbz<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(HbzDynamic<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(HbzFollow<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(Slpinl<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(Slpinl<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(Stanley<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(Stanley<BiSteer<S>>(pathctl_test::robot<BiSteer<S>>()), pathctl_test::robot<BiSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(InputScaling<BiSteer<S>>(pathctl_test::robot<BiSteer<S>>()), pathctl_test::robot<BiSteer<S>>(), path, 500) == 0);
+  REQUIRE(allocations_in_steps(AckermannPid<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 500) == 0);
   // PBR runs its EKF (Eigen, fixed size) every step.
-  REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>{}, SkidSteer<S>{}, path, 500) == 0);
+  REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
 }
 
 TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][planner]", float, double) {
@@ -87,7 +87,7 @@ TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][
     set.add({q.x - side * std::sin(q.theta), q.y + side * std::cos(q.theta)});
   }
   set.build();
-  LocalPlanner<SkidSteer<S>> planner;
+  LocalPlanner<SkidSteer<S>> planner({}, pathctl_test::robot<SkidSteer<S>>());
   typename LocalPlanner<SkidSteer<S>>::Workspace ws;
   const PathPoint<S> p0 = global.at(S(1));
   REQUIRE(planner.plan(Pose2<S>{p0.x, p0.y, p0.theta}, S(1), global, set, ws) != Status::invalid_params);
@@ -107,9 +107,9 @@ TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][
 
   // The composed controller: steps (with replans every 0.2 s) after the first.
   using Composite = PlannedFollower<LocalPlanner<SkidSteer<S>>, HbzFollow<SkidSteer<S>>>;
-  Composite c(planner, HbzFollow<SkidSteer<S>>{});
+  Composite c(planner, HbzFollow<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()));
   typename Composite::State st;
-  SkidSteer<S> m;
+  SkidSteer<S> m = pathctl_test::robot<SkidSteer<S>>();
   auto x = m.make_state(Pose2<S>{p0.x, p0.y, p0.theta});
   long allocs = 0;
   for (int k = 0; k < 300; ++k) {
@@ -143,11 +143,11 @@ TEMPLATE_TEST_CASE("PlannedFollower allocates nothing after its first call, even
   set.add({S(4), S(0.2)});
   set.build();
   using Composite = PlannedFollower<LocalPlanner<SkidSteer<S>>, Hbz<SkidSteer<S>>>;
-  const Composite c(LocalPlanner<SkidSteer<S>>{}, Hbz<SkidSteer<S>>{});
+  const Composite c(LocalPlanner<SkidSteer<S>>({}, pathctl_test::robot<SkidSteer<S>>()), Hbz<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()));
   for (bool explicit_reserve : {false, true}) {
     typename Composite::State st;
     if (explicit_reserve) c.reserve(st);
-    SkidSteer<S> m;
+    SkidSteer<S> m = pathctl_test::robot<SkidSteer<S>>();
     auto x = m.make_state(Pose2<S>{0, S(-3), 0});
     long allocs = 0;
     for (int k = 0; k < 200; ++k) {

@@ -49,9 +49,9 @@ TEST_CASE("Adversarial battery: every controller x model, 1e6 steps, no contract
     ++cases;
     if (cases > 20 * target_steps) break;  // cannot happen: every case runs >= 8 steps
   }
-  std::printf("battery: %ld cases, %ld steps (%ld with invalid input); non-finite %ld, limit violations %ld, "
+  std::printf("battery: %ld cases, %ld steps (%ld with invalid input, %ld operational); non-finite %ld, limit violations %ld, "
               "unflagged invalid %ld, allocations %ld, slow steps %ld, slowest step %.3f ms\n",
-              cases, total.steps, total.invalid_inputs, total.non_finite, total.limit_violations,
+              cases, total.steps, total.invalid_inputs, total.operational, total.non_finite, total.limit_violations,
               total.unflagged_invalid, total.allocations, total.slow_steps, 1e3 * total.max_step_seconds);
   if (std::getenv("PATHCTL_BATTERY_DEBUG")) {
     for (int i = 0; i < pathctl_test::kBatteryPairs; ++i) {
@@ -63,6 +63,9 @@ TEST_CASE("Adversarial battery: every controller x model, 1e6 steps, no contract
   CHECK(covered == pathctl_test::kBatteryPairs);
   CHECK(total.steps >= target_steps);
   CHECK(total.invalid_inputs > total.steps / 20);  // the battery does reach bad inputs
+  // ... and the laws do run: a battery of robots that every law refuses
+  // (e.g. models with unset numbers) would pass every check above.
+  CHECK(total.operational > total.steps / 4);
   CHECK(total.non_finite == 0);
   CHECK(total.limit_violations == 0);
   CHECK(total.unflagged_invalid == 0);

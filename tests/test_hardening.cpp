@@ -35,7 +35,7 @@ typename C::Output one_step(const C& c, const M& m, const Polyline<double>& path
 TEMPLATE_TEST_CASE("An invalid steered model gives a finite safe command from every car-like law",
                    "[hardening][issue15]", Bicycle<double>, BiSteer<double>) {
   using M = TestType;
-  typename M::Limits lim;
+  typename M::Limits lim = pathctl_test::robot<M>().limits();
   lim.max_steer = kNaN;
   const M m(typename M::Params{}, lim);
   REQUIRE_FALSE(m.valid());
@@ -66,7 +66,7 @@ TEMPLATE_TEST_CASE("An invalid steered model gives a finite safe command from ev
 TEST_CASE("dt outside the documented range is rejected before any state changes", "[hardening][issue15][issue22]") {
   REQUIRE(dt_min<double>() == 1e-5);
   REQUIRE(dt_max<double>() == 10.0);
-  const Bicycle<double> m{};
+  const Bicycle<double> m = pathctl_test::robot<Bicycle<double>>();
   const auto path = shapes::line<double>(20.0).value();
   AckermannPid<Bicycle<double>>::Params p;
   p.cruise.speed = 1.0;
@@ -97,7 +97,7 @@ TEST_CASE("dt outside the documented range is rejected before any state changes"
 }
 
 TEST_CASE("One denormal dt does not poison AckermannPid's filter (issue 15.2)", "[hardening][issue15]") {
-  const Bicycle<double> m{};
+  const Bicycle<double> m = pathctl_test::robot<Bicycle<double>>();
   const auto path = shapes::line<double>(40.0).value();
   AckermannPid<Bicycle<double>>::Params p;
   p.cruise.speed = 1.0;
@@ -159,7 +159,7 @@ TEST_CASE("Pid: dt outside the range and invalid params leave the state; a non-f
 }
 
 TEST_CASE("HbzDynamic: one huge dt does not leave a wild desired speed (issue 22.1)", "[hardening][issue22]") {
-  const SkidSteer<double> m(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
+  const SkidSteer<double> m = pathctl_test::robot<SkidSteer<double>>();
   const auto path = shapes::line<double>(60.0).value();
   const HbzDynamic<SkidSteer<double>> c(m, {});
   auto progress = [&](double bad_dt) {
@@ -260,7 +260,7 @@ TEST_CASE("Parameters that size work or memory have upper bounds", "[hardening][
 // ---- issue 15.5: huge but finite measured speeds ----------------------------
 
 TEST_CASE("A measured twist far beyond the model's limit is a sensor fault", "[hardening][issue15]") {
-  const SkidSteer<double> m(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
+  const SkidSteer<double> m = pathctl_test::robot<SkidSteer<double>>();
   const auto path = shapes::line<double>(10.0).value();
   for (double v : {1e308, 1e12, -1e6}) {
     Observation<double> o;
@@ -345,7 +345,7 @@ TEST_CASE("ObstacleSet::nearest on a thin grid agrees with brute force and is bo
 // ---- issue 15.8: stale state on a new path ----------------------------------
 
 TEST_CASE("A State reused on another path resets itself (issue 15.8)", "[hardening][issue15]") {
-  const SkidSteer<double> m(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
+  const SkidSteer<double> m = pathctl_test::robot<SkidSteer<double>>();
   const Hbz<SkidSteer<double>> c(m, {});
   const auto long_path = shapes::line<double>(30.0).value();
   Hbz<SkidSteer<double>>::State st{};
@@ -412,7 +412,7 @@ struct CountingPath : Polyline<double> {
 
 TEST_CASE("The local planner scores its nodes with projections bounded to the corridor (issue 22.2)",
           "[hardening][issue22]") {
-  const SkidSteer<double> m(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
+  const SkidSteer<double> m = pathctl_test::robot<SkidSteer<double>>();
   const CountingPath path(shapes::oval<double>(10.0, 3.0, 100).value());
   LocalPlanner<SkidSteer<double>>::Params lp;
   const LocalPlanner<SkidSteer<double>> planner(lp, m);
@@ -454,7 +454,7 @@ TEST_CASE("IcrEkf::predict rejects a dt outside the range and leaves the filter 
 
 TEST_CASE("A speed policy with invalid parameters gives the model's safe stop (found by the battery)",
           "[hardening][issue15]") {
-  const Bicycle<double> m{};
+  const Bicycle<double> m = pathctl_test::robot<Bicycle<double>>();
   const auto path = shapes::line<double>(10.0).value();
   HeuristicSpeed<double> h;
   h.sample_spacing = -1;
@@ -518,9 +518,9 @@ TEST_CASE("A controller state made non-finite is reset and the law works again (
           "[hardening][issue15]") {
   const double nan = kNaN;
   const auto path = shapes::line<double>(30.0).value();
-  const SkidSteer<double> skid(IcrParams<double>::grass(), SkidSteer<double>::Limits{});
-  const Bicycle<double> car{};
-  const Unicycle<double> uni{};
+  const SkidSteer<double> skid = pathctl_test::robot<SkidSteer<double>>();
+  const Bicycle<double> car = pathctl_test::robot<Bicycle<double>>();
+  const Unicycle<double> uni = pathctl_test::robot<Unicycle<double>>();
   poisoned_state_recovers(Hbz<SkidSteer<double>>(skid, {}), skid, path,
                           [&](auto& st) { st.target.s = nan; st.omega_prev = nan; }, "Hbz");
   poisoned_state_recovers(HbzDynamic<SkidSteer<double>>(skid, {}), skid, path,

@@ -30,7 +30,7 @@ TEST_CASE("Defect: SLPINL (sin th_e - sin delta) / (th_e - delta) was NaN at th_
     REQUIRE(sin_difference_quotient(a, a) == Approx(std::cos(a)));
   }
   const auto path = shapes::line<double>(10).value();
-  const Slpinl<Unicycle<double>> c;
+  const Slpinl<Unicycle<double>> c(pathctl_test::robot<Unicycle<double>>());
   Slpinl<Unicycle<double>>::State st;
   Observation<double> o;  // on the path, aligned: y_e = 0, delta = 0 = th_e
   o.dt = 0.02;  // [s]
@@ -43,7 +43,7 @@ TEST_CASE("Defect: PBR sin(th_e) / th_e was NaN at th_e = 0", "[defect][pbr]") {
   REQUIRE(sinc(0.0) == 1.0);
   REQUIRE(sinc(0.0f) == 1.0f);
   const auto path = shapes::line<double>(10).value();
-  const Pbr<SkidSteer<double>> c;
+  const Pbr<SkidSteer<double>> c(pathctl_test::robot<SkidSteer<double>>());
   Pbr<SkidSteer<double>>::State st;
   Observation<double> o;  // aligned with the path: th_e = 0
   o.dt = 0.02;  // [s]

@@ -16,6 +16,7 @@
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/control/pure_pursuit.hpp"
 #include "pathctl/model/bicycle.hpp"
+#include "pathctl/model/presets.hpp"
 #include "pathctl/model/skid_steer.hpp"
 #include "pathctl/path/shapes.hpp"
 
@@ -229,11 +230,11 @@ int main_loop(Platform& pf) {
   {
     // Summit XL on grass (eq. 4.59) as the controller's model; the plant's
     // treads are 3 % weaker (a parameter mismatch).
-    const SkidSteer<float> model(IcrParams<float>::grass());
+    const SkidSteer<float> model = presets::summit_xl(IcrParams<float>::grass());
     IcrParams<float> truth_p = IcrParams<float>::grass();
     truth_p.alpha_l *= 0.97f;
     truth_p.alpha_r *= 0.97f;
-    const SkidSteer<float> truth(truth_p);
+    const SkidSteer<float> truth(truth_p, model.limits());
     Hbz<SkidSteer<float>>::Params hp;
     hp.v_max = 1.5f;
     const Hbz<SkidSteer<float>> law(model, hp);
@@ -241,8 +242,11 @@ int main_loop(Platform& pf) {
   }
   {
     Bicycle<float>::Limits lim;
-    lim.max_speed = 2.0f;
-    const Bicycle<float> car({0.5f}, lim);
+    lim.max_speed = 2.0f;       // [m/s]
+    lim.max_steer = 0.5f;       // [rad]
+    lim.max_steer_rate = 1.5f;  // [rad/s]
+    lim.max_accel = 2.0f;       // [m/s^2]
+    const Bicycle<float> car({0.5f}, lim);  // wheelbase 0.5 m
     PurePursuit<Bicycle<float>>::Params pp;
     pp.cruise.speed = 1.5f;
     const PurePursuit<Bicycle<float>> law(car, pp);

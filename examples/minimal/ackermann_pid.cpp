@@ -11,7 +11,10 @@ int main() {
   using namespace pathctl;
   const auto path = shapes::oval<double>(15.0, 5.0).value();
   Bicycle<double>::Limits lim;
-  lim.max_speed = 3.0;
+  lim.max_speed = 3.0;       // [m/s]
+  lim.max_steer = 0.5;       // [rad]
+  lim.max_steer_rate = 1.5;  // [rad/s]
+  lim.max_accel = 2.0;       // [m/s^2]
   const Bicycle<double> car({1.2}, lim);
   AckermannPid<Bicycle<double>>::Params p;
   p.cruise.speed = 2.0;  // [m/s]

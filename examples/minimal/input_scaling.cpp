@@ -10,8 +10,10 @@ int main() {
   using namespace pathctl;
   const auto path = shapes::u_curve<double>(10.0, 4.0).value();  // straights 10 m, radius 4 m
   Bicycle<double>::Limits lim;
-  lim.max_speed = 2.0;
-  lim.max_steer = 0.6;
+  lim.max_speed = 2.0;       // [m/s]
+  lim.max_steer = 0.6;       // [rad]
+  lim.max_steer_rate = 1.5;  // [rad/s]
+  lim.max_accel = 2.0;       // [m/s^2]
   const Bicycle<double> car({1.0}, lim);
   InputScaling<Bicycle<double>>::Params p;
   p.cruise.speed = 1.5;  // [m/s]

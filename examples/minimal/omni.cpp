@@ -33,7 +33,7 @@ int drive(const char* name, const C& controller, const pathctl::Omni<double>& ro
 int main() {
   using namespace pathctl;
   const auto path = shapes::lemniscate<double>(20.0).value();
-  const Omni<double> robot{};
+  const Omni<double> robot({}, {2.0, 3.0, 3.0});  // 2 m/s, 3 rad/s, 3 m/s^2
   OrthExp<Omni<double>>::Params op;
   op.cruise.speed = 1.0;
   op.heading_mode = HeadingMode::look_at;

@@ -10,7 +10,10 @@ int main() {
   using namespace pathctl;
   const auto path = shapes::oval<double>(8.0, 3.0).value();  // straights 8 m, radius 3 m
   Unicycle<double>::Limits lim;
-  lim.max_speed = 1.0;  // [m/s]
+  lim.max_speed = 1.0;        // [m/s]
+  lim.max_omega = 2.5;        // [rad/s]
+  lim.max_wheel_speed = 2.0;  // [m/s]
+  lim.max_accel = 2.0;        // [m/s^2]
   const Unicycle<double> robot({0.5}, lim);  // track 0.5 m
   Slpinl<Unicycle<double>>::Params p;
   p.v_max = 0.8;  // [m/s]

@@ -10,8 +10,10 @@ int main() {
   using namespace pathctl;
   const auto path = shapes::sine<double>(2.0, 30.0, 60.0).value();  // amplitude, wavelength, length [m]
   Bicycle<double>::Limits lim;
-  lim.max_speed = 4.0;   // [m/s]
-  lim.max_steer = 0.5;   // [rad]
+  lim.max_speed = 4.0;       // [m/s]
+  lim.max_steer = 0.5;       // [rad]
+  lim.max_steer_rate = 1.5;  // [rad/s]
+  lim.max_accel = 2.0;       // [m/s^2]
   const Bicycle<double> car({1.5}, lim);  // wheelbase 1.5 m
   Stanley<Bicycle<double>>::Params p;
   p.cruise.speed = 3.0;  // [m/s]

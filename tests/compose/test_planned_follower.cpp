@@ -35,7 +35,7 @@ TEST_CASE("LocalPlanner + Hbz drive the chapter-5 oval without touching a box", 
 
 TEST_CASE("PlannedFollower bad input and a boxed-in robot give a stop with a clear status", "[planned][bad-input]") {
   using C = PlannedFollower<LocalPlanner<SkidSteer<double>>, Hbz<SkidSteer<double>>>;
-  const C c(LocalPlanner<SkidSteer<double>>{}, Hbz<SkidSteer<double>>{});
+  const C c(LocalPlanner<SkidSteer<double>>({}, pathctl_test::robot<SkidSteer<double>>()), Hbz<SkidSteer<double>>(pathctl_test::robot<SkidSteer<double>>()));
   const auto path = shapes::line<double>(10.0).value();
   C::State st;
   Observation<double> o;
@@ -61,7 +61,7 @@ TEST_CASE("PlannedFollower bad input and a boxed-in robot give a stop with a cle
   // Invalid parameters.
   C::Params bad;
   bad.replan_period = 0;
-  REQUIRE(C(LocalPlanner<SkidSteer<double>>{}, Hbz<SkidSteer<double>>{}, bad)(Observation<double>{}, path, st).status ==
+  REQUIRE(C(LocalPlanner<SkidSteer<double>>({}, pathctl_test::robot<SkidSteer<double>>()), Hbz<SkidSteer<double>>(pathctl_test::robot<SkidSteer<double>>()), bad)(Observation<double>{}, path, st).status ==
           Status::invalid_params);
 }
 

@@ -139,17 +139,17 @@ Pose2<double> offset_start(const Polyline<double>& path, double lateral, double 
 }  // namespace
 
 TEST_CASE("InputScaling satisfies the chained form eq. 6.3 along closed-loop trajectories", "[input_scaling][chained]") {
-  typename Unicycle<double>::Limits ul;
+  typename Unicycle<double>::Limits ul = pathctl_test::robot<Unicycle<double>>().limits();
   ul.max_speed = ul.max_omega = ul.max_wheel_speed = 100;
-  SECTION("unicycle (eqs. 6.4, 6.5, 6.9)") { check_chained_form(Unicycle<double>({}, ul), false, 1.0, 110); }
-  typename Bicycle<double>::Limits bl;
+  SECTION("unicycle (eqs. 6.4, 6.5, 6.9)") { check_chained_form(Unicycle<double>(pathctl_test::robot<Unicycle<double>>().params(), ul), false, 1.0, 110); }
+  typename Bicycle<double>::Limits bl = pathctl_test::robot<Bicycle<double>>().limits();
   bl.max_speed = 100;
   bl.max_steer = 1.5;
   bl.max_steer_rate = 1e4;
   SECTION("Ackermann (eqs. 6.13-6.17, alpha1 and alpha2 of eq. 6.16)") {
     check_chained_form(Bicycle<double>({0.5}, bl), true, 1.0, 111);
   }
-  typename BiSteer<double>::Limits bsl;
+  typename BiSteer<double>::Limits bsl = pathctl_test::robot<BiSteer<double>>().limits();
   bsl.max_speed = 100;
   bsl.max_steer = 1.5;
   bsl.max_steer_rate = 1e4;
@@ -204,7 +204,7 @@ IsRun run_input_scaling(const InputScaling<Model>& law, const Model& m, const Po
 // a car facing against a forward path followed it backwards.
 TEST_CASE("InputScaling: a steering inside the model's range is never singular", "[input_scaling][issue14]") {
   const auto oval = shapes::oval<double>(15.0, 5.0).value();
-  Bicycle<double>::Limits lim;
+  Bicycle<double>::Limits lim = pathctl_test::robot<Bicycle<double>>().limits();
   lim.max_steer = 1.55;  // 89 degrees (the rear-wheel course of the report: 86)
   lim.max_steer_rate = 3.0;
   const Bicycle<double> car({0.5}, lim);
@@ -239,8 +239,8 @@ TEST_CASE("InputScaling leaves the chart's edges by its manoeuvres and completes
   const auto oval = shapes::oval<double>(15.0, 5.0).value();
   const auto circle = shapes::arc<double>(2.0, 3.0).value();
   const PathPoint<double> s0 = oval.at(0.0);
-  const Bicycle<double> car({0.5}, {});
-  const Unicycle<double> uni;
+  const Bicycle<double> car({0.5}, pathctl_test::robot<Bicycle<double>>().limits());
+  const Unicycle<double> uni = pathctl_test::robot<Unicycle<double>>();
   InputScaling<Bicycle<double>>::Params pc;
   pc.cruise.speed = 1.0;
   const InputScaling<Bicycle<double>> car_law(car, pc);
@@ -286,10 +286,10 @@ TEMPLATE_TEST_CASE("InputScaling rejects invalid parameters", "[input_scaling][b
   using S = TestType;
   typename InputScaling<Bicycle<S>>::Params bad;
   bad.k = S(0);
-  REQUIRE_FALSE(InputScaling<Bicycle<S>>(Bicycle<S>{}, bad).valid());
+  REQUIRE_FALSE(InputScaling<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>(), bad).valid());
   typename InputScaling<Bicycle<S>>::Params bad_turn;
   bad_turn.turn_heading = S(1.6);
-  REQUIRE(std::string(InputScaling<Bicycle<S>>(Bicycle<S>{}, bad_turn).validation().field) == "turn_heading");
+  REQUIRE(std::string(InputScaling<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>(), bad_turn).validation().field) == "turn_heading");
 }
 
 TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and reverse", "[car_like][closed-loop]") {
@@ -297,12 +297,12 @@ TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and
   shapes::ShapeOptions<double> ro;
   ro.direction = Direction::reverse;
   const auto rev = shapes::sine<double>(0.8, 10.0, 20.0, ro).value();
-  typename Bicycle<double>::Limits lim;
+  typename Bicycle<double>::Limits lim = pathctl_test::robot<Bicycle<double>>().limits();
   lim.max_speed = 5;
   lim.max_steer = 0.6;
   lim.max_steer_rate = 3;
   const Bicycle<double> car({0.5}, lim);
-  typename BiSteer<double>::Limits blim;
+  typename BiSteer<double>::Limits blim = pathctl_test::robot<BiSteer<double>>().limits();
   blim.max_speed = 5;
   blim.max_steer = 0.6;
   blim.max_steer_rate = 3;
@@ -377,7 +377,7 @@ TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and
     {
       InputScaling<Unicycle<double>>::Params p;
       p.cruise.speed = 0.5;
-      const Unicycle<double> uni;
+      const Unicycle<double> uni = pathctl_test::robot<Unicycle<double>>();
       const auto r = pathctl_test::run_nominal(InputScaling<Unicycle<double>>(uni, p), uni, rev, uni.make_state(back), 5.0);
       REQUIRE(r.goal);
       REQUIRE(r.max_v <= 1e-9);
@@ -389,7 +389,7 @@ TEST_CASE("Car-like laws converge from random starts, slow and fast, forward and
 TEMPLATE_TEST_CASE("Stanley stays finite at v = 0 and saturates the steering", "[stanley][bad-input]", float, double) {
   using S = TestType;
   const auto path = shapes::line<S>(S(10)).value();
-  const Bicycle<S> m;
+  const Bicycle<S> m = pathctl_test::robot<Bicycle<S>>();
   typename Stanley<Bicycle<S>>::Params p;
   const Stanley<Bicycle<S>> c(m, p);
   typename Stanley<Bicycle<S>>::State st;
@@ -415,7 +415,7 @@ TEMPLATE_TEST_CASE("Stanley stays finite at v = 0 and saturates the steering", "
 
 TEST_CASE("AckermannPid advances waypoints and handles the path end", "[ackermann_pid]") {
   const auto path = shapes::line<double>(3.2).value();
-  const Bicycle<double> m;
+  const Bicycle<double> m = pathctl_test::robot<Bicycle<double>>();
   AckermannPid<Bicycle<double>>::Params p;
   p.cruise.speed = 0.5;
   const AckermannPid<Bicycle<double>> c(m, p);
@@ -499,7 +499,7 @@ TEST_CASE("Stanley and PurePursuit use the measured speed in their equations (is
   // The PythonRobotics Stanley course and start: spline through (0,0),
   // (100,0), (100,-30), (50,-20), (60,0); car at (0, 5, 0.349), 30 km/h.
   const auto course = smooth_path<double>({{0, 0}, {100, 0}, {100, -30}, {50, -20}, {60, 0}}, 0.1).value();
-  Bicycle<double>::Limits lim;
+  Bicycle<double>::Limits lim = pathctl_test::robot<Bicycle<double>>().limits();
   lim.max_speed = 10.0;
   lim.max_steer = 0.52;
   const Bicycle<double> car({2.9}, lim);

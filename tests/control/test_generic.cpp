@@ -32,13 +32,13 @@ void orth_exp_converges(const Model& m, std::uint64_t salt, double bound) {
 }  // namespace
 
 TEST_CASE("OrthExp converges on every model", "[orth_exp][closed-loop]") {
-  orth_exp_converges(Omni<double>{}, 150, 0.03);
-  orth_exp_converges(Unicycle<double>{}, 151, 0.12);
-  orth_exp_converges(SkidSteer<double>{IcrParams<double>::differential(0.5)}, 152, 0.12);
+  orth_exp_converges(pathctl_test::robot<Omni<double>>(), 150, 0.03);
+  orth_exp_converges(pathctl_test::robot<Unicycle<double>>(), 151, 0.12);
+  orth_exp_converges(pathctl_test::robot_with<SkidSteer<double>>(IcrParams<double>::differential(0.5)), 152, 0.12);
   // Steered models: P on the robot-frame angle leaves an offset in curves
   // (no curvature feed-forward in the law): about L / (k R).
-  orth_exp_converges(Bicycle<double>{}, 153, 0.15);
-  orth_exp_converges(BiSteer<double>{}, 154, 0.15);
+  orth_exp_converges(pathctl_test::robot<Bicycle<double>>(), 153, 0.15);
+  orth_exp_converges(pathctl_test::robot<BiSteer<double>>(), 154, 0.15);
 }
 
 TEST_CASE("OrthExp omni heading modes", "[orth_exp]") {
@@ -48,7 +48,7 @@ TEST_CASE("OrthExp omni heading modes", "[orth_exp]") {
     p.heading_mode = mode;
     p.heading = 1.0;
     p.look_at = {5, 5};
-    const Omni<double> m;
+    const Omni<double> m = pathctl_test::robot<Omni<double>>();
     const OrthExp<Omni<double>> c(m, p);
     OrthExp<Omni<double>>::State st;
     auto x = m.make_state({0, 0.5, -0.5});
@@ -71,7 +71,7 @@ TEST_CASE("Ofc keeps its goal offset to a target moving on a circle", "[ofc][clo
   for (int model = 0; model < 2; ++model) {
     Ofc<Unicycle<double>>::Params p;
     p.goal = {1.5, 0.0};
-    const Unicycle<double> m;
+    const Unicycle<double> m = pathctl_test::robot<Unicycle<double>>();
     const Ofc<Unicycle<double>> c(m, p);
     Ofc<Unicycle<double>>::State st;
     auto x = m.make_state({3.0, -1.5, 1.6});
@@ -97,7 +97,7 @@ TEST_CASE("Ofc keeps its goal offset to a target moving on a circle", "[ofc][clo
     REQUIRE(worst < 0.15);
   }
   // No target: a safe stop with a clear status.
-  const Ofc<Unicycle<double>> c;
+  const Ofc<Unicycle<double>> c(pathctl_test::robot<Unicycle<double>>());
   Ofc<Unicycle<double>>::State st;
   Observation<double> none;
   none.dt = 0.02;
@@ -110,7 +110,7 @@ TEST_CASE("Ofc follows a path by placing the target ahead on it", "[ofc][closed-
   Ofc<Unicycle<double>>::Params p;
   p.mode = Ofc<Unicycle<double>>::Mode::path;
   p.cruise.speed = 0.8;
-  const Unicycle<double> m;
+  const Unicycle<double> m = pathctl_test::robot<Unicycle<double>>();
   const auto path = shapes::oval<double>(6, 3, 1).value();
   const auto r = pathctl_test::run_nominal(Ofc<Unicycle<double>>(m, p), m, path, m.make_state({0, 0.3, 0.2}), 4.0);
   REQUIRE(r.goal);
@@ -142,10 +142,10 @@ TEST_CASE("Dwa and PotentialField never exceed the braking-distance speed", "[dw
   dp.footprint.length = dp.footprint.width = 0.4;
   PotentialField<Unicycle<double>>::Params pp;
   pp.footprint = dp.footprint;
-  typename Unicycle<double>::Limits lim;
+  typename Unicycle<double>::Limits lim = pathctl_test::robot<Unicycle<double>>().limits();
   lim.max_speed = 2.5;
   lim.max_wheel_speed = 3.5;
-  const Unicycle<double> m({}, lim);
+  const Unicycle<double> m(pathctl_test::robot<Unicycle<double>>().params(), lim);
   const Dwa<Unicycle<double>> dwa(m, dp);
   const PotentialField<Unicycle<double>> pf(m, pp);
   int dwa_blocked = 0, steps = 0;
@@ -190,7 +190,7 @@ TEST_CASE("Dwa chooses the best admissible sample of eq. 5.14 (brute force), gri
   ObstacleSet<double> set;
   set.reserve(1000);
   using D = Dwa<Unicycle<double>>;
-  const Unicycle<double> m;
+  const Unicycle<double> m = pathctl_test::robot<Unicycle<double>>();
   int checked = 0;
   for (const auto& grid : {std::pair<int, int>{9, 21}, std::pair<int, int>{17, 31}}) {
     D::Params dp;
@@ -279,7 +279,7 @@ TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dw
     set.add({7 + 0.3 * std::cos(a), 0.1 + 0.3 * std::sin(a)});
   }
   set.build();
-  const Unicycle<double> m;
+  const Unicycle<double> m = pathctl_test::robot<Unicycle<double>>();
   Dwa<Unicycle<double>>::Params dp;
   dp.footprint.length = dp.footprint.width = 0.4;
   PotentialField<Unicycle<double>>::Params pp;
@@ -312,22 +312,22 @@ TEST_CASE("Generic laws reject bad input", "[generic][bad-input]") {
   bad.dt = 0.02;  // [s]
   bad.pose.y = std::numeric_limits<double>::infinity();
   OrthExp<Bicycle<double>>::State s1;
-  REQUIRE(OrthExp<Bicycle<double>>{}(bad, path, s1).status == Status::invalid_input);
+  REQUIRE(OrthExp<Bicycle<double>>(pathctl_test::robot<Bicycle<double>>())(bad, path, s1).status == Status::invalid_input);
   Dwa<SkidSteer<double>>::State s2;
-  REQUIRE(Dwa<SkidSteer<double>>{}(bad, path, s2).status == Status::invalid_input);
+  REQUIRE(Dwa<SkidSteer<double>>(pathctl_test::robot<SkidSteer<double>>())(bad, path, s2).status == Status::invalid_input);
   PotentialField<Omni<double>>::State s3;
-  REQUIRE(PotentialField<Omni<double>>{}(bad, path, s3).status == Status::invalid_input);
+  REQUIRE(PotentialField<Omni<double>>(pathctl_test::robot<Omni<double>>())(bad, path, s3).status == Status::invalid_input);
   Ofc<Bicycle<double>>::State s4;
-  REQUIRE(Ofc<Bicycle<double>>{}(bad, path, s4).status == Status::invalid_input);
+  REQUIRE(Ofc<Bicycle<double>>(pathctl_test::robot<Bicycle<double>>())(bad, path, s4).status == Status::invalid_input);
   Dwa<Unicycle<double>>::Params dp;
   dp.samples_w = 1;
-  REQUIRE_FALSE(Dwa<Unicycle<double>>(Unicycle<double>{}, dp).valid());
+  REQUIRE_FALSE(Dwa<Unicycle<double>>(pathctl_test::robot<Unicycle<double>>(), dp).valid());
   PotentialField<Unicycle<double>>::Params pp;
   pp.rho0 = -1;
-  REQUIRE_FALSE(PotentialField<Unicycle<double>>(Unicycle<double>{}, pp).valid());
+  REQUIRE_FALSE(PotentialField<Unicycle<double>>(pathctl_test::robot<Unicycle<double>>(), pp).valid());
   OrthExp<Omni<double>>::Params op;
   op.k = 0;
-  REQUIRE_FALSE(OrthExp<Omni<double>>(Omni<double>{}, op).valid());
+  REQUIRE_FALSE(OrthExp<Omni<double>>(pathctl_test::robot<Omni<double>>(), op).valid());
   // Dwa boxed in: every sample collides, so it stops with Status::blocked.
   ObstacleSet<double> wall;
   wall.reserve(1000);
@@ -339,7 +339,7 @@ TEST_CASE("Generic laws reject bad input", "[generic][bad-input]") {
   boxed.dt = 0.02;  // [s]
   boxed.obstacles = &wall;
   Dwa<Unicycle<double>>::State s5;
-  const auto out = Dwa<Unicycle<double>>{}(boxed, path, s5);
+  const auto out = Dwa<Unicycle<double>>(pathctl_test::robot<Unicycle<double>>())(boxed, path, s5);
   REQUIRE(out.status == Status::blocked);
   REQUIRE(out.command.v == 0.0);
 }

@@ -163,7 +163,7 @@ TEMPLATE_TEST_CASE("HBZ law is finite at u = 0, u = +-pi/2, theta_e = +-pi/2 and
   }
   // Whole controller at those poses: finite treads, status ok.
   const auto path = shapes::line<S>(S(20)).value();
-  const SkidSteer<S> m;
+  const SkidSteer<S> m = pathctl_test::robot<SkidSteer<S>>();
   const Hbz<SkidSteer<S>> c(m, {});
   for (S th : cases) {
     typename Hbz<SkidSteer<S>>::State st;
@@ -270,7 +270,7 @@ TEMPLATE_TEST_CASE("HBZ drives reverse sub-paths without oscillation", "[hbz][re
 TEMPLATE_TEST_CASE("HBZ rejects bad input with a safe command", "[hbz][bad-input]", float, double) {
   using S = TestType;
   const auto path = shapes::line<S>(S(10)).value();
-  const Hbz<SkidSteer<S>> c;
+  const Hbz<SkidSteer<S>> c(pathctl_test::robot<SkidSteer<S>>());
   typename Hbz<SkidSteer<S>>::State st;
   Observation<S> o;
   o.dt = S(0.02);  // [s]
@@ -298,13 +298,13 @@ TEMPLATE_TEST_CASE("HBZ rejects bad input with a safe command", "[hbz][bad-input
     if (which == 3) p.epsilon = std::numeric_limits<S>::quiet_NaN();
     if (which == 4) p.max_omega = S(0);
     if (which == 5) p.speed_preview = S(-1);
-    const Hbz<SkidSteer<S>> bad(SkidSteer<S>{}, p);
+    const Hbz<SkidSteer<S>> bad(pathctl_test::robot<SkidSteer<S>>(), p);
     REQUIRE_FALSE(bad.valid());
     REQUIRE(bad(Observation<S>{}, path, st).status == Status::invalid_params);
   }
   IcrParams<S> broken = IcrParams<S>::grass();
   broken.y_icr_l = broken.y_icr_r;
-  REQUIRE(Hbz<SkidSteer<S>>(SkidSteer<S>{broken}, {})(Observation<S>{}, path, st).status == Status::invalid_params);
+  REQUIRE(Hbz<SkidSteer<S>>(pathctl_test::robot_with<SkidSteer<S>>(broken), {})(Observation<S>{}, path, st).status == Status::invalid_params);
 }
 
 TEST_CASE("HBZ meets the accuracy targets in the reference conditions", "[hbz][targets][sim]") {

@@ -197,7 +197,7 @@ TEST_CASE("HbzFollow keeps the following distance and never overtakes", "[hbz_fo
 TEST_CASE("HbzFollow: guarded cos(theta_e) and the obstacle factor", "[hbz_follow]") {
   const auto path = shapes::line<double>(30).value();
   HbzFollow<SkidSteer<double>>::Params p;
-  const HbzFollow<SkidSteer<double>> c(SkidSteer<double>{}, p);
+  const HbzFollow<SkidSteer<double>> c(pathctl_test::robot<SkidSteer<double>>(), p);
   for (double th : {1.5707963267948966, -1.5707963267948966, 1.57, 3.0}) {
     HbzFollow<SkidSteer<double>>::State st;
     Observation<double> o;
@@ -229,5 +229,5 @@ TEST_CASE("HbzFollow: guarded cos(theta_e) and the obstacle factor", "[hbz_follo
   REQUIRE(f({false, 0.1, 0.0}) == 1.0);
   HbzFollow<SkidSteer<double>>::Params bad;
   bad.min_gap = 5.0;  // >= distance
-  REQUIRE_FALSE(HbzFollow<SkidSteer<double>>(SkidSteer<double>{}, bad).valid());
+  REQUIRE_FALSE(HbzFollow<SkidSteer<double>>(pathctl_test::robot<SkidSteer<double>>(), bad).valid());
 }

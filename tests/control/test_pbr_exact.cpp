@@ -68,7 +68,7 @@ struct Case {
 }  // namespace
 
 TEST_CASE("Pbr: the foot point on the offset path and w are exact (brute force)", "[pbr][issue14]") {
-  const SkidSteer<double> m(IcrParams<double>::grass());
+  const SkidSteer<double> m = pathctl_test::robot_with<SkidSteer<double>>(IcrParams<double>::grass());
   Pbr<SkidSteer<double>>::Params p;
   const Pbr<SkidSteer<double>> law(m, p);
   pathctl_test::Rng rng(1401);

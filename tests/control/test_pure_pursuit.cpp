@@ -48,14 +48,14 @@ TEMPLATE_TEST_CASE("Pure pursuit converges on every model (lemniscate, oval)", "
   for (const auto* path : {&lem, &ov}) {
     // Bounds: the tight lemniscate tips (radius 1.4 m) at 1 m/s with a 0.8 m
     // look-ahead cut the corner by a few centimetres.
-    converges_from_random_starts(Unicycle<S>{}, *path, S(1.0), S(0.08), 30);
-    converges_from_random_starts(Bicycle<S>{}, *path, S(1.0), S(0.08), 31);
-    converges_from_random_starts(BiSteer<S>{}, *path, S(1.0), S(0.08), 32);
-    converges_from_random_starts(Omni<S>{}, *path, S(1.0), S(0.08), 33);
+    converges_from_random_starts(pathctl_test::robot<Unicycle<S>>(), *path, S(1.0), S(0.08), 30);
+    converges_from_random_starts(pathctl_test::robot<Bicycle<S>>(), *path, S(1.0), S(0.08), 31);
+    converges_from_random_starts(pathctl_test::robot<BiSteer<S>>(), *path, S(1.0), S(0.08), 32);
+    converges_from_random_starts(pathctl_test::robot<Omni<S>>(), *path, S(1.0), S(0.08), 33);
     // Skid-steer with x_icr = 0.28 m slides sideways in curves (v_y = -x_icr
     // omega): pure pursuit, which ignores it, keeps a bounded offset.
-    converges_from_random_starts(SkidSteer<S>{}, *path, S(1.0), S(0.25), 34);
-    converges_from_random_starts(SkidSteer<S>{IcrParams<S>::differential(S(0.5))}, *path, S(1.0),
+    converges_from_random_starts(pathctl_test::robot<SkidSteer<S>>(), *path, S(1.0), S(0.25), 34);
+    converges_from_random_starts(pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::differential(S(0.5))), *path, S(1.0),
                                  S(0.08), 35);
   }
 }
@@ -63,7 +63,7 @@ TEMPLATE_TEST_CASE("Pure pursuit converges on every model (lemniscate, oval)", "
 TEMPLATE_TEST_CASE("Pure pursuit is accurate at high speed on a gentle path", "[control][closed-loop]", float, double) {
   using S = TestType;
   const auto path = shapes::oval<S>(S(40), S(15), 1).value();
-  typename Bicycle<S>::Limits lim;
+  typename Bicycle<S>::Limits lim = pathctl_test::robot<Bicycle<S>>().limits();
   lim.max_speed = S(6);
   converges_from_random_starts(Bicycle<S>({S(2.5)}, lim), path, S(6), S(0.2), 36);
 }
@@ -94,13 +94,13 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
       typename PurePursuit<Unicycle<S>>::Params p;
       p.cruise.speed = S(0.6);
       if (model == 0) {
-        const Unicycle<S> m;
+        const Unicycle<S> m = pathctl_test::robot<Unicycle<S>>();
         const auto r = run_nominal(PurePursuit<Unicycle<S>>(m, p), m, rev, m.make_state(x0), S(1.5));
         REQUIRE(r.goal);
         REQUIRE(r.max_v <= S(0));  // never drives forwards on a reverse path
         REQUIRE(r.max_err_settled < S(0.06));
       } else if (model == 1) {
-        const Bicycle<S> m;
+        const Bicycle<S> m = pathctl_test::robot<Bicycle<S>>();
         typename PurePursuit<Bicycle<S>>::Params pb;
         pb.cruise.speed = S(0.6);
         const auto r = run_nominal(PurePursuit<Bicycle<S>>(m, pb), m, rev, m.make_state(x0), S(1.5));
@@ -108,7 +108,7 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
         REQUIRE(r.max_v <= S(0));
         REQUIRE(r.max_err_settled < S(0.06));
       } else {
-        const SkidSteer<S> m{IcrParams<S>::differential(S(0.5))};
+        const SkidSteer<S> m = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::differential(S(0.5)));
         typename PurePursuit<SkidSteer<S>>::Params ps;
         ps.cruise.speed = S(0.6);
         const auto r = run_nominal(PurePursuit<SkidSteer<S>>(m, ps), m, rev, m.make_state(x0), S(1.5));
@@ -123,7 +123,7 @@ TEMPLATE_TEST_CASE("Pure pursuit drives reverse sub-paths backwards", "[control]
 TEMPLATE_TEST_CASE("Pure pursuit slows down and stops at the goal", "[control]", float, double) {
   using S = TestType;
   const auto path = shapes::line<S>(S(10)).value();
-  const Unicycle<S> m;
+  const Unicycle<S> m = pathctl_test::robot<Unicycle<S>>();
   typename PurePursuit<Unicycle<S>>::Params p;
   p.cruise.speed = S(1.5);
   const PurePursuit<Unicycle<S>> pp(m, p);
@@ -155,7 +155,7 @@ TEMPLATE_TEST_CASE("Pure pursuit slows down and stops at the goal", "[control]",
 TEMPLATE_TEST_CASE("Pure pursuit rejects bad input with a safe command", "[control][bad-input]", float, double) {
   using S = TestType;
   const auto path = shapes::line<S>(S(10)).value();
-  const Bicycle<S> m;
+  const Bicycle<S> m = pathctl_test::robot<Bicycle<S>>();
   const PurePursuit<Bicycle<S>> pp(m, {});
   typename PurePursuit<Bicycle<S>>::State st;
   const S nan = std::numeric_limits<S>::quiet_NaN();
@@ -196,9 +196,9 @@ TEMPLATE_TEST_CASE("Pure pursuit rejects bad input with a safe command", "[contr
   const PurePursuit<Bicycle<S>> invalid(m, badp);
   REQUIRE_FALSE(invalid.valid());
   REQUIRE(invalid(o, path, st).status == Status::invalid_params);
-  typename Bicycle<S>::Params wb;
+  typename Bicycle<S>::Params wb = pathctl_test::robot<Bicycle<S>>().params();
   wb.wheelbase = S(0);
-  const PurePursuit<Bicycle<S>> invalid_model(Bicycle<S>{wb}, {});
+  const PurePursuit<Bicycle<S>> invalid_model(pathctl_test::robot_with<Bicycle<S>>(wb), {});
   REQUIRE(invalid_model(o, path, st).status == Status::invalid_params);
   // A good observation still works after the bad ones.
   const auto good = pp(o, path, st);
@@ -210,7 +210,7 @@ TEMPLATE_TEST_CASE("Pure pursuit commands are finite at exotic poses", "[control
   using S = TestType;
   const auto path = shapes::lemniscate<S>(S(22.15), 1).value();
   Rng rng(50);
-  const SkidSteer<S> m;
+  const SkidSteer<S> m = pathctl_test::robot<SkidSteer<S>>();
   const PurePursuit<SkidSteer<S>> pp(m, {});
   for (int i = 0; i < pathctl_test::count(500); ++i) {
     typename PurePursuit<SkidSteer<S>>::State st;

@@ -18,10 +18,10 @@ TEMPLATE_TEST_CASE("SLPINL converges on the nominal unicycle from random starts"
   const auto lem = shapes::lemniscate<S>(S(22.15), 2).value();
   const auto ov = shapes::oval<S>(S(10), S(3), 2).value();
   Rng rng(90);
-  typename Unicycle<S>::Limits lim;
+  typename Unicycle<S>::Limits lim = pathctl_test::robot<Unicycle<S>>().limits();
   lim.max_speed = S(2.5);
   lim.max_wheel_speed = S(3.5);
-  const Unicycle<S> m({}, lim);
+  const Unicycle<S> m(pathctl_test::robot<Unicycle<S>>().params(), lim);
   for (const auto* path : {&lem, &ov}) {
     for (int i = 0; i < pathctl_test::count(10); ++i) {
       typename Slpinl<Unicycle<S>>::Params p;
@@ -41,10 +41,10 @@ TEMPLATE_TEST_CASE("SLPINL: V of eq. 4.52 does not increase on the nominal unicy
   using S = TestType;
   const auto circle = shapes::arc<S>(S(4), S(6)).value();
   Rng rng(91);
-  typename Unicycle<S>::Limits lim;
+  typename Unicycle<S>::Limits lim = pathctl_test::robot<Unicycle<S>>().limits();
   lim.max_omega = S(100);
   lim.max_wheel_speed = S(100);
-  const Unicycle<S> m({}, lim);
+  const Unicycle<S> m(pathctl_test::robot<Unicycle<S>>().params(), lim);
   for (int i = 0; i < pathctl_test::count(10); ++i) {
     typename Slpinl<Unicycle<S>>::Params p;
     p.max_omega = S(100);
@@ -75,7 +75,7 @@ TEMPLATE_TEST_CASE("SLPINL is finite at theta_e = delta and on SkidSteer", "[slp
   using S = TestType;
   const auto path = shapes::line<S>(S(20)).value();
   typename Slpinl<Unicycle<S>>::Params p;
-  const Slpinl<Unicycle<S>> c(Unicycle<S>{}, p);
+  const Slpinl<Unicycle<S>> c(pathctl_test::robot<Unicycle<S>>(), p);
   // theta_e = delta(y_e) exactly: the printed quotient is 0/0.
   for (S y : {S(0), S(0.4), S(-0.7)}) {
     const S delta = -p.theta_a * std::tanh(p.k_delta * y);
@@ -89,7 +89,7 @@ TEMPLATE_TEST_CASE("SLPINL is finite at theta_e = delta and on SkidSteer", "[slp
     REQUIRE(std::isfinite(out.command.omega));
   }
   // On a skid-steered robot (as in the thesis): treads within the limit.
-  const SkidSteer<S> skid;
+  const SkidSteer<S> skid = pathctl_test::robot<SkidSteer<S>>();
   typename Slpinl<SkidSteer<S>>::Params ps;
   ps.v_max = S(5);
   const Slpinl<SkidSteer<S>> cs(skid, ps);
@@ -99,7 +99,7 @@ TEMPLATE_TEST_CASE("SLPINL is finite at theta_e = delta and on SkidSteer", "[slp
   typename Slpinl<Unicycle<S>>::Params bad;
   bad.k2 = S(-1);
   typename Slpinl<Unicycle<S>>::State bst;
-  REQUIRE(Slpinl<Unicycle<S>>(Unicycle<S>{}, bad)(Observation<S>{}, path, bst).status == Status::invalid_params);
+  REQUIRE(Slpinl<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>(), bad)(Observation<S>{}, path, bst).status == Status::invalid_params);
 }
 
 TEMPLATE_TEST_CASE("PBR converges on a skid-steer it identifies online", "[pbr][closed-loop]", float, double) {
@@ -134,7 +134,7 @@ TEMPLATE_TEST_CASE("PBR converges on a skid-steer it identifies online", "[pbr][
 TEMPLATE_TEST_CASE("PBR: sin(theta_e)/theta_e is finite at theta_e = 0 and the offset follows the estimate", "[pbr][defects]", float, double) {
   using S = TestType;
   const auto line = shapes::line<S>(S(20)).value();
-  const SkidSteer<S> m{IcrParams<S>{S(0.2), S(0.4), S(-0.4), S(1), S(1)}};
+  const SkidSteer<S> m = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>{S(0.2), S(0.4), S(-0.4), S(1), S(1)});
   const Pbr<SkidSteer<S>> c(m, {});
   // Exactly on the path and aligned: theta_e = 0 (NaN in the reference code).
   typename Pbr<SkidSteer<S>>::State st;
@@ -181,7 +181,7 @@ TEMPLATE_TEST_CASE("PBR drives reverse sub-paths and rejects bad input", "[pbr][
   shapes::ShapeOptions<S> opt;
   opt.direction = Direction::reverse;
   const auto rev = shapes::line<S>(S(15), opt).value();
-  const SkidSteer<S> m{IcrParams<S>{S(0.2), S(0.4), S(-0.4), S(1), S(1)}};
+  const SkidSteer<S> m = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>{S(0.2), S(0.4), S(-0.4), S(1), S(1)});
   typename Pbr<SkidSteer<S>>::Params p;
   p.speed = S(0.8);
   const auto r = pathctl_test::run_nominal(Pbr<SkidSteer<S>>(m, p), m, rev, m.make_state({S(0), S(0.3), pi<S>()}), S(6));
@@ -206,7 +206,7 @@ TEMPLATE_TEST_CASE("SLPINL drives reverse sub-paths and is finite at v = 0", "[s
   shapes::ShapeOptions<S> opt;
   opt.direction = Direction::reverse;
   const auto rev = shapes::arc<S>(S(5), S(1.2), opt).value();
-  const Unicycle<S> m;
+  const Unicycle<S> m = pathctl_test::robot<Unicycle<S>>();
   typename Slpinl<Unicycle<S>>::Params p;
   p.v_max = S(0.8);
   const auto r = pathctl_test::run_nominal(Slpinl<Unicycle<S>>(m, p), m, rev,

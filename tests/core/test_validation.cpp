@@ -9,8 +9,11 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "pathctl/pathctl.hpp"
+#include "pathctl/sim/sim.hpp"
+#include "test_support.hpp"
 
 using namespace pathctl;
 
@@ -22,7 +25,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 // (and `within`, outermost first, if given) and valid() must be false.
 template <class P, class Edit>
 void expect_field(Edit edit, const char* field, const char* within0 = "", const char* within1 = "") {
-  P p{};
+  P p = pathctl_test::valid_default<P>();
   REQUIRE(p.validate().ok());
   REQUIRE(p.valid());
   edit(p);
@@ -87,18 +90,18 @@ TEMPLATE_TEST_CASE("validate(): each Params names the broken field", "[validatio
 TEST_CASE("validate(): models, laws and the host message", "[validation]") {
   IcrParams<double> ip = IcrParams<double>::grass();
   ip.alpha_r = 0.0;
-  const SkidSteer<double> skid(ip);
+  const SkidSteer<double> skid = pathctl_test::robot_with<SkidSteer<double>>(ip);
   CHECK(!skid.valid());
   CHECK(std::string(skid.validate().field) == "alpha_r");
   CHECK(std::string(skid.validate().within[0]) == "params");
   CHECK(skid.check().message == "params.alpha_r (IcrParams) = 0: must be finite and > 0");
 
-  Bicycle<double>::Limits lim;
+  Bicycle<double>::Limits lim = pathctl_test::robot<Bicycle<double>>().limits();
   lim.max_steer = 2.0;
   const Bicycle<double> car({0.5}, lim);
   CHECK(car.check().message == "limits.max_steer (Bicycle) = 2: must be in (0, pi/2)");
-  CHECK(!Unicycle<double>({-1.0}).valid());
-  Omni<double>::Limits ol;
+  CHECK(!pathctl_test::robot_with<Unicycle<double>>({-1.0}).valid());
+  Omni<double>::Limits ol = pathctl_test::robot<Omni<double>>().limits();
   ol.max_omega = 0.0;
   CHECK(std::string(Omni<double>({}, ol).validate().field) == "limits.max_omega");
 
@@ -113,11 +116,11 @@ TEST_CASE("validate(): models, laws and the host message", "[validation]") {
 
   PurePursuit<Bicycle<double>>::Params pp;
   pp.cruise.goal.max_decel = kNaN;
-  const PurePursuit<Bicycle<double>> law(Bicycle<double>{}, pp);
+  const PurePursuit<Bicycle<double>> law(pathctl_test::robot<Bicycle<double>>(), pp);
   CHECK(to_error(law.validation()).message ==
         "params.cruise.goal.max_decel (GoalApproach) = nan: must be finite and > 0");
   // A valid law reports ok, and its steps are normal.
-  const PurePursuit<Bicycle<double>> good(Bicycle<double>{}, {});
+  const PurePursuit<Bicycle<double>> good(pathctl_test::robot<Bicycle<double>>(), {});
   CHECK(good.validation().ok());
   CHECK(good.valid());
   // An invalid law still answers every step with invalid_params and a stop.
@@ -137,7 +140,7 @@ TEST_CASE("A command reduced by a model limit is flagged; dt has no silent defau
   // A Bicycle limited to 1.5 m/s asked for 8 m/s: driven at 1.5 with the flag.
   PurePursuit<Bicycle<double>>::Params fast;
   fast.cruise.speed = 8.0;
-  Bicycle<double>::Limits lim;
+  Bicycle<double>::Limits lim = pathctl_test::robot<Bicycle<double>>().limits();
   lim.max_speed = 1.5;
   const Bicycle<double> car({0.5}, lim);
   PurePursuit<Bicycle<double>>::State s1;
@@ -155,7 +158,7 @@ TEST_CASE("A command reduced by a model limit is flagged; dt has no silent defau
   // HBZ: v_max above the tread limit.
   Hbz<SkidSteer<double>>::Params hp;
   hp.v_max = 5.0;
-  const SkidSteer<double> skid(IcrParams<double>::grass());
+  const SkidSteer<double> skid = pathctl_test::robot_with<SkidSteer<double>>(IcrParams<double>::grass());
   Hbz<SkidSteer<double>>::State hs;
   CHECK(Hbz<SkidSteer<double>>(skid, hp)(o, path, hs).diag.limited);
   // Observation::dt left unset is invalid input, not 0.02 s.
@@ -164,4 +167,100 @@ TEST_CASE("A command reduced by a model limit is flagged; dt has no silent defau
   CHECK(std::isnan(unset.dt));
   PurePursuit<Bicycle<double>>::State s3;
   CHECK(PurePursuit<Bicycle<double>>(car, slow)(unset, path, s3).status == Status::invalid_input);
+}
+
+// Issue 14.2 "no silent robot": a model has no default numbers. A
+// default-constructed model is no robot; every law, planner and plant built
+// on it refuses to run and says so; an unset field is named.
+TEST_CASE("No default robot: a default-constructed model is refused everywhere, naming the field", "[validation][issue14]") {
+  const auto robot_field = [](const Validation& v) { return std::string(v.field); };
+  CHECK(robot_field(SkidSteer<double>{}.validate()) == "robot");
+  CHECK(robot_field(Unicycle<double>{}.validate()) == "robot");
+  CHECK(robot_field(Bicycle<double>{}.validate()) == "robot");
+  CHECK(robot_field(BiSteer<float>{}.validate()) == "robot");
+  CHECK(robot_field(Omni<double>{}.validate()) == "robot");
+  CHECK(SkidSteer<double>{}.check().message.find("preset") != std::string::npos);
+
+  // The law: invalid_params with the safe command, and validation() names model.robot.
+  const auto path = shapes::line<double>(10.0).value();
+  Observation<double> o;
+  o.dt = 0.02;
+  {
+    const Hbz<SkidSteer<double>> law{};
+    Hbz<SkidSteer<double>>::State st;
+    const auto out = law(o, path, st);
+    CHECK(out.status == Status::invalid_params);
+    CHECK(out.command.left == 0.0);
+    CHECK(out.command.right == 0.0);
+    CHECK(std::string(law.validation().within[0]) == "model");
+    CHECK(std::string(law.validation().field) == "robot");
+  }
+  {
+    const Stanley<Bicycle<double>> law{};
+    Stanley<Bicycle<double>>::State st;
+    CHECK(law(o, path, st).status == Status::invalid_params);
+    CHECK(std::string(law.validation().field) == "robot");
+  }
+  {
+    const PurePursuit<Omni<double>> law{};
+    PurePursuit<Omni<double>>::State st;
+    CHECK(law(o, path, st).status == Status::invalid_params);
+  }
+  // A model built from numbers with one number left out names it.
+  Bicycle<double>::Limits lim;
+  lim.max_speed = 8.0;
+  lim.max_steer = 0.5;
+  lim.max_accel = 2.0;  // max_steer_rate left out
+  const Bicycle<double> car({2.5}, lim);
+  CHECK(std::string(car.validate().field) == "limits.max_steer_rate");
+  CHECK(std::string(car.validate().rule).find("given") == 0);
+  IcrParams<double> icr = IcrParams<double>::grass();
+  icr.alpha_r = unset<double>();
+  CHECK(std::string(SkidSteer<double>(icr, presets::summit_xl(IcrParams<double>::grass()).limits()).validate().field) ==
+        "alpha_r");
+  // A planner on a steered model without a robot refuses to plan.
+  CHECK_FALSE(LocalPlanner<Bicycle<double>>({}, Bicycle<double>{}).valid());
+  CHECK(LocalPlanner<Bicycle<double>>({}, presets::gloin<Bicycle<double>>()).valid());
+  // The presets are robots.
+  CHECK(presets::summit_xl(IcrParams<double>::grass()).valid());
+  CHECK(presets::rmp440<float>().valid());
+  CHECK(presets::arnie<double>().valid());
+  CHECK(presets::lab<Unicycle<double>>().valid());
+  CHECK(presets::lab<BiSteer<float>>().valid());
+}
+
+TEST_CASE("PlantParams::validate() names the field of every rule", "[validation][issue14][sim]") {
+  using P = sim::PlantParams<SkidSteer<double>>;
+  const auto field = [](const P& p) {
+    const Validation v = p.validate();
+    return std::string(v.within[0]) + (v.within[0][0] ? "." : "") + v.field;
+  };
+  P p;
+  CHECK(field(p) == "truth.robot");  // no default robot in the simulator either
+  CHECK(sim::Plant<SkidSteer<double>>::create(p, {}, 0.02).status() == Status::invalid_params);
+  p.truth = presets::summit_xl(IcrParams<double>::grass());
+  REQUIRE(p.validate().ok());
+  const auto with = [&](auto set) {
+    P q = p;
+    set(q);
+    return field(q);
+  };
+  CHECK(with([](P& q) { q.tau[1] = -0.1; }) == "tau");
+  CHECK(with([](P& q) { q.delay_periods = -1; }) == "delay_periods");
+  CHECK(with([](P& q) { q.substeps = 0; }) == "substeps");
+  CHECK(with([](P& q) { q.pose_sigma_xy = std::nan(""); }) == "pose_sigma_xy");
+  CHECK(with([](P& q) { q.pose_sigma_theta = -1; }) == "pose_sigma_theta");
+  CHECK(with([](P& q) { q.twist_sigma_v = -1; }) == "twist_sigma_v");
+  CHECK(with([](P& q) { q.twist_sigma_omega = -1; }) == "twist_sigma_omega");
+  CHECK(with([](P& q) { q.slip_x = -1; }) == "slip_x");
+  CHECK(with([](P& q) { q.slip_y = std::nan(""); }) == "slip_y");
+  CHECK(with([](P& q) { q.jumps.push_back({std::nan(""), 1.0, {}}); }) == "jumps.start");
+  CHECK(with([](P& q) { q.jumps.push_back({1.0, -1.0, {}}); }) == "jumps.duration");
+  CHECK(with([](P& q) { q.jumps.push_back({1.0, 1.0, {std::nan(""), 0.0, 0.0}}); }) == "jumps.offset");
+  CHECK(with([&](P& q) { q.changes = {{2.0, p.truth}, {1.0, p.truth}}; }) == "changes.time");
+  CHECK(with([](P& q) { q.changes.push_back({1.0, SkidSteer<double>{}}); }) == "changes.truth.robot");
+  CHECK(with([](P& q) { q.truth = SkidSteer<double>(IcrParams<double>::grass(), {}); }) == "truth.limits.max_tread_speed");
+  P q = p;
+  q.substeps = 0;
+  CHECK(q.check().message.find("substeps") != std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "pathctl/pathctl.hpp"
+#include "test_support.hpp"
 
 using namespace pathctl;
 
@@ -22,7 +23,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 template <class P, class Set>
 void expect(const char* type, Set set, const char* field, const char* within) {
-  P p{};
+  P p = pathctl_test::valid_default<P>();
   REQUIRE(p.validate().ok());
   set(p);
   const Validation v = p.validate();

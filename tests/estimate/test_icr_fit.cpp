@@ -28,7 +28,7 @@ std::vector<IcrLogSample<S>> drive(const SkidSteer<S>& truth, bool straight, S m
 TEST_CASE("The fit recovers the true ICR parameters on every terrain preset", "[icr-fit]") {
   struct Case {
     const char* name;
-    SkidSteer<S> truth;
+    SkidSteer<S> truth = pathctl_test::robot<SkidSteer<S>>();
   };
   const Case cases[] = {{"grass", sim::robots::summit_xl(IcrParams<S>::grass())},
                         {"vinyl", sim::robots::summit_xl(IcrParams<S>::vinyl())},

@@ -55,12 +55,12 @@ void check_integration(const Model& m, Rng& rng) {
 TEMPLATE_TEST_CASE("Every model integrates exactly over dt", "[model]", float, double) {
   using S = TestType;
   Rng rng(20);
-  check_integration(Unicycle<S>{}, rng);
-  check_integration(SkidSteer<S>{IcrParams<S>::grass()}, rng);
-  check_integration(SkidSteer<S>{IcrParams<S>::rmp440()}, rng);
-  check_integration(Bicycle<S>{}, rng);
-  check_integration(BiSteer<S>{}, rng);
-  check_integration(Omni<S>{}, rng);
+  check_integration(pathctl_test::robot<Unicycle<S>>(), rng);
+  check_integration(pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::grass()), rng);
+  check_integration(pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::rmp440()), rng);
+  check_integration(pathctl_test::robot<Bicycle<S>>(), rng);
+  check_integration(pathctl_test::robot<BiSteer<S>>(), rng);
+  check_integration(pathctl_test::robot<Omni<S>>(), rng);
 }
 
 TEMPLATE_TEST_CASE("Native to body to native round trips", "[model][property]", float, double) {
@@ -71,7 +71,7 @@ TEMPLATE_TEST_CASE("Native to body to native round trips", "[model][property]", 
     {  // skid-steer on every terrain preset: treads -> twist (eq. 4.3) -> treads (eq. 4.2)
       const IcrParams<S> presets[] = {IcrParams<S>::grass(), IcrParams<S>::vinyl(),
                                       IcrParams<S>::macadam(), IcrParams<S>::rmp440()};
-      const SkidSteer<S> m{presets[i % 4]};
+      const SkidSteer<S> m = pathctl_test::robot_with<SkidSteer<S>>(presets[i % 4]);
       const TreadSpeeds<S> c{rng.uniform<S>(-3, 3), rng.uniform<S>(-3, 3)};
       const Twist2<S> t = m.body_twist({}, c);
       // eq. 4.1: v_y = -x_icr omega
@@ -81,7 +81,7 @@ TEMPLATE_TEST_CASE("Native to body to native round trips", "[model][property]", 
       REQUIRE(back.right == Approx(c.right).margin(eps));
     }
     {  // unicycle and its wheels
-      const Unicycle<S> m;
+      const Unicycle<S> m = pathctl_test::robot<Unicycle<S>>();
       const UnicycleCommand<S> c{rng.uniform<S>(-1, 1), rng.uniform<S>(-2, 2)};
       const auto w = m.to_wheels(c);
       const auto back = m.from_wheels(w);
@@ -92,8 +92,8 @@ TEMPLATE_TEST_CASE("Native to body to native round trips", "[model][property]", 
       REQUIRE(b2.omega == Approx(c.omega).margin(eps));
     }
     {  // bicycle and bi-steer: (v, steer) -> twist -> (v, steer)
-      const Bicycle<S> a;
-      const BiSteer<S> b;
+      const Bicycle<S> a = pathctl_test::robot<Bicycle<S>>();
+      const BiSteer<S> b = pathctl_test::robot<BiSteer<S>>();
       const SteerCommand<S> c{rng.uniform<S>(S(0.1), S(1.5)) * (i % 2 ? S(1) : S(-1)),
                               rng.uniform<S>(S(-0.5), S(0.5))};
       const auto ta = a.body_twist({}, c);
@@ -106,7 +106,7 @@ TEMPLATE_TEST_CASE("Native to body to native round trips", "[model][property]", 
       REQUIRE(bb.steer == Approx(c.steer).margin(eps));
     }
     {  // omni
-      const Omni<S> m;
+      const Omni<S> m = pathctl_test::robot<Omni<S>>();
       const OmniCommand<S> c{rng.uniform<S>(-1, 1), rng.uniform<S>(-1, 1), rng.uniform<S>(-2, 2)};
       const auto t = m.body_twist({}, c);
       REQUIRE(t.vy == c.vy);
@@ -121,8 +121,8 @@ TEMPLATE_TEST_CASE("SkidSteer reduces to a differential drive", "[model]", float
   using S = TestType;
   Rng rng(22);
   const S track = S(0.6);
-  const SkidSteer<S> skid{IcrParams<S>::differential(track)};
-  const Unicycle<S> uni{typename Unicycle<S>::Params{track}};
+  const SkidSteer<S> skid = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::differential(track));
+  const Unicycle<S> uni = pathctl_test::robot_with<Unicycle<S>>(typename Unicycle<S>::Params{track});
   for (int i = 0; i < pathctl_test::count(100); ++i) {
     const WheelSpeeds<S> w{rng.uniform<S>(-2, 2), rng.uniform<S>(-2, 2)};
     const Twist2<S> ts = skid.body_twist({}, TreadSpeeds<S>{w.left, w.right});
@@ -136,7 +136,7 @@ TEMPLATE_TEST_CASE("SkidSteer reduces to a differential drive", "[model]", float
 TEMPLATE_TEST_CASE("SkidSteer curvature bounds follow eqs. 4.23 and 4.25", "[model]", float, double) {
   using S = TestType;
   for (const auto& p : {IcrParams<S>::grass(), IcrParams<S>::vinyl(), IcrParams<S>::rmp440()}) {
-    const SkidSteer<S> m{p};
+    const SkidSteer<S> m = pathctl_test::robot_with<SkidSteer<S>>(p);
     const S vm = m.limits().max_tread_speed;
     // V_l = 0, V_r = V_m: the tightest left turn (eq. 4.23) at speed eq. 4.24.
     const Twist2<S> left = m.body_twist({}, TreadSpeeds<S>{S(0), vm});
@@ -158,10 +158,10 @@ TEMPLATE_TEST_CASE("SkidSteer curvature bounds follow eqs. 4.23 and 4.25", "[mod
 TEMPLATE_TEST_CASE("Saturation respects limits and preserves curvature", "[model]", float, double) {
   using S = TestType;
   Rng rng(23);
-  const SkidSteer<S> skid;
-  const Unicycle<S> uni;
-  const Bicycle<S> bike;
-  const Omni<S> omni;
+  const SkidSteer<S> skid = pathctl_test::robot<SkidSteer<S>>();
+  const Unicycle<S> uni = pathctl_test::robot<Unicycle<S>>();
+  const Bicycle<S> bike = pathctl_test::robot<Bicycle<S>>();
+  const Omni<S> omni = pathctl_test::robot<Omni<S>>();
   for (int i = 0; i < pathctl_test::count(200); ++i) {
     const TreadSpeeds<S> c{rng.uniform<S>(-9, 9), rng.uniform<S>(-9, 9)};
     const TreadSpeeds<S> s = skid.saturate(c);
@@ -194,38 +194,38 @@ TEMPLATE_TEST_CASE("Invalid model parameters are rejected with a message", "[mod
   using S = TestType;
   IcrParams<S> same = IcrParams<S>::grass();
   same.y_icr_r = same.y_icr_l;
-  const SkidSteer<S> s1{same};
+  const SkidSteer<S> s1 = pathctl_test::robot_with<SkidSteer<S>>(same);
   REQUIRE_FALSE(s1.valid());
   REQUIRE(s1.check().code == Status::invalid_params);
   REQUIRE(s1.check().message.find("y_icr_l") != std::string::npos);
   IcrParams<S> nan = IcrParams<S>::grass();
   nan.x_icr = std::numeric_limits<S>::quiet_NaN();
-  REQUIRE_FALSE(SkidSteer<S>{nan}.valid());
+  REQUIRE_FALSE(pathctl_test::robot_with<SkidSteer<S>>(nan).valid());
   IcrParams<S> zero_alpha = IcrParams<S>::grass();
   zero_alpha.alpha_l = S(0);
-  REQUIRE_FALSE(SkidSteer<S>{zero_alpha}.valid());
-  typename SkidSteer<S>::Limits neg;
+  REQUIRE_FALSE(pathctl_test::robot_with<SkidSteer<S>>(zero_alpha).valid());
+  typename SkidSteer<S>::Limits neg = pathctl_test::robot<SkidSteer<S>>().limits();
   neg.max_tread_speed = S(-1);
   REQUIRE(SkidSteer<S>(IcrParams<S>::grass(), neg).check().message.find("max_tread_speed") != std::string::npos);
 
-  typename Bicycle<S>::Params wb;
+  typename Bicycle<S>::Params wb = pathctl_test::robot<Bicycle<S>>().params();
   wb.wheelbase = S(0);
-  const Bicycle<S> b0{wb};
+  const Bicycle<S> b0 = pathctl_test::robot_with<Bicycle<S>>(wb);
   REQUIRE_FALSE(b0.valid());
   REQUIRE(b0.check().message.find("wheelbase") != std::string::npos);
-  typename Bicycle<S>::Limits steer;
+  typename Bicycle<S>::Limits steer = pathctl_test::robot<Bicycle<S>>().limits();
   steer.max_steer = S(2);  // > pi/2
-  REQUIRE_FALSE(Bicycle<S>({}, steer).valid());
-  typename Unicycle<S>::Limits ul;
+  REQUIRE_FALSE(Bicycle<S>(pathctl_test::robot<Bicycle<S>>().params(), steer).valid());
+  typename Unicycle<S>::Limits ul = pathctl_test::robot<Unicycle<S>>().limits();
   ul.max_speed = S(-1);
-  REQUIRE_FALSE(Unicycle<S>({}, ul).valid());
-  typename Unicycle<S>::Params up;
+  REQUIRE_FALSE(Unicycle<S>(pathctl_test::robot<Unicycle<S>>().params(), ul).valid());
+  typename Unicycle<S>::Params up = pathctl_test::robot<Unicycle<S>>().params();
   up.track_width = S(0);
-  REQUIRE(Unicycle<S>(up).check().message.find("track_width") != std::string::npos);
-  typename Omni<S>::Limits ol;
+  REQUIRE(pathctl_test::robot_with<Unicycle<S>>(up).check().message.find("track_width") != std::string::npos);
+  typename Omni<S>::Limits ol = pathctl_test::robot<Omni<S>>().limits();
   ol.max_omega = S(0);
   REQUIRE_FALSE(Omni<S>({}, ol).valid());
-  REQUIRE(SkidSteer<S>{}.valid());
-  REQUIRE(Bicycle<S>{}.valid());
-  REQUIRE(BiSteer<S>{}.valid());
+  REQUIRE(pathctl_test::robot<SkidSteer<S>>().valid());
+  REQUIRE(pathctl_test::robot<Bicycle<S>>().valid());
+  REQUIRE(pathctl_test::robot<BiSteer<S>>().valid());
 }

@@ -14,7 +14,7 @@ int main() {
     std::printf("path: %s\n", path.message().c_str());
     return 1;
   }
-  const Bicycle<double> robot;
+  const Bicycle<double> robot = presets::gloin<Bicycle<double>>();
   const PurePursuit<Bicycle<double>> controller(robot, {});
   PurePursuit<Bicycle<double>>::State state;
   auto x = robot.make_state({0.2, -0.1, -0.6});

@@ -180,16 +180,16 @@ TEMPLATE_TEST_CASE("StaticPolyline: every controller drives the same commands on
       x = model.integrate(x, oa.command, o.dt);
     }
   };
-  const SkidSteer<S> skid(IcrParams<S>::grass());
+  const SkidSteer<S> skid = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>::grass());
   same_trace(Hbz<SkidSteer<S>>(skid), skid);
   same_trace(HbzDynamic<SkidSteer<S>>(skid), skid);
   same_trace(Slpinl<SkidSteer<S>>(skid), skid);
   same_trace(Pbr<SkidSteer<S>>(skid), skid);
-  const Unicycle<S> uni;
+  const Unicycle<S> uni = pathctl_test::robot<Unicycle<S>>();
   same_trace(PurePursuit<Unicycle<S>>(uni), uni);
   same_trace(InputScaling<Unicycle<S>>(uni), uni);
   same_trace(OrthExp<Unicycle<S>>(uni), uni);
-  const Bicycle<S> car;
+  const Bicycle<S> car = pathctl_test::robot<Bicycle<S>>();
   same_trace(Stanley<Bicycle<S>>(car), car);
   same_trace(AckermannPid<Bicycle<S>>(car), car);
   same_trace(PurePursuit<Bicycle<S>>(car), car);

@@ -58,7 +58,7 @@ TEMPLATE_TEST_CASE("Planned paths never intersect the inflated obstacles", "[pla
   using S = TestType;
   Rng rng(701);
   const auto global = straight_path<S>(S(30));
-  LocalPlanner<Bicycle<S>> planner;
+  LocalPlanner<Bicycle<S>> planner({}, pathctl_test::robot<Bicycle<S>>());
   typename LocalPlanner<Bicycle<S>>::Workspace ws;
   ObstacleSet<S> set;
   set.reserve(4000);
@@ -100,7 +100,7 @@ TEMPLATE_TEST_CASE("Restructured paths have constant curvature", "[planner]", fl
   using S = TestType;
   Rng rng(702);
   const auto global = Polyline<S>::create({{S(0), S(0)}, {S(6), S(0)}, {S(12), S(3)}, {S(20), S(3)}}).value();
-  LocalPlanner<SkidSteer<S>> planner;
+  LocalPlanner<SkidSteer<S>> planner({}, pathctl_test::robot<SkidSteer<S>>());
   typename LocalPlanner<SkidSteer<S>>::Workspace ws;
   ObstacleSet<S> set;
   set.reserve(4000);
@@ -166,7 +166,7 @@ TEST_CASE("The planner finds a path whenever brute force finds the corridor pass
   typename LocalPlanner<Bicycle<S>>::Params p;
   p.depth = 5;
   p.max_nodes = 400;
-  LocalPlanner<Bicycle<S>> planner(p);
+  LocalPlanner<Bicycle<S>> planner(p, pathctl_test::robot<Bicycle<S>>());
   typename LocalPlanner<Bicycle<S>>::Workspace ws;
   ObstacleSet<S> set;
   set.reserve(4000);
@@ -196,7 +196,7 @@ TEMPLATE_TEST_CASE("Local planner bad input gives a clear status", "[planner][ba
   using S = TestType;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const auto global = straight_path<S>(S(20));
-  LocalPlanner<Bicycle<S>> planner;
+  LocalPlanner<Bicycle<S>> planner({}, pathctl_test::robot<Bicycle<S>>());
   typename LocalPlanner<Bicycle<S>>::Workspace ws;
   ObstacleSet<S> set;
   set.reserve(100);
@@ -214,10 +214,10 @@ TEMPLATE_TEST_CASE("Local planner bad input gives a clear status", "[planner][ba
   SECTION("invalid parameters") {
     typename LocalPlanner<Bicycle<S>>::Params p;
     p.depth = 0;
-    REQUIRE(LocalPlanner<Bicycle<S>>(p).plan(Pose2<S>{}, S(1), global, set, ws) == Status::invalid_params);
+    REQUIRE(LocalPlanner<Bicycle<S>>(p, pathctl_test::robot<Bicycle<S>>()).plan(Pose2<S>{}, S(1), global, set, ws) == Status::invalid_params);
     p = {};
     p.max_step = nan;
-    REQUIRE_FALSE(LocalPlanner<Bicycle<S>>(p).valid());
+    REQUIRE_FALSE(LocalPlanner<Bicycle<S>>(p, pathctl_test::robot<Bicycle<S>>()).valid());
   }
   SECTION("robot already in collision") {
     set.clear();
@@ -283,7 +283,7 @@ TEMPLATE_TEST_CASE("Local path in the robot frame", "[planner]", float, double) 
   const auto global = straight_path<S>(S(20));
   typename LocalPlanner<Bicycle<S>>::Params p;
   p.frame = PathFrame::robot;
-  LocalPlanner<Bicycle<S>> planner(p);
+  LocalPlanner<Bicycle<S>> planner(p, pathctl_test::robot<Bicycle<S>>());
   typename LocalPlanner<Bicycle<S>>::Workspace ws;
   ObstacleSet<S> set;
   set.reserve(10);
@@ -315,7 +315,7 @@ TEMPLATE_TEST_CASE("Search orders all find a path; A* with its goal test expands
       p.max_nodes = 4000;
       p.stop_at_first_leaf = true;
       typename LocalPlanner<Bicycle<S>>::Workspace ws;
-      sts[i++] = LocalPlanner<Bicycle<S>>(p).plan(start, S(1), global, set, ws);
+      sts[i++] = LocalPlanner<Bicycle<S>>(p, pathctl_test::robot<Bicycle<S>>()).plan(start, S(1), global, set, ws);
       if (o == SearchOrder::a_star) exp_astar += ws.expanded;
       if (o == SearchOrder::breadth_first) exp_bfs += ws.expanded;
     }

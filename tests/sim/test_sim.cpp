@@ -73,9 +73,9 @@ TEMPLATE_TEST_CASE("An ideal plant equals the model's exact integration", "[sim]
 TEMPLATE_TEST_CASE("A step through the lag reaches 63 % at tau", "[sim][plant]", float, double) {
   using S = TestType;
   sim::PlantParams<Unicycle<S>> p;
-  typename Unicycle<S>::Limits lim;
+  typename Unicycle<S>::Limits lim = pathctl_test::robot<Unicycle<S>>().limits();
   lim.max_accel = S(1e6);  // no rate limit
-  p.truth = Unicycle<S>({}, lim);
+  p.truth = Unicycle<S>(pathctl_test::robot<Unicycle<S>>().params(), lim);
   p.with_lag(S(0.2));
   p.substeps = 20;
   const S dt = S(0.01);
@@ -93,10 +93,10 @@ TEMPLATE_TEST_CASE("A delay of N periods shifts the response by exactly N period
   for (int N : {0, 1, 3}) {
     sim::PlantParams<Bicycle<S>> p;
     p.delay_periods = N;
-    typename Bicycle<S>::Limits lim;
+    typename Bicycle<S>::Limits lim = pathctl_test::robot<Bicycle<S>>().limits();
     lim.max_accel = S(1e6);
     lim.max_steer_rate = S(1e6);
-    p.truth = Bicycle<S>({}, lim);
+    p.truth = Bicycle<S>(pathctl_test::robot<Bicycle<S>>().params(), lim);
     auto plant = sim::Plant<Bicycle<S>>::create(p, {}, S(0.02));
     REQUIRE(plant.ok());
     for (int k = 0; k < 10; ++k) {
@@ -112,6 +112,7 @@ TEMPLATE_TEST_CASE("A delay of N periods shifts the response by exactly N period
 TEMPLATE_TEST_CASE("Rate and magnitude limits hold in the plant", "[sim][plant]", float, double) {
   using S = TestType;
   sim::PlantParams<Bicycle<S>> p;  // default limits: steer 0.5 rad, steer rate 1.5 rad/s
+  p.truth = pathctl_test::robot<Bicycle<S>>();
   auto plant = sim::Plant<Bicycle<S>>::create(p, {}, S(0.02));
   REQUIRE(plant.ok());
   S prev = 0;
@@ -130,6 +131,7 @@ TEMPLATE_TEST_CASE("Noise is seeded: same seed same trace, other seed other trac
   using S = TestType;
   auto trace = [](std::uint64_t seed) {
     sim::PlantParams<SkidSteer<S>> p;
+    p.truth = pathctl_test::robot<SkidSteer<S>>();
     p.pose_sigma_xy = S(0.05);
     p.pose_sigma_theta = S(0.01);
     p.twist_sigma_v = S(0.02);
@@ -150,6 +152,7 @@ TEMPLATE_TEST_CASE("Noise is seeded: same seed same trace, other seed other trac
 TEMPLATE_TEST_CASE("Pose jumps offset the measurement for their duration only", "[sim][plant]", float, double) {
   using S = TestType;
   sim::PlantParams<Unicycle<S>> p;
+  p.truth = pathctl_test::robot<Unicycle<S>>();
   p.jumps.push_back({S(0.5), S(0.2), Pose2<S>{S(0.62), S(0.62), S(0)}});
   auto plant = sim::Plant<Unicycle<S>>::create(p, {}, S(0.02)).value();
   int jumped = 0;
@@ -184,26 +187,27 @@ TEMPLATE_TEST_CASE("Invalid plant parameters are rejected with a message", "[sim
   using S = TestType;
   using P = sim::PlantParams<SkidSteer<S>>;
   using Pl = sim::Plant<SkidSteer<S>>;
-  P p;
+  const P base = pathctl_test::ideal_plant<SkidSteer<S>>();
+  P p = base;
   p.with_lag(S(-0.1));
   auto r = Pl::create(p, {}, S(0.02));
   REQUIRE_FALSE(r.ok());
   REQUIRE(r.message().find("tau") != std::string::npos);
-  P q;
+  P q = base;
   REQUIRE(Pl::create(q, {}, S(0)).message().find("dt") != std::string::npos);  // zero rate
   REQUIRE_FALSE(Pl::create(q, {}, -S(1)).ok());
   REQUIRE_FALSE(Pl::create(q, {}, std::numeric_limits<S>::quiet_NaN()).ok());
-  P n;
+  P n = base;
   n.pose_sigma_xy = std::numeric_limits<S>::quiet_NaN();
-  REQUIRE(Pl::create(n, {}, S(0.02)).message().find("noise") != std::string::npos);
-  P d;
+  REQUIRE(Pl::create(n, {}, S(0.02)).message().find("pose_sigma_xy") != std::string::npos);
+  P d = base;
   d.delay_periods = -1;
   REQUIRE_FALSE(Pl::create(d, {}, S(0.02)).ok());
-  P s;
+  P s = base;
   s.substeps = 0;
   REQUIRE_FALSE(Pl::create(s, {}, S(0.02)).ok());
-  P bad_truth;
-  bad_truth.truth = SkidSteer<S>(IcrParams<S>{S(0), S(0.3), S(0.3), S(1), S(1)});
+  P bad_truth = base;
+  bad_truth.truth = pathctl_test::robot_with<SkidSteer<S>>(IcrParams<S>{S(0), S(0.3), S(0.3), S(1), S(1)});
   REQUIRE(Pl::create(bad_truth, {}, S(0.02)).message().find("y_icr") != std::string::npos);
   REQUIRE_FALSE(Pl::create(q, {Pose2<S>{std::numeric_limits<S>::infinity(), S(0), S(0)}}, S(0.02)).ok());
 }
@@ -214,6 +218,7 @@ TEMPLATE_TEST_CASE("Metrics match hand-computed traces", "[sim][metrics]", float
   // 1 m/s for 100 steps: |e| = 0.2 everywhere, speed 1 after the first step.
   const auto path = shapes::line<S>(S(50)).value();
   sim::PlantParams<Unicycle<S>> p;
+  p.truth = pathctl_test::robot<Unicycle<S>>();
   auto plant = sim::Plant<Unicycle<S>>::create(p, {Pose2<S>{S(0), S(0.2), S(0)}}, S(0.02)).value();
   Scripted<Unicycle<S>> c;
   c.cmd = {S(1), S(0)};
@@ -255,7 +260,7 @@ TEMPLATE_TEST_CASE("Metrics match hand-computed traces", "[sim][metrics]", float
 TEMPLATE_TEST_CASE("The runner stops at a non-finite command and reports it", "[sim][bad-input]", float, double) {
   using S = TestType;
   const auto path = shapes::line<S>(S(50)).value();
-  auto plant = sim::Plant<Unicycle<S>>::create({}, {}, S(0.02)).value();
+  auto plant = sim::Plant<Unicycle<S>>::create(pathctl_test::ideal_plant<Unicycle<S>>(), {}, S(0.02)).value();
   Scripted<Unicycle<S>> c;
   c.cmd = {S(1), S(0)};
   c.nan_at = 30;
@@ -267,7 +272,7 @@ TEMPLATE_TEST_CASE("The runner stops at a non-finite command and reports it", "[
   REQUIRE(r.trace.size() == 31);
   // A stalled controller is stopped too.
   Scripted<Unicycle<S>> still;
-  auto plant2 = sim::Plant<Unicycle<S>>::create({}, {}, S(0.02)).value();
+  auto plant2 = sim::Plant<Unicycle<S>>::create(pathctl_test::ideal_plant<Unicycle<S>>(), {}, S(0.02)).value();
   sim::RunConfig<S> cfg;
   cfg.stall_time = S(2);
   const auto r2 = sim::run(still, plant2, path, cfg);
@@ -279,10 +284,10 @@ TEMPLATE_TEST_CASE("The runner drives sub-paths in order with fresh states", "[s
   const std::vector<Vec2<S>> wp{{0, 0}, {3, 0}, {6, 0}, {4, 0}, {2, 0}};
   const auto subs = split_at_cusps<S>(wp).value();
   REQUIRE(subs.size() == 2);
-  auto plant = sim::Plant<Unicycle<S>>::create({}, {}, S(0.02)).value();
+  auto plant = sim::Plant<Unicycle<S>>::create(pathctl_test::ideal_plant<Unicycle<S>>(), {}, S(0.02)).value();
   typename PurePursuit<Unicycle<S>>::Params pp;
   pp.cruise.speed = S(0.8);
-  const auto r = sim::run(PurePursuit<Unicycle<S>>(Unicycle<S>{}, pp), plant, subs, {});
+  const auto r = sim::run(PurePursuit<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>(), pp), plant, subs, {});
   REQUIRE(r.metrics.completed);
   REQUIRE(r.metrics.distance == Approx(S(10)));
   REQUIRE(plant.true_state().pose.x == Approx(S(2)).margin(0.1));
@@ -293,8 +298,8 @@ TEMPLATE_TEST_CASE("The runner drives sub-paths in order with fresh states", "[s
 
 TEST_CASE("Traces export to CSV with a header", "[sim][csv]") {
   const auto path = shapes::line<double>(5).value();
-  auto plant = sim::Plant<SkidSteer<double>>::create({}, {}, 0.02).value();
-  const auto r = sim::run(PurePursuit<SkidSteer<double>>{}, plant, path, {});
+  auto plant = sim::Plant<SkidSteer<double>>::create(pathctl_test::ideal_plant<SkidSteer<double>>(), {}, 0.02).value();
+  const auto r = sim::run(PurePursuit<SkidSteer<double>>(pathctl_test::robot<SkidSteer<double>>()), plant, path, {});
   const std::string file = "test_sim_trace.csv";
   REQUIRE(r.write_csv(file));
   std::ifstream f(file);
@@ -340,7 +345,7 @@ TEST_CASE("Scenarios have the thesis's lengths and valid plants", "[sim][scenari
 
 TEST_CASE("A comparison reports every run and writes pictures", "[sim][comparison]") {
   sim::Experiment<Unicycle<double>> ex;
-  ex.scenario = sim::scenarios::lemniscate(Unicycle<double>{}, Footprint<double>{}, 1);
+  ex.scenario = sim::scenarios::lemniscate(pathctl_test::robot<Unicycle<double>>(), Footprint<double>{}, 1);
   ex.speeds = {0.5, 1.0};
   ex.controllers.push_back({"pp", [](const sim::Scenario<Unicycle<double>>& s, double v) {
                               PurePursuit<Unicycle<double>>::Params p;
@@ -397,6 +402,7 @@ TEST_CASE("Moving obstacles are scanned and counted as collisions; the target's 
   using S = double;
   const auto path = shapes::line<S>(20.0).value();
   sim::PlantParams<Unicycle<S>> pp;
+  pp.truth = pathctl_test::robot<Unicycle<S>>();
   auto plant = sim::Plant<Unicycle<S>>::create(pp, pp.truth.make_state({}), 0.02).value();
   sim::RunConfig<S> cfg;
   cfg.max_time = 30;
@@ -417,7 +423,7 @@ TEST_CASE("Moving obstacles are scanned and counted as collisions; the target's 
   };
   PurePursuit<Unicycle<S>>::Params ppar;
   ppar.cruise.speed = 1.0;
-  const Probe probe{PurePursuit<Unicycle<S>>(Unicycle<S>{}, ppar), &max_scan};
+  const Probe probe{PurePursuit<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>(), ppar), &max_scan};
   const auto r = sim::run(probe, plant, path, cfg);
   REQUIRE(max_scan > 0);
   REQUIRE(r.metrics.collisions == 1);

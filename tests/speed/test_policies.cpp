@@ -125,17 +125,17 @@ TEMPLATE_TEST_CASE("WithSpeedPolicy scales every model's command and keeps its c
     REQUIRE(tb.vx == Approx(ta.vx * S(0.5)).margin(1e-5));
     if (std::abs(ta.vx) > S(0.01)) REQUIRE(tb.omega / tb.vx == Approx(ta.omega / ta.vx).epsilon(1e-4));
   };
-  check(PurePursuit<Unicycle<S>>{}, Unicycle<S>{});
-  check(Hbz<SkidSteer<S>>{}, SkidSteer<S>{});
-  check(Stanley<Bicycle<S>>{}, Bicycle<S>{});
-  check(OrthExp<Omni<S>>{}, Omni<S>{});
+  check(PurePursuit<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>());
+  check(Hbz<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>());
+  check(Stanley<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>());
+  check(OrthExp<Omni<S>>(pathctl_test::robot<Omni<S>>()), pathctl_test::robot<Omni<S>>());
   // The wrapped controller keeps the contract on bad input.
-  auto w = with_speed_policy(PurePursuit<Bicycle<S>>{}, HeuristicSpeed<S>{});
+  auto w = with_speed_policy(PurePursuit<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), HeuristicSpeed<S>{});
   typename decltype(w)::State st;
   Observation<S> bad;
   bad.dt = S(0);
   REQUIRE(w(bad, path, st).status == Status::invalid_input);
-  auto broken = with_speed_policy(PurePursuit<Bicycle<S>>{}, HeuristicSpeed<S>{S(-1)});
+  auto broken = with_speed_policy(PurePursuit<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), HeuristicSpeed<S>{S(-1)});
   typename decltype(broken)::State st2;
   const auto r = broken(Observation<S>{}, path, st2);
   REQUIRE(r.status == Status::invalid_params);

@@ -34,6 +34,7 @@ namespace pathctl_test {
 struct BatteryCounts {
   long steps{0};
   long invalid_inputs{0};       ///< steps whose input the oracle calls invalid
+  long operational{0};          ///< steps answered ok or fallback (the law ran)
   long non_finite{0};           ///< non-finite command or diagnostics
   long limit_violations{0};     ///< a channel beyond the model's limit
   long unflagged_invalid{0};    ///< invalid input answered with an operational status or a non-stop command
@@ -47,6 +48,7 @@ struct BatteryCounts {
   void add(const BatteryCounts& o) {
     steps += o.steps;
     invalid_inputs += o.invalid_inputs;
+    operational += o.operational;
     non_finite += o.non_finite;
     limit_violations += o.limit_violations;
     unflagged_invalid += o.unflagged_invalid;
@@ -122,8 +124,9 @@ using namespace pathctl;
 template <class Model>
 Model make_model(ByteSource& in) {
   using S = typename Model::Scalar;
-  typename Model::Limits lim{};
-  typename Model::Params par{};
+  // From the lab robot (models have no default numbers), then perturbed.
+  typename Model::Limits lim = presets::lab<Model>().limits();
+  typename Model::Params par = presets::lab<Model>().params();
   if constexpr (std::is_same<Model, SkidSteer<S>>::value) {
     const int preset = in.pick(4);
     par = preset == 0 ? IcrParams<S>::grass() : preset == 1 ? IcrParams<S>::vinyl() : preset == 2 ? IcrParams<S>::macadam() : IcrParams<S>::rmp440();
@@ -265,6 +268,7 @@ BatteryCounts drive(ByteSource& in, const C& c, const Model& m, const Polyline<t
     const double dt_wall = seconds_since(t0);
     const long a1 = allocs();
     ++r.steps;
+    if (is_operational(out.status)) ++r.operational;
     r.allocations += a1 - a0;
     r.max_step_seconds = std::max(r.max_step_seconds, dt_wall);
     if (dt_wall > step_time_bound) ++r.slow_steps;

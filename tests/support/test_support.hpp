@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "pathctl/pathctl.hpp"
+#include "pathctl/sim/plant.hpp"
 
 namespace pathctl_test {
 
@@ -52,6 +53,37 @@ class Rng {
  private:
   std::mt19937_64 g_;
 };
+
+/// The test robot of model type `Model`: pathctl::presets::lab<Model>().
+template <class Model>
+Model robot() {
+  return pathctl::presets::lab<Model>();
+}
+/// The test robot of model type `Model` with parameters `p` (its limits).
+template <class Model>
+Model robot_with(const typename Model::Params& p) {
+  return Model(p, robot<Model>().limits());
+}
+
+/// A valid value of a parameter structure: its default, or for the ICR
+/// parameters (robot numbers, which have no default) the grass preset.
+template <class P>
+P valid_default() {
+  if constexpr (std::is_same<P, pathctl::IcrParams<float>>::value ||
+                std::is_same<P, pathctl::IcrParams<double>>::value) {
+    return P::grass();
+  } else {
+    return P{};
+  }
+}
+
+/// An ideal plant of the test robot: no lag, delay or noise.
+template <class Model>
+pathctl::sim::PlantParams<Model> ideal_plant() {
+  pathctl::sim::PlantParams<Model> p;
+  p.truth = robot<Model>();
+  return p;
+}
 
 /// Tolerance by scalar type.
 template <class S>

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <string>
 
@@ -74,6 +75,20 @@ class Validator {
   template <class T>
   Validator& in(const char* field, T v, T lo, T hi, const char* rule) noexcept {
     return that(std::isfinite(static_cast<double>(v)) && v >= lo && v <= hi, field, v, rule);
+  }
+  /// A robot number that has no default: not NaN (the "not set" value of
+  /// every model field). Range rules follow in the model's own checks.
+  template <class T>
+  Validator& given(const char* field, T v) noexcept {
+    return that(!std::isnan(static_cast<double>(v)), field, v,
+                "given: a robot's numbers have no defaults (use your robot's value or pathctl/model/presets.hpp)");
+  }
+  /// The model was built from numbers (not default-constructed): `built` is
+  /// false for a default-constructed model, which stands for no robot.
+  Validator& robot(bool built) noexcept {
+    return that(built, "robot", std::numeric_limits<double>::quiet_NaN(),
+                "built from your robot's numbers or a preset (pathctl/model/presets.hpp); a default-constructed "
+                "model is no robot");
   }
   /// A nested structure's validation, reported within `field`.
   Validator& sub(const char* field, const Validation& v) noexcept {

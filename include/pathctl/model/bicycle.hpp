@@ -47,17 +47,22 @@ class SteeredModel {
   };
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
-    S wheelbase{S(0.5)};  ///< distance between the axles [m]
+    S wheelbase{unset<S>()};  ///< distance between the axles [m]
   };
   /// Actuator and motion limits (used to saturate commands; plants also use the rates).
   struct Limits {
-    S max_speed{S(1.5)};       ///< |v| limit [m/s]
-    S max_steer{S(0.5)};       ///< |steering angle| limit [rad], < pi/2
-    S max_steer_rate{S(1.5)};  ///< |steering rate| limit [rad/s]
-    S max_accel{S(2.0)};       ///< |dv/dt| limit, used by plants [m/s^2]
+    S max_speed{unset<S>()};       ///< |v| limit [m/s]
+    S max_steer{unset<S>()};       ///< |steering angle| limit [rad], < pi/2
+    S max_steer_rate{unset<S>()};  ///< |steering rate| limit [rad/s]
+    S max_accel{unset<S>()};       ///< |dv/dt| limit, used by plants [m/s^2]
   };
 
-  explicit SteeredModel(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
+  /// No robot: validate() fails with field "robot" (and every law built on
+  /// it returns Status::invalid_params). Build from numbers or a preset.
+  SteeredModel() noexcept = default;
+  /// A model with geometry `p` and limits `l`; every field must be given
+  /// (check validate()). presets::gloin<Model>() names the thesis's car.
+  SteeredModel(Params p, Limits l) noexcept : p_(p), l_(l), built_(true) {}
 
   /// The parameters.
   const Params& params() const noexcept { return p_; }
@@ -69,6 +74,12 @@ class SteeredModel {
   /// Field-by-field check of the parameters and limits (static messages).
   Validation validate() const noexcept {
     return Validator(K == 1 ? "Bicycle" : "BiSteer")
+        .robot(built_)
+        .given("params.wheelbase", p_.wheelbase)
+        .given("limits.max_speed", l_.max_speed)
+        .given("limits.max_steer", l_.max_steer)
+        .given("limits.max_steer_rate", l_.max_steer_rate)
+        .given("limits.max_accel", l_.max_accel)
         .positive("params.wheelbase", p_.wheelbase)
         .positive("limits.max_speed", l_.max_speed)
         .that(positive_finite(l_.max_steer) && l_.max_steer < pi<S>() / S(2), "limits.max_steer", l_.max_steer,
@@ -139,6 +150,7 @@ class SteeredModel {
  private:
   Params p_;
   Limits l_;
+  bool built_{false};
 };
 
 }  // namespace detail

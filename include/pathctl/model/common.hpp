@@ -6,6 +6,9 @@
 //   M::Command  (its native command, with `channels`, to_array, from_array),
 //   M::Params, M::Limits,
 // and offers, all const and noexcept:
+//   M()                           -> no robot: validate() fails with field "robot"
+//   M(params, limits)             -> the robot; every field must be given
+//                                    (fields start unset(); presets.hpp names robots)
 //   check()                       -> Error (Status::ok when valid)
 //   valid()                       -> bool
 //   body_twist(state, command)    -> Twist2, the body motion the command makes
@@ -32,6 +35,15 @@
 #include "pathctl/core/validation.hpp"
 
 namespace pathctl {
+
+/// The value of a robot number that was not given (NaN): models have no
+/// default robot, so every Params and Limits field of a model starts unset
+/// and validate() names the first one left so.
+template <class S>
+constexpr S unset() noexcept {
+  return std::numeric_limits<S>::quiet_NaN();
+}
+
 namespace detail {
 
 /// "No limit" for a rate channel.

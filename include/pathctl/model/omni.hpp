@@ -44,14 +44,18 @@ class Omni {
   struct Params {};
   /// Actuator and motion limits (used to saturate commands; plants also use the rates).
   struct Limits {
-    S max_speed{S(2.0)};  ///< |(vx, vy)| limit [m/s]
-    S max_omega{S(3.0)};  ///< |omega| limit [rad/s]
-    S max_accel{S(3.0)};  ///< per-axis acceleration limit, used by plants [m/s^2]
+    S max_speed{unset<S>()};  ///< |(vx, vy)| limit [m/s]
+    S max_omega{unset<S>()};  ///< |omega| limit [rad/s]
+    S max_accel{unset<S>()};  ///< per-axis acceleration limit, used by plants [m/s^2]
   };
   static constexpr const char* name = "omni";  ///< the model's name
 
-  /// A model with the given parameters and limits (check valid()).
-  explicit Omni(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
+  /// No robot: validate() fails with field "robot" (and every law built on
+  /// it returns Status::invalid_params). Build from numbers or a preset.
+  Omni() noexcept = default;
+  /// A model with the given parameters and limits; every field must be
+  /// given (check validate()). presets::arnie() names the thesis's robot.
+  Omni(Params p, Limits l) noexcept : p_(p), l_(l), built_(true) {}
   /// The parameters.
   const Params& params() const noexcept { return p_; }
   /// The limits.
@@ -60,6 +64,10 @@ class Omni {
   /// Field-by-field check of the limits (static messages).
   Validation validate() const noexcept {
     return detail::Validator("Omni")
+        .robot(built_)
+        .given("limits.max_speed", l_.max_speed)
+        .given("limits.max_omega", l_.max_omega)
+        .given("limits.max_accel", l_.max_accel)
         .positive("limits.max_speed", l_.max_speed)
         .positive("limits.max_omega", l_.max_omega)
         .positive("limits.max_accel", l_.max_accel)
@@ -116,6 +124,7 @@ class Omni {
  private:
   Params p_;
   Limits l_;
+  bool built_{false};
 };
 
 }  // namespace pathctl

@@ -34,6 +34,33 @@ SkidSteer<S> rmp440(const IcrParams<S>& terrain = IcrParams<S>::rmp440()) noexce
   l.max_accel = S(3.0);
   return SkidSteer<S>(terrain, l);
 }
+namespace detail {
+/// A steered model (Bicycle or BiSteer) from its numbers: wheelbase [m],
+/// speed [m/s], steering [rad], steering rate [rad/s], acceleration [m/s^2].
+template <class Model>
+Model steered(double wheelbase, double speed, double steer, double steer_rate, double accel) noexcept {
+  using S = typename Model::Scalar;
+  typename Model::Params p;
+  p.wheelbase = S(wheelbase);
+  typename Model::Limits l;
+  l.max_speed = S(speed);
+  l.max_steer = S(steer);
+  l.max_steer_rate = S(steer_rate);
+  l.max_accel = S(accel);
+  return Model(p, l);
+}
+/// An omnidirectional model from its limits: speed [m/s], yaw rate [rad/s],
+/// per-axis acceleration [m/s^2].
+template <class S>
+Omni<S> omni(double speed, double omega, double accel) noexcept {
+  typename Omni<S>::Limits l;
+  l.max_speed = S(speed);
+  l.max_omega = S(omega);
+  l.max_accel = S(accel);
+  return Omni<S>({}, l);
+}
+}  // namespace detail
+
 /// Gloin, the reconfigurable Ackermann / bi-steerable lab robot of chapter 3
 /// (Model = Bicycle<S> or BiSteer<S>). The thesis gives no dimensions; these
 /// are chosen for a small lab car: wheelbase 0.36 m, steering limit 0.42 rad
@@ -41,26 +68,69 @@ SkidSteer<S> rmp440(const IcrParams<S>& terrain = IcrParams<S>::rmp440()) noexce
 /// at 0.6-0.8 m/s), 1 m/s^2.
 template <class Model>
 Model gloin() noexcept {
-  using S = typename Model::Scalar;
-  typename Model::Params p;
-  p.wheelbase = S(0.36);
-  typename Model::Limits l;
-  l.max_speed = S(1.0);
-  l.max_steer = S(0.42);
-  l.max_steer_rate = S(1.2);
-  l.max_accel = S(1.0);
-  return Model(p, l);
+  return detail::steered<Model>(0.36, 1.0, 0.42, 1.2, 1.0);
 }
 /// Arnie, the omnidirectional RoboCup-based robot of chapter 3 (Li 2009):
 /// about 0.5 m across; top speed 2.0 m/s (the thesis reached 1.73 m/s),
 /// 3 rad/s, 2.5 m/s^2.
 template <class S>
 Omni<S> arnie() noexcept {
-  typename Omni<S>::Limits l;
-  l.max_speed = S(2.0);
-  l.max_omega = S(3.0);
-  l.max_accel = S(2.5);
-  return Omni<S>({}, l);
+  return detail::omni<S>(2.0, 3.0, 2.5);
+}
+namespace detail {
+/// lab<Model>() by model type.
+template <class Model>
+struct LabRobot;
+/// lab<Model>() for one model.
+template <class S>
+struct LabRobot<SkidSteer<S>> {
+  /// The robot.
+  static SkidSteer<S> make() noexcept { return presets::summit_xl(IcrParams<S>::grass()); }
+};
+/// lab<Model>() for one model.
+template <class S>
+struct LabRobot<Unicycle<S>> {
+  /// The robot.
+  static Unicycle<S> make() noexcept {
+    typename Unicycle<S>::Params p;
+    p.track_width = S(0.5);
+    typename Unicycle<S>::Limits l;
+    l.max_speed = S(1.5);
+    l.max_omega = S(2.5);
+    l.max_wheel_speed = S(2.0);
+    l.max_accel = S(2.0);
+    return {p, l};
+  }
+};
+/// lab<Model>() for one model.
+template <class S>
+struct LabRobot<Bicycle<S>> {
+  /// The robot.
+  static Bicycle<S> make() noexcept { return steered<Bicycle<S>>(0.5, 1.5, 0.5, 1.5, 2.0); }
+};
+/// lab<Model>() for one model.
+template <class S>
+struct LabRobot<BiSteer<S>> {
+  /// The robot.
+  static BiSteer<S> make() noexcept { return steered<BiSteer<S>>(0.5, 1.5, 0.5, 1.5, 2.0); }
+};
+/// lab<Model>() for one model.
+template <class S>
+struct LabRobot<Omni<S>> {
+  /// The robot.
+  static Omni<S> make() noexcept { return omni<S>(2.0, 3.0, 3.0); }
+};
+}  // namespace detail
+
+/// A small lab robot of model type `Model`, the one the tests, benchmarks
+/// and examples use where the robot is not the point (models themselves
+/// have no default): SkidSteer = summit_xl(IcrParams::grass()); Unicycle:
+/// track 0.5 m, 1.5 m/s, 2.5 rad/s, wheels 2 m/s, 2 m/s^2; Bicycle and
+/// BiSteer: wheelbase 0.5 m, 1.5 m/s, steering 0.5 rad and 1.5 rad/s,
+/// 2 m/s^2; Omni: 2 m/s, 3 rad/s, 3 m/s^2. Name your own robot instead.
+template <class Model>
+Model lab() noexcept {
+  return detail::LabRobot<Model>::make();
 }
 }  // namespace presets
 }  // namespace pathctl

@@ -21,11 +21,11 @@ namespace pathctl {
 /// and right tread ICRs, and the tread efficiency factors alpha.
 template <class S>
 struct IcrParams {
-  S x_icr{S(0)};     ///< longitudinal ICR coordinate [m] (v_y = -x_icr omega, eq. 4.1)
-  S y_icr_l{S(0.25)};  ///< left tread ICR y-coordinate [m], > y_icr_r
-  S y_icr_r{S(-0.25)};  ///< right tread ICR y-coordinate [m]
-  S alpha_l{S(1)};   ///< left tread factor [-] (tyre inflation, transmission; eq. 4.2)
-  S alpha_r{S(1)};   ///< right tread factor [-]
+  S x_icr{unset<S>()};    ///< longitudinal ICR coordinate [m] (v_y = -x_icr omega, eq. 4.1)
+  S y_icr_l{unset<S>()};  ///< left tread ICR y-coordinate [m], > y_icr_r
+  S y_icr_r{unset<S>()};  ///< right tread ICR y-coordinate [m]
+  S alpha_l{unset<S>()};  ///< left tread factor [-] (tyre inflation, transmission; eq. 4.2)
+  S alpha_r{unset<S>()};  ///< right tread factor [-]
 
   /// Robotnik Summit XL on grass, eq. 4.59.
   static IcrParams grass() { return {S(0.28), S(0.39), S(-0.49), S(0.9), S(0.91)}; }
@@ -43,10 +43,15 @@ struct IcrParams {
   /// x_icr = 0, y_icr_l = -y_icr_r = track / 2 (the reduction below eq. 4.3).
   static IcrParams differential(S track) { return {S(0), track / S(2), -track / S(2), S(1), S(1)}; }
 
-  /// Field-by-field check: finite, y_icr_l - y_icr_r > 0 (eq. 4.3 divides
+  /// Field-by-field check: given (no field has a default), finite, y_icr_l - y_icr_r > 0 (eq. 4.3 divides
   /// by y_icr_r - y_icr_l), alpha > 0. Static messages (firmware-safe).
   Validation validate() const noexcept {
     return pathctl::detail::Validator("IcrParams")
+        .given("x_icr", x_icr)
+        .given("y_icr_l", y_icr_l)
+        .given("y_icr_r", y_icr_r)
+        .given("alpha_l", alpha_l)
+        .given("alpha_r", alpha_r)
         .finite("x_icr", x_icr)
         .finite("y_icr_l", y_icr_l)
         .finite("y_icr_r", y_icr_r)
@@ -92,13 +97,17 @@ class SkidSteer {
   };
   /// Actuator limits.
   struct Limits {
-    S max_tread_speed{S(3.0)};  ///< V_m, |tread speed| limit [m/s] (Summit XL: 3)
-    S max_accel{S(4.0)};        ///< |d tread speed / dt| limit, used by plants [m/s^2]
+    S max_tread_speed{unset<S>()};  ///< V_m, |tread speed| limit [m/s] (Summit XL: 3)
+    S max_accel{unset<S>()};        ///< |d tread speed / dt| limit, used by plants [m/s^2]
   };
   static constexpr const char* name = "skid_steer";  ///< the model's name
 
-  /// A model with ICR parameters `p` and limits `l` (check valid()).
-  explicit SkidSteer(Params p = Params::grass(), Limits l = {}) noexcept : p_(p), l_(l) {}
+  /// No robot: validate() fails with field "robot" (and every law built on
+  /// it returns Status::invalid_params). Build from numbers or a preset.
+  SkidSteer() noexcept = default;
+  /// A model with ICR parameters `p` and limits `l`; every field must be
+  /// given (check validate()). presets::summit_xl(terrain), presets::rmp440().
+  SkidSteer(Params p, Limits l) noexcept : p_(p), l_(l), built_(true) {}
 
   /// The parameters.
   const Params& params() const noexcept { return p_; }
@@ -108,7 +117,10 @@ class SkidSteer {
   /// Field-by-field check of the parameters and limits (static messages).
   Validation validate() const noexcept {
     return detail::Validator("SkidSteer")
+        .robot(built_)
         .sub("params", p_.validate())
+        .given("limits.max_tread_speed", l_.max_tread_speed)
+        .given("limits.max_accel", l_.max_accel)
         .positive("limits.max_tread_speed", l_.max_tread_speed)
         .positive("limits.max_accel", l_.max_accel)
         .result();
@@ -170,6 +182,7 @@ class SkidSteer {
  private:
   Params p_;
   Limits l_;
+  bool built_{false};
 };
 
 namespace detail {

@@ -49,19 +49,23 @@ class Unicycle {
   };
   /// Geometry of the differential drive.
   struct Params {
-    S track_width{S(0.5)};  ///< distance between the wheels [m]
+    S track_width{unset<S>()};  ///< distance between the wheels [m]
   };
   /// Actuator limits.
   struct Limits {
-    S max_speed{S(1.5)};        ///< |v| limit [m/s]
-    S max_omega{S(2.5)};        ///< |omega| limit [rad/s]
-    S max_wheel_speed{S(2.0)};  ///< |wheel ground speed| limit [m/s]
-    S max_accel{S(2.0)};        ///< |dv/dt| limit, used by plants [m/s^2]
+    S max_speed{unset<S>()};        ///< |v| limit [m/s]
+    S max_omega{unset<S>()};        ///< |omega| limit [rad/s]
+    S max_wheel_speed{unset<S>()};  ///< |wheel ground speed| limit [m/s]
+    S max_accel{unset<S>()};        ///< |dv/dt| limit, used by plants [m/s^2]
   };
   static constexpr const char* name = "unicycle";  ///< the model's name
 
-  /// A model with the given parameters and limits (check valid()).
-  explicit Unicycle(Params p = {}, Limits l = {}) noexcept : p_(p), l_(l) {}
+  /// No robot: validate() fails with field "robot" (and every law built on
+  /// it returns Status::invalid_params). Build from numbers.
+  Unicycle() noexcept = default;
+  /// A model with the given geometry and limits; every field must be given
+  /// (check validate()).
+  Unicycle(Params p, Limits l) noexcept : p_(p), l_(l), built_(true) {}
 
   /// The parameters.
   const Params& params() const noexcept { return p_; }
@@ -71,6 +75,12 @@ class Unicycle {
   /// Field-by-field check of the parameters and limits (static messages).
   Validation validate() const noexcept {
     return detail::Validator("Unicycle")
+        .robot(built_)
+        .given("params.track_width", p_.track_width)
+        .given("limits.max_speed", l_.max_speed)
+        .given("limits.max_omega", l_.max_omega)
+        .given("limits.max_wheel_speed", l_.max_wheel_speed)
+        .given("limits.max_accel", l_.max_accel)
         .positive("params.track_width", p_.track_width)
         .positive("limits.max_speed", l_.max_speed)
         .positive("limits.max_omega", l_.max_omega)
@@ -136,6 +146,7 @@ class Unicycle {
  private:
   Params p_;
   Limits l_;
+  bool built_{false};
 };
 
 }  // namespace pathctl

@@ -88,40 +88,36 @@ struct PlantParams {
     return *this;
   }
 
-  /// Validate; the message names the offending field.
-  Error check() const {
-    Error e = truth.check();
-    if (e.code != Status::ok) return e;
-    for (int i = 0; i < N; ++i) {
-      if (!(is_finite(tau[static_cast<std::size_t>(i)]) && tau[static_cast<std::size_t>(i)] >= S(0))) {
-        return make_error(Status::invalid_params,
-                          "PlantParams: tau[" + std::to_string(i) + "] must be finite and >= 0");
-      }
-    }
-    if (delay_periods < 0) return make_error(Status::invalid_params, "PlantParams: delay_periods must be >= 0");
-    if (substeps < 1) return make_error(Status::invalid_params, "PlantParams: substeps must be >= 1");
-    if (!(all_finite(pose_sigma_xy, pose_sigma_theta, twist_sigma_v, twist_sigma_omega) &&
-          pose_sigma_xy >= S(0) && pose_sigma_theta >= S(0) && twist_sigma_v >= S(0) &&
-          twist_sigma_omega >= S(0))) {
-      return make_error(Status::invalid_params, "PlantParams: noise deviations must be finite and >= 0");
-    }
-    if (!(all_finite(slip_x, slip_y) && slip_x >= S(0) && slip_y >= S(0))) {
-      return make_error(Status::invalid_params, "PlantParams: slip_x and slip_y must be finite and >= 0");
-    }
+  /// Field-by-field check (static messages, like every Params): the true
+  /// model (a default-constructed one is no robot), lags, delay, substeps,
+  /// noise, slip, pose jumps and terrain changes (in time order).
+  Validation validate() const noexcept {
+    pathctl::detail::Validator v("PlantParams");
+    v.sub("truth", truth.validate());
+    for (int i = 0; i < N; ++i) v.nonnegative("tau", tau[static_cast<std::size_t>(i)]);
+    v.that(delay_periods >= 0, "delay_periods", delay_periods, ">= 0")
+        .that(substeps >= 1, "substeps", substeps, ">= 1")
+        .nonnegative("pose_sigma_xy", pose_sigma_xy)
+        .nonnegative("pose_sigma_theta", pose_sigma_theta)
+        .nonnegative("twist_sigma_v", twist_sigma_v)
+        .nonnegative("twist_sigma_omega", twist_sigma_omega)
+        .nonnegative("slip_x", slip_x)
+        .nonnegative("slip_y", slip_y);
     for (const auto& j : jumps) {
-      if (!(all_finite(j.start, j.duration) && j.offset.is_finite() && j.duration >= S(0))) {
-        return make_error(Status::invalid_params, "PlantParams: pose jumps must be finite, duration >= 0");
-      }
+      v.finite("jumps.start", j.start)
+          .nonnegative("jumps.duration", j.duration)
+          .that(j.offset.is_finite(), "jumps.offset", j.offset.x + j.offset.y + j.offset.theta, "finite");
     }
     for (std::size_t i = 0; i < changes.size(); ++i) {
-      if (!is_finite(changes[i].time) || (i > 0 && changes[i].time < changes[i - 1].time)) {
-        return make_error(Status::invalid_params, "PlantParams: change times must be finite and in order");
-      }
-      Error ce = changes[i].truth.check();
-      if (ce.code != Status::ok) return ce;
+      v.finite("changes.time", changes[i].time)
+          .that(i == 0 || changes[i].time >= changes[i - 1].time, "changes.time", changes[i].time,
+                "in time order (>= the previous change's)")
+          .sub("changes.truth", changes[i].truth.validate());
     }
-    return Error{Status::ok, {}};
+    return v.result();
   }
+  /// validate() as an Error with a message naming the field (host code).
+  Error check() const { return to_error(validate()); }
 };
 
 /// What the robot's sensors report.
