@@ -264,3 +264,33 @@ TEST_CASE("PlantParams::validate() names the field of every rule", "[validation]
   q.substeps = 0;
   CHECK(q.check().message.find("substeps") != std::string::npos);
 }
+
+TEST_CASE("RunConfig::validate() names the field; sim::run refuses a bad configuration", "[validation][issue14][sim]") {
+  using C = sim::RunConfig<double>;
+  CHECK(C{}.validate().ok());
+  const auto field = [](auto set) {
+    C c;
+    set(c);
+    const Validation v = c.validate();
+    return std::string(v.within[0]) + (v.within[0][0] ? "." : "") + v.field;
+  };
+  CHECK(field([](C& c) { c.max_time = 0; }) == "max_time");
+  CHECK(field([](C& c) { c.stall_time = std::nan(""); }) == "stall_time");
+  CHECK(field([](C& c) { c.lap_length = -1; }) == "lap_length");
+  CHECK(field([](C& c) { c.sensor_range = 0; }) == "sensor_range");
+  CHECK(field([](C& c) { c.scan_spacing = 0; }) == "scan_spacing");
+  CHECK(field([](C& c) { c.max_scan_points = 0; }) == "max_scan_points");
+  CHECK(field([](C& c) { c.footprint.width = 0; }) == "footprint.width");
+  CHECK(field([](C& c) { c.obstacles.push_back(sim::Obstacle<double>::circle({std::nan(""), 0.0}, 0.3)); }) ==
+        "obstacles");
+  // The runner stops at once with invalid_params and says why.
+  auto plant = sim::Plant<Unicycle<double>>::create(pathctl_test::ideal_plant<Unicycle<double>>(), {}, 0.02).value();
+  C bad;
+  bad.scan_spacing = -1;
+  const auto path = shapes::line<double>(5.0).value();
+  const auto r = sim::run(PurePursuit<Unicycle<double>>(presets::lab<Unicycle<double>>(), {}), plant,
+                          std::vector<Polyline<double>>{path}, bad);
+  CHECK(r.metrics.final_status == Status::invalid_params);
+  CHECK(r.metrics.stop_reason.find("scan_spacing") != std::string::npos);
+  CHECK(!r.metrics.completed);
+}

@@ -134,6 +134,25 @@ struct RunConfig {
   /// Moving obstacles that the robot's tracker labels as the target: checked
   /// for collisions but not in the scan handed to the controller.
   std::function<void(S t, std::vector<Obstacle<S>>& out)> target_body;
+
+  /// Field-by-field check (static messages): times > 0, lap length >= 0,
+  /// sensor range and scan spacing > 0, a valid footprint, finite obstacles.
+  Validation validate() const noexcept {
+    pathctl::detail::Validator v("RunConfig");
+    v.positive("max_time", max_time)
+        .positive("stall_time", stall_time)
+        .nonnegative("lap_length", lap_length)
+        .sub("footprint", footprint.validate())
+        .positive("sensor_range", sensor_range)
+        .positive("scan_spacing", scan_spacing)
+        .that(max_scan_points > 0, "max_scan_points", max_scan_points, ">= 1");
+    for (const auto& o : obstacles) {
+      v.that(all_finite(o.center.x, o.center.y) && is_finite(o.radius) && is_finite(o.half_x) && is_finite(o.half_y) &&
+                 is_finite(o.angle),
+             "obstacles", o.radius, "finite centre, radius, half sizes and heading");
+    }
+    return v.result();
+  }
 };
 
 /// Drive `controller` on `plant` along the sub-paths of `route` until the
@@ -149,6 +168,11 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
   RunResult<S> res;
   for (const char* n : Command::names()) res.channel_names.push_back(n);
   Metrics<S>& m = res.metrics;
+  if (const Validation cv = cfg.validate(); !cv.ok()) {
+    m.stop_reason = to_error(cv).message;
+    m.final_status = Status::invalid_params;
+    return res;
+  }
   if (route.empty() || route.front().empty()) {
     m.stop_reason = "empty route";
     m.final_status = Status::empty_path;
