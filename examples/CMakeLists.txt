@@ -22,15 +22,25 @@ pathctl_add_example(pathctl_chapter3 chapter3.cpp)
 pathctl_add_example(pathctl_person_follow person_follow.cpp)
 pathctl_add_example(pathctl_chapter5 chapter5.cpp)
 
-if(PATHCTL_BUILD_TESTS)
-  # The chapter-5 experiment and the person-following system must finish
-  # without a collision (their exit status says so).
-  add_test(NAME chapter5_smoke COMMAND pathctl_chapter5 ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
-  add_test(NAME person_follow_smoke COMMAND pathctl_person_follow ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
-  set_tests_properties(chapter5_smoke person_follow_smoke PROPERTIES FIXTURES_REQUIRED demo_dir)
-endif()
-
 pathctl_add_example(pathctl_icr_calibrate icr_calibrate.cpp)
+
+# Every figure of docs/figures/ is rerun by its command and compared with the
+# committed file (cmake/docs_figures.cmake); the chapter-5 experiment and the
+# person-following system must also finish without a collision (their exit
+# status says so). `cmake --build <dir> --target docs_figures` refreshes the
+# committed figures.
+set(_figure_programs pathctl_compare pathctl_chapter3 pathctl_chapter5 pathctl_person_follow pathctl_icr_calibrate)
+set(_figure_args -DBIN=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR})
+add_custom_target(docs_figures
+  COMMAND ${CMAKE_COMMAND} ${_figure_args} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/docs-figures -DUPDATE=ON
+    -P ${PROJECT_SOURCE_DIR}/cmake/docs_figures.cmake
+  DEPENDS ${_figure_programs}
+  COMMENT "Regenerating docs/figures")
+if(PATHCTL_BUILD_TESTS)
+  add_test(NAME docs_figures
+    COMMAND ${CMAKE_COMMAND} ${_figure_args} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/docs-figures-check
+      -P ${PROJECT_SOURCE_DIR}/cmake/docs_figures.cmake)
+endif()
 
 if(PATHCTL_BUILD_TESTS)
   # The calibration tool: a simulated log is fitted (exit 0); bad logs give

@@ -91,9 +91,8 @@ void experiment(const char* title, const char* file, const sim::Scenario<Model>&
     ry.push_back(q.y);
   }
   fig.line(rx, ry, "#000000", 2.0, "reference", "6,4");
-  for (const auto& o : sc.obstacles) {
-    const auto c = o.corners();
-    fig.line({c[0].x, c[1].x, c[2].x, c[3].x, c[0].x}, {c[0].y, c[1].y, c[2].y, c[3].y, c[0].y}, "#b22222", 2.0, "");
+  for (std::size_t k = 0; k < sc.obstacles.size(); ++k) {
+    sim::draw_obstacle(fig, sc.obstacles[k], "#b22222", k == 0 ? "obstacle (0.3 m box)" : "", "obstacle");
   }
   const Row a = drive(sc, original, fig, "#d62728", "original (constant v_n)");
   const Row b = drive(sc, proposed, fig, "#1f77b4", "proposed (eq. 3.10)");

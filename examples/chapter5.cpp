@@ -119,9 +119,8 @@ int main(int argc, char** argv) {
     fig.line(rx, ry, "#cccccc", 3.0, "global path");
   }
   for (std::size_t i = 0; i < lines.size(); ++i) fig.line(lines[i].x, lines[i].y, sim::palette(i), 1.2, lines[i].name);
-  for (const auto& o : sc.obstacles) {
-    const auto c = o.corners();
-    fig.line({c[0].x, c[1].x, c[2].x, c[3].x, c[0].x}, {c[0].y, c[1].y, c[2].y, c[3].y, c[0].y}, "#000000", 1.5, "");
+  for (std::size_t k = 0; k < sc.obstacles.size(); ++k) {
+    sim::draw_obstacle(fig, sc.obstacles[k], "#000000", k == 0 ? "obstacle (box)" : "", "box " + std::to_string(k + 1));
   }
   fig.save(out + "/chapter5_oval.svg");
   std::printf("\nwrote %s/chapter5_oval.svg\n", out.c_str());

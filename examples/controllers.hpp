@@ -20,12 +20,13 @@ sim::ControllerEntry<Model> pure_pursuit_entry() {
             typename PurePursuit<Model>::Params p;
             p.cruise.speed = v;
             return sim::AnyController<Model>("PurePursuit", PurePursuit<Model>(sc.nominal, p));
-          }};
+          },
+          ""};
 }
 
 /// HBZ with or without the crab-angle compensation (the thesis's form).
 inline sim::ControllerEntry<SkidSteer<double>> hbz_entry(bool crab) {
-  const char* name = crab ? "HBZ" : "HBZ(printed psi)";
+  const char* name = crab ? "HBZ" : "HBZ as printed";
   return {name, [crab, name](const sim::Scenario<SkidSteer<double>>& sc, double v) {
             Hbz<SkidSteer<double>>::Params p;
             p.v_max = v;
@@ -33,7 +34,8 @@ inline sim::ControllerEntry<SkidSteer<double>> hbz_entry(bool crab) {
             p.gains.crab_compensation = crab;
             p.gains.zeta = sc.hbz_zeta;
             return sim::AnyController<SkidSteer<double>>(name, Hbz<SkidSteer<double>>(sc.nominal, p));
-          }};
+          },
+          crab ? "" : "HBZ without the crab-angle compensation (psi of eq. 4.13)"};
 }
 
 /// Gain sets found by examples/tune_skid.cpp (docs/skid-steer.md): tuned
@@ -49,7 +51,7 @@ inline PbrGains pbr_low_speed_gains() { return {16.0, 4.0}; }
 
 template <class Model>
 sim::ControllerEntry<Model> slpinl_entry(bool low_speed_tuning = false) {
-  const char* name = low_speed_tuning ? "SLPINL(0.5 tune)" : "SLPINL";
+  const char* name = low_speed_tuning ? "SLPINL, 0.5 m/s gains" : "SLPINL";
   return {name, [low_speed_tuning, name](const sim::Scenario<Model>& sc, double v) {
             typename Slpinl<Model>::Params p;
             if (low_speed_tuning) {
@@ -61,11 +63,12 @@ sim::ControllerEntry<Model> slpinl_entry(bool low_speed_tuning = false) {
             p.v_max = v;
             p.max_omega = sc.max_omega;
             return sim::AnyController<Model>(name, Slpinl<Model>(sc.nominal, p));
-          }};
+          },
+          low_speed_tuning ? "gains tuned at 0.5 m/s (k1 0.5, k2 0.25, gamma 4)" : ""};
 }
 
 inline sim::ControllerEntry<SkidSteer<double>> pbr_entry(bool low_speed_tuning = false) {
-  const char* name = low_speed_tuning ? "PBR(0.5 tune)" : "PBR";
+  const char* name = low_speed_tuning ? "PBR, 0.5 m/s gains" : "PBR";
   return {name, [low_speed_tuning, name](const sim::Scenario<SkidSteer<double>>& sc, double v) {
             Pbr<SkidSteer<double>>::Params p;
             if (low_speed_tuning) {
@@ -76,7 +79,8 @@ inline sim::ControllerEntry<SkidSteer<double>> pbr_entry(bool low_speed_tuning =
             p.speed = v;
             p.max_omega = sc.max_omega;
             return sim::AnyController<SkidSteer<double>>(name, Pbr<SkidSteer<double>>(sc.nominal, p));
-          }};
+          },
+          low_speed_tuning ? "gains tuned at 0.5 m/s (k1 16, k2 4)" : ""};
 }
 
 /// HBZ told a given terrain's ICR parameters (Table 4.2: the robot on vinyl,
@@ -89,7 +93,8 @@ inline sim::ControllerEntry<SkidSteer<double>> hbz_with_terrain(const char* name
             p.gains.zeta = sc.hbz_zeta;
             const SkidSteer<double> told(terrain, sc.nominal.limits());
             return sim::AnyController<SkidSteer<double>>(name, Hbz<SkidSteer<double>>(told, p));
-          }};
+          },
+          ""};
 }
 
 /// Every controller that drives a skid-steered robot.
@@ -109,7 +114,8 @@ sim::ControllerEntry<Model> stanley_entry() {
             typename Stanley<Model>::Params p;
             p.cruise.speed = v;
             return sim::AnyController<Model>("Stanley", Stanley<Model>(sc.nominal, p));
-          }};
+          },
+          ""};
 }
 
 template <class Model>
@@ -118,7 +124,8 @@ sim::ControllerEntry<Model> input_scaling_entry() {
             typename InputScaling<Model>::Params p;
             p.cruise.speed = v;
             return sim::AnyController<Model>("InputScaling", InputScaling<Model>(sc.nominal, p));
-          }};
+          },
+          ""};
 }
 
 template <class Model>
@@ -127,7 +134,8 @@ sim::ControllerEntry<Model> ackermann_pid_entry() {
             typename AckermannPid<Model>::Params p;
             p.cruise.speed = v;
             return sim::AnyController<Model>("AckermannPid", AckermannPid<Model>(sc.nominal, p));
-          }};
+          },
+          ""};
 }
 
 /// OrthExp with constant speed (the original approach of Mojaev and Zell)
@@ -135,7 +143,7 @@ sim::ControllerEntry<Model> ackermann_pid_entry() {
 /// proposal). Omni robots look at the scenario's look-at point.
 template <class Model>
 sim::ControllerEntry<Model> orth_exp_entry(bool heuristic) {
-  const char* name = heuristic ? "OrthExp+eq3.10" : "OrthExp(const v)";
+  const char* name = heuristic ? "OrthExp, heuristic v" : "OrthExp, constant v";
   return {name, [heuristic, name](const sim::Scenario<Model>& sc, double v) {
             typename OrthExp<Model>::Params p;
             p.cruise.speed = v;
@@ -144,7 +152,8 @@ sim::ControllerEntry<Model> orth_exp_entry(bool heuristic) {
             const OrthExp<Model> law(sc.nominal, p);
             if (!heuristic) return sim::AnyController<Model>(name, law);
             return sim::AnyController<Model>(name, with_speed_policy(law, HeuristicSpeed<double>{}));
-          }};
+          },
+          heuristic ? "speed from the heuristic of eq. 3.10" : "constant speed v_n (the original approach)"};
 }
 
 /// Every controller for an Ackermann robot.

@@ -244,13 +244,12 @@ int main(int argc, char** argv) {
       py.push_back(r.true_pose.y);
     }
     fig.line(px, py, sim::palette(0), 1.0, "robot");
-    for (const auto& o : obstacles) {
-      const auto c = o.corners();
-      fig.line({c[0].x, c[1].x, c[2].x, c[3].x, c[0].x}, {c[0].y, c[1].y, c[2].y, c[3].y, c[0].y}, "#444444", 1.0, "");
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      sim::draw_obstacle(fig, obstacles[k], "#444444", k == 0 ? "obstacle" : "");
     }
-    for (const auto& c : crossings) {
-      const auto a = offset(route.at(c.s), -6), b = offset(route.at(c.s), 6);
-      fig.line({a.x, b.x}, {a.y, b.y}, sim::palette(3), 1.0, "", "4,3");
+    for (std::size_t k = 0; k < crossings.size(); ++k) {
+      const auto a = offset(route.at(crossings[k].s), -6), b = offset(route.at(crossings[k].s), 6);
+      fig.line({a.x, b.x}, {a.y, b.y}, sim::palette(3), 1.0, k == 0 ? "pedestrian crossing" : "", "4,3");
     }
     fig.save(out + "/person_follow_map.svg");
   }

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pathctl/sim/any_controller.hpp"
@@ -26,8 +27,9 @@ namespace sim {
 /// A named way to build a controller for a scenario at a commanded speed.
 template <class Model>
 struct ControllerEntry {
-  std::string name;  ///< display name
+  std::string name;  ///< display name: a plain name (variants as "LAW, what differs")
   std::function<AnyController<Model>(const Scenario<Model>&, double speed)> make;  ///< builds the controller for a scenario and a commanded speed [m/s]
+  std::string note;  ///< what the variant is, one short sentence for the figures' caption ("" for none)
 };
 
 /// One scenario with the controllers and commanded speeds to compare.
@@ -84,6 +86,7 @@ class Comparison {
       obstacles_[label].push_back(d);
     }
     for (const auto& entry : ex.controllers) {
+      if (!entry.note.empty()) notes_[label][entry.name] = entry.note;
       for (double v : ex.speeds) {
         auto plant = ex.scenario.make_plant();
         ResultRow row;
@@ -139,9 +142,12 @@ class Comparison {
     }
   }
 
-  /// Write, per experiment: driven paths over the reference at the highest
-  /// commanded speed, error along the path at that speed, and mean |e|
-  /// against mean speed per controller. Returns the files written.
+  /// Write, per experiment: the driven paths at the highest commanded
+  /// speed (one panel per controller, over the reference, obstacles
+  /// labelled), the error along the path at that speed (the line broken
+  /// where the reported progress jumps, e.g. a re-acquisition), and mean |e|
+  /// against mean speed per controller (runs that did not complete drawn as
+  /// crossed-out circles, the line broken there). Returns the files written.
   std::vector<std::string> write_pictures() const {
     std::vector<std::string> files;
     for (const auto& label : order_) {
@@ -152,45 +158,69 @@ class Comparison {
         if (std::find(ctrls.begin(), ctrls.end(), r.controller) == ctrls.end()) ctrls.push_back(r.controller);
         vmax = std::max(vmax, r.v_cmd);
       }
-      Figure paths(label + ": driven paths at " + fmt(vmax) + " m/s commanded", "x [m]", "y [m]", true);
-      const auto& ref = reference_.at(label);
-      paths.line(ref.first, ref.second, "#000000", 2.5, "reference", "6,4");
-      if (obstacles_.count(label)) {
-        for (const auto& o : obstacles_.at(label)) {
-          if (o.kind == Obstacle<double>::Kind::circle) {
-            paths.circle(o.center.x, o.center.y, o.radius, "#f4a6a6", "#b22222");
-          } else {
-            const auto c = o.corners();
-            std::vector<double> ox, oy;
-            for (const auto& q : c) { ox.push_back(q.x); oy.push_back(q.y); }
-            ox.push_back(c[0].x);
-            oy.push_back(c[0].y);
-            paths.line(ox, oy, "#b22222", 2.0, "");
+      const std::string caption = caption_of(label, ctrls);
+      std::vector<Figure> panels_of_paths, panels_of_error;
+      double emin = 0, emax = 0;  // one error range for every panel
+      for (const auto& r : rows_) {
+        if (r.experiment != label || r.v_cmd != vmax) continue;
+        for (double e : r.e) {
+          if (std::isfinite(e)) {
+            emin = std::min(emin, e);
+            emax = std::max(emax, e);
           }
         }
       }
-      Figure err(label + ": cross-track error at " + fmt(vmax) + " m/s commanded", "s [m]", "e [m]", false);
       Figure sweep(label + ": error against mean speed", "mean speed [m/s]", "mean |e| [m]", false);
+      sweep.caption(caption);
       sweep.include(0, 0);
+      bool any_incomplete = false;
       for (std::size_t i = 0; i < ctrls.size(); ++i) {
-        std::vector<double> sx, sy;
+        std::vector<double> sx, sy, fx, fy;
         for (const auto& r : rows_) {
           if (r.experiment != label || r.controller != ctrls[i]) continue;
-          sx.push_back(r.m.mean_speed);
-          sy.push_back(r.m.mean_abs_error);
+          const bool done = r.m.completed;
+          sx.push_back(done ? r.m.mean_speed : std::nan(""));
+          sy.push_back(done ? r.m.mean_abs_error : std::nan(""));
+          if (!done && std::isfinite(r.m.mean_speed) && std::isfinite(r.m.mean_abs_error)) {
+            fx.push_back(r.m.mean_speed);
+            fy.push_back(r.m.mean_abs_error);
+          }
           if (r.v_cmd == vmax) {
-            paths.line(r.x, r.y, palette(i), 1.2, ctrls[i]);
-            err.line(r.s, r.e, palette(i), 1.0, ctrls[i]);
+            const std::string title =
+                ctrls[i] + ": " +
+                (done ? "mean |e| " + fmt3(r.m.mean_abs_error) + " m, max " + fmt3(r.m.max_abs_error) + " m"
+                      : "did not complete (" + r.m.stop_reason + ")");
+            Figure panel(title, "x [m]", "y [m]", true, 600, 460);
+            draw_world(panel, label);
+            panel.line(r.x, r.y, palette(i), 1.4, "driven");
+            panels_of_paths.push_back(std::move(panel));
+            Figure ep(title, "s [m]", "e [m]", false, 600, 300);
+            ep.include(r.s.empty() ? 0.0 : r.s.front(), emin);
+            ep.include(r.s.empty() ? 0.0 : r.s.front(), emax);
+            const auto se = broken_at_jumps(r.s, r.e);
+            ep.line(se.first, se.second, palette(i), 1.0, "");
+            panels_of_error.push_back(std::move(ep));
           }
         }
         sweep.line(sx, sy, palette(i), 1.5, ctrls[i]);
         sweep.points(sx, sy, palette(i), 3.0, "");
+        if (!fx.empty()) {
+          sweep.points(fx, fy, palette(i), 3.0, "", true);
+          any_incomplete = true;
+        }
       }
-      for (auto* fig : {&paths, &err, &sweep}) {
-        const char* kind = fig == &paths ? "paths" : (fig == &err ? "error" : "sweep");
-        const std::string file = sanitize(out_ + "/" + label + "_" + kind + ".svg");
-        if (fig->save(file)) files.push_back(file);
-      }
+      if (any_incomplete) sweep.points({}, {}, "#555555", 3.0, "run did not complete (lost, stalled or timed out)", true);
+      const std::string base = sanitize(out_ + "/" + label + "_");
+      const std::string paths_svg =
+          panels(panels_of_paths, panels_of_paths.size() <= 4 ? 2 : 3,
+                 label + ": driven paths at " + fmt(vmax) + " m/s commanded", caption);
+      if (save_svg(paths_svg, base + "paths.svg")) files.push_back(base + "paths.svg");
+      const std::string error_svg =
+          panels(panels_of_error, panels_of_error.size() <= 4 ? 2 : 3,
+                 label + ": cross-track error along the path at " + fmt(vmax) + " m/s commanded (gaps: progress jumps)",
+                 caption);
+      if (save_svg(error_svg, base + "error.svg")) files.push_back(base + "error.svg");
+      if (sweep.save(base + "sweep.svg")) files.push_back(base + "sweep.svg");
     }
     return files;
   }
@@ -224,6 +254,59 @@ class Comparison {
     std::snprintf(b, sizeof b, "%.2f", v);
     return b;
   }
+  static std::string fmt3(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", v);
+    return b;
+  }
+  // The caption of an experiment's figures: what each variant is.
+  std::string caption_of(const std::string& label, const std::vector<std::string>& ctrls) const {
+    std::string c;
+    const auto it = notes_.find(label);
+    if (it == notes_.end()) return c;
+    for (const auto& n : ctrls) {
+      const auto k = it->second.find(n);
+      if (k == it->second.end()) continue;
+      c += (c.empty() ? "" : "; ") + n + ": " + k->second;
+    }
+    return c;
+  }
+  // The reference path (dashed) and the obstacles, each labelled.
+  void draw_world(Figure& f, const std::string& label) const {
+    const auto& ref = reference_.at(label);
+    f.line(ref.first, ref.second, "#000000", 2.0, "reference", "6,4");
+    const auto it = obstacles_.find(label);
+    if (it == obstacles_.end()) return;
+    for (std::size_t k = 0; k < it->second.size(); ++k) {
+      draw_obstacle(f, it->second[k], "#b22222", k == 0 ? "obstacle" : "", "obstacle");
+    }
+  }
+  // (s, e) with a gap (a NaN point) wherever the progress s jumps (more
+  // than 1 m, or 20 times the median sample spacing): the plot shows a
+  // break, not a diagonal across the picture.
+  static std::pair<std::vector<double>, std::vector<double>> broken_at_jumps(const std::vector<double>& s,
+                                                                             const std::vector<double>& e) {
+    std::vector<double> ds;
+    for (std::size_t i = 1; i < s.size(); ++i) ds.push_back(std::abs(s[i] - s[i - 1]));
+    double med = 0;
+    if (!ds.empty()) {
+      std::vector<double> t = ds;
+      std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
+      med = t[t.size() / 2];
+    }
+    const double jump = std::max(1.0, 20 * med);
+    std::pair<std::vector<double>, std::vector<double>> out;
+    const std::size_t n = std::min(s.size(), e.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && std::abs(s[i] - s[i - 1]) > jump) {
+        out.first.push_back(std::nan(""));
+        out.second.push_back(std::nan(""));
+      }
+      out.first.push_back(s[i]);
+      out.second.push_back(e[i]);
+    }
+    return out;
+  }
   static std::string sanitize(std::string s) {
     for (char& c : s) {
       if (c == ' ' || c == '<' || c == '>' || c == ',' || c == '(' || c == ')') c = '_';
@@ -237,6 +320,7 @@ class Comparison {
   std::vector<ResultRow> rows_;
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> reference_;
   std::map<std::string, std::vector<Obstacle<double>>> obstacles_;
+  std::map<std::string, std::map<std::string, std::string>> notes_;
 };
 
 }  // namespace sim
