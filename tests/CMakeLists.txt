@@ -13,6 +13,8 @@ endfunction()
 
 pathctl_add_test(test_core core/test_core.cpp)
 pathctl_add_test(test_validation core/test_validation.cpp core/test_validation_rules.cpp)
+# One goal definition, no ok stall, for every controller x model (issue 13.3).
+pathctl_add_test(test_goal test_goal.cpp)
 # The parameter defaults that docs/ tables state, against the code.
 pathctl_add_test(test_doc_defaults test_doc_defaults.cpp)
 target_compile_definitions(test_doc_defaults PRIVATE PATHCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -151,6 +151,7 @@ std::vector<Entry> entries() {
       {"pure-pursuit.md", U, "`cruise.goal.max_decel`", {pp.cruise.goal.max_decel}, "", true},
       {"pure-pursuit.md", U, "`cruise.goal.min_speed`", {pp.cruise.goal.min_speed}, "", true},
       {"pure-pursuit.md", U, "`cruise.goal.tolerance`", {pp.cruise.goal.tolerance}, "", true},
+      {"pure-pursuit.md", U, "`cruise.goal.lateral_tolerance`", {pp.cruise.goal.lateral_tolerance}, "", true},
       {"pure-pursuit.md", U, "`lookahead_gain`", {pp.lookahead_gain}, "", true},
       {"pure-pursuit.md", U, "`lookahead_min`", {pp.lookahead_min}, "", true},
       {"pure-pursuit.md", U, "`lookahead_max`", {pp.lookahead_max}, "", true},

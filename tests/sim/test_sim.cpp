@@ -351,7 +351,8 @@ TEST_CASE("A comparison reports every run and writes pictures", "[sim][compariso
                               PurePursuit<Unicycle<double>>::Params p;
                               p.cruise.speed = v;
                               return sim::AnyController<Unicycle<double>>("pp", PurePursuit<Unicycle<double>>(s.nominal, p));
-                            }});
+                            },
+                            "pure pursuit, the test's variant"});
   sim::Comparison cmp(".");
   cmp.run(ex);
   REQUIRE(cmp.rows().size() == 2);
@@ -371,6 +372,36 @@ TEST_CASE("A comparison reports every run and writes pictures", "[sim][compariso
     REQUIRE(ss.str().find("</svg>") != std::string::npos);
     std::remove(f.c_str());
   }
+}
+
+namespace {
+std::size_t count_of(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("Figures: a non-finite point breaks the line, captions wrap, panels stay separate", "[sim][svg][issue20]") {
+  sim::Figure f("t", "x", "y", false);
+  const double nan = std::nan("");
+  f.line({0, 1, 2, nan, 3, 4}, {0, 1, 0, nan, 1, 0}, "#000", 1.0, "broken");
+  f.line({0, 1}, {0, 1}, "#111", 1.0, "whole");
+  f.points({1.0}, {2.0}, "#222", 3.0, "did not complete", true);
+  f.text(1.0, 1.0, "obstacle");
+  f.caption(std::string(300, 'a') + " " + std::string(50, 'b'));
+  const std::string svg = f.str();
+  CHECK(count_of(svg, "<polyline") == 3);  // two strokes for the broken line, one for the other
+  CHECK(svg.find("nan") == std::string::npos);
+  CHECK(svg.find(">obstacle</text>") != std::string::npos);
+  CHECK(count_of(svg, "<path d=") == 2);  // the hollow marker's cross, in the plot and in the legend
+  CHECK(count_of(svg, "font-size=\"11\"") == 2);  // the caption in two lines
+  const std::string both = sim::panels({f, f}, 2, "two", "caption");
+  CHECK(count_of(both, "<svg ") == 3);
+  CHECK(both.find("id=\"plot0\"") != std::string::npos);
+  CHECK(both.find("id=\"plot1\"") != std::string::npos);
+  CHECK(both.find("url(#plot1)") != std::string::npos);
+  CHECK(both.find("\"plot\"") == std::string::npos);
 }
 
 TEST_CASE("Plant terrain changes switch the true model at their time", "[sim][plant]") {

@@ -39,8 +39,9 @@ class PlannedFollower {
   /// Parameters, immutable once the object is built (defaults and units per field).
   struct Params {
     S replan_period{S(0.2)};  ///< [s] (5 Hz)
-    GoalApproach<S> goal{};   ///< end of the global path
-    S goal_distance{S(2)};    ///< the goal counts as reached only this close to the global path [m]
+    /// End of the global path (GoalApproach::at_end); its lateral_tolerance
+    /// is 2 m here (an end point next to an obstacle is passed at a margin).
+    GoalApproach<S> goal{default_goal()};
     /// A goal inside an obstacle within the planning horizon (planner status
     /// not_found) stops the robot; false: drive the partial path that stops
     /// short of it (target following, where the goal is a person).
@@ -52,12 +53,17 @@ class PlannedFollower {
     Validation validate() const noexcept {
       return detail::Validator("PlannedFollower::Params")
           .positive("replan_period", replan_period)
-          .positive("goal_distance", goal_distance)
           .sub("goal", goal.validate())
           .result();
     }
     /// True when every field is finite and within its documented range (validate().ok()).
     bool valid() const noexcept { return validate().ok(); }
+    /// The default goal: GoalApproach with lateral_tolerance 2 m.
+    static GoalApproach<S> default_goal() noexcept {
+      GoalApproach<S> g;
+      g.lateral_tolerance = S(2);
+      return g;
+    }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -106,8 +112,8 @@ class PlannedFollower {
     if (detail::path_changed(st.global.path, global)) st.have_plan = false;  // planned on another path
     const Projection<S> gp = global.project(obs.pose.position(), st.global, p_.projection);
     const S remaining = std::max(global.length() - gp.s, S(0));
-    if (p_.goal.reached(remaining) && gp.distance < p_.goal_distance) {
-      Output out = stop_command(obs, Status::goal_reached);
+    if (const Status g = detail::goal_status(p_.goal, remaining, global, obs); g != Status::ok) {
+      Output out = stop_command(obs, g);
       detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
       return checked(obs, out);
     }

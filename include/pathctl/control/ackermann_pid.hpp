@@ -121,8 +121,8 @@ class AckermannPid {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
-    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      return detail::stop_at_goal(model_, x, out);
+    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, g);
     }
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);

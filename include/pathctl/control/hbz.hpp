@@ -175,11 +175,11 @@ class Hbz {
     const S c = e.p.kappa, dc = e.p.dkappa;
     const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
 
-    // Goal: the robot is within the tolerance of the end along the path
-    // (remaining = L - s - x_e) and near the path.
-    if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
+    // Goal (GoalApproach::at_end): within the tolerance of the end along
+    // the path (remaining = L - s - x_e) and near the end point.
+    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
       out.diag.lyapunov = S(0);
-      return detail::stop_at_goal(model_, x, out);
+      return detail::stop_at_goal(model_, x, out, g);
     }
 
     // Speed scheme (eq. 4.33) with V of the current errors and the turn

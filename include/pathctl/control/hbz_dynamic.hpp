@@ -160,8 +160,8 @@ class HbzDynamic {
 
     Output out;
     const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
-    if (p_.goal.reached(remaining) && std::abs(e.y_e) < S(1)) {
-      out = detail::safe_output_as<Output>(model_, x, Status::goal_reached);
+    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
+      out = detail::safe_output_as<Output>(model_, x, g);
       st.v_cmd = st.w_cmd = S(0);
       return out;
     }

@@ -208,8 +208,8 @@ class InputScaling {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      out = detail::safe_output_as<Output>(model_, x, Status::goal_reached);
+    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      out = detail::safe_output_as<Output>(model_, x, g);
       out.diag.remaining = S(0);
       return out;
     }

@@ -139,8 +139,8 @@ class Ofc {
       if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
       const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
       detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-      if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-        return detail::stop_at_goal(model_, x, out);
+      if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+        return detail::stop_at_goal(model_, x, out, g);
       }
       const PathPoint<S> t = path.at(std::min(pr.s + p_.path_lookahead, path.length()), st.segment);
       st.segment = t.segment;

@@ -135,8 +135,8 @@ class OrthExp {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
-    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      return detail::stop_at_goal(model_, x, out);
+    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, g);
     }
     const S phi_c = std::atan(-p_.k * pr.lateral);  // eq. 3.2
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);

@@ -112,8 +112,8 @@ class PotentialField {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-    if (p_.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      return detail::stop_at_goal(model_, x, out);
+    if (const Status g = detail::goal_status(p_.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, g);
     }
     const Vec2<S> q = obs.pose.position();
     const PathPoint<S> g = path.at(std::min(pr.s + p_.goal_distance, path.length()), st.segment);

@@ -99,11 +99,11 @@ class PurePursuit {
     Output out;
     detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir);
     const S remaining = out.diag.remaining;
-    // Goal: within tolerance of the end along the path (past the end counts
-    // as remaining = 0) and near the path laterally; a robot far away from
-    // the end is driven back to it instead.
-    if (p_.cruise.goal.reached(remaining) && std::abs(proj.lateral) <= p_.lookahead_max) {
-      return detail::stop_at_goal(model_, x, out);
+    // Goal (GoalApproach::at_end): within the tolerance of the end along the
+    // path (past the end counts as remaining = 0) and near the end point;
+    // beside or beyond the end: unreachable_goal, stopped.
+    if (const Status g = detail::goal_status(p_.cruise.goal, remaining, path, obs); g != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, g);
     }
 
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);

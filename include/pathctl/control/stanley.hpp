@@ -99,8 +99,8 @@ class Stanley {
     const Projection<S> pr = path.project(obs.pose.position(), st.robot, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
-    if (p_.cruise.goal.reached(out.diag.remaining) && pr.distance < S(1)) {
-      return detail::stop_at_goal(model_, x, out);
+    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, g);
     }
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const S theta_e = angle_diff(drive.theta, pa.theta);

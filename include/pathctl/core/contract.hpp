@@ -274,15 +274,36 @@ inline Out reset_state(const Model& model, const typename Model::State& x, State
   return safe_output_as<Out>(model, x, Status::numerical_error);
 }
 
-/// The goal output: the model's stop command with Status::goal_reached and
-/// the diagnostics already in `out`, finalized. Returns `out`.
+/// The goal output: the model's stop command with `status` (goal_reached,
+/// or unreachable_goal: GoalApproach::at_end) and the diagnostics already
+/// in `out`, finalized. Returns `out`.
 template <class Model, class S = typename Model::Scalar>
 inline Output<typename Model::Command, S>& stop_at_goal(const Model& model, const typename Model::State& x,
-                                                         Output<typename Model::Command, S>& out) noexcept {
+                                                         Output<typename Model::Command, S>& out,
+                                                         Status status = Status::goal_reached) noexcept {
   out.command = model.stop(x);
-  out.status = Status::goal_reached;
+  out.status = status;
   finalize(model, x, out);
   return out;
+}
+
+/// The goal status of a step (GoalApproach::at_end, the one goal
+/// definition): `remaining` [m] left on `path`, the robot's pose and
+/// measured twist in `obs`. The distance to the end point and the speed at
+/// which the robot closes in on it are only computed when the remaining
+/// length is within the tolerance, so a step costs nothing extra before the
+/// end.
+template <class Goal, class Path, class S>
+inline Status goal_status(const Goal& goal, S remaining, const Path& path, const Observation<S>& obs) noexcept {
+  if (!goal.reached(remaining)) return Status::ok;
+  const auto b = path.at(path.length());
+  const S dx = b.x - obs.pose.x, dy = b.y - obs.pose.y;
+  const S d = std::hypot(dx, dy);
+  // Closing speed: the measured world velocity along the direction to the end point.
+  const S c = std::cos(obs.pose.theta), s = std::sin(obs.pose.theta);
+  const S vx = c * obs.twist.vx - s * obs.twist.vy, vy = s * obs.twist.vx + c * obs.twist.vy;
+  const S closing = d > tiny<S>() ? (vx * dx + vy * dy) / d : S(0);
+  return goal.at_end(remaining, d, closing);
 }
 
 /// Frenet errors of a pose against a projection (heading error against the

@@ -28,6 +28,8 @@ enum class Status {
   blocked,           ///< a planner found every option blocked; stop
   io_error,          ///< a file could not be read or written
   capacity_exceeded, ///< fixed caller-provided storage is too small (StaticPolyline)
+  unreachable_goal,  ///< at the end of the path but not within the goal tolerance of it (beside or
+                     ///< beyond the end): this law cannot drive back onto it; the command is a stop
 };
 
 /// A short, stable, lower-case name for a Status.
@@ -35,6 +37,7 @@ inline const char* to_string(Status s) noexcept {
   switch (s) {
     case Status::ok: return "ok";
     case Status::goal_reached: return "goal_reached";
+    case Status::unreachable_goal: return "unreachable_goal";
     case Status::invalid_input: return "invalid_input";
     case Status::invalid_params: return "invalid_params";
     case Status::empty_path: return "empty_path";

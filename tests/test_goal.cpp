@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// One goal definition and no silent stall (issue 13.3). Every controller on
+// every model it supports, from starts on the path, beside it, facing
+// backwards, beside the end and beyond the end: no run of more than 50
+// steps (1 s at 50 Hz) answers Status::ok with a command that does not move
+// the robot, and a robot beside or beyond the end is told unreachable_goal
+// (never ok with a stop, never goal_reached far from the end).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pathctl/pathctl.hpp"
+#include "test_support.hpp"
+
+using namespace pathctl;
+
+namespace {
+
+using pathctl_test::robot;
+
+struct Run {
+  int longest_ok_stall{0};  // longest run of ok steps whose command does not move the robot
+  Status last{Status::ok};
+  int steps{0};
+  double end_distance{0};
+};
+
+template <class Law, class Model>
+Run drive(const Law& law, const Model& m, const Polyline<double>& path, Pose2<double> start, int steps = 1500) {
+  Run r;
+  typename Law::State st;
+  auto x = m.make_state(start);
+  auto last = m.stop(x);
+  int stall = 0;
+  for (int k = 0; k < steps; ++k) {
+    Observation<double> o;
+    o.dt = 0.02;  // [s]
+    o.pose = x.pose;
+    o.twist = m.body_twist(x, last);  // measured = the motion of the last command
+    o.steering = steering_of(x);
+    const auto out = law(o, path, st);
+    r.last = out.status;
+    r.steps = k + 1;
+    const auto tw = m.body_twist(x, out.command);
+    const bool moves = std::abs(tw.vx) + std::abs(tw.vy) + std::abs(tw.omega) > 1e-6;
+    stall = (out.status == Status::ok && !moves) ? stall + 1 : 0;
+    r.longest_ok_stall = std::max(r.longest_ok_stall, stall);
+    if (!is_operational(out.status)) break;  // goal_reached, unreachable_goal, ...: the run ends
+    x = m.integrate(x, out.command, 0.02);
+    last = out.command;
+  }
+  const auto b = path.back();
+  r.end_distance = std::hypot(x.pose.x - b.x, x.pose.y - b.y);
+  return r;
+}
+
+// Every start of the test on `path`: on it, 0.6 m beside, facing against it,
+// beside the end (2 m), beyond the end (3 m past, 2 m aside).
+std::vector<std::pair<const char*, Pose2<double>>> starts(const Polyline<double>& path) {
+  const auto a = path.at(0.5), e = path.back();
+  const double c = std::cos(e.theta), s = std::sin(e.theta);
+  return {
+      {"on the path", {a.x, a.y, a.theta}},
+      {"0.6 m beside", {a.x - 0.6 * std::sin(a.theta), a.y + 0.6 * std::cos(a.theta), a.theta}},
+      {"facing backwards", {a.x, a.y, a.theta + 3.0}},
+      {"beside the end", {e.x - 2.0 * s, e.y + 2.0 * c, e.theta}},
+      {"beyond the end", {e.x + 3.0 * c - 2.0 * s, e.y + 3.0 * s + 2.0 * c, e.theta}},
+  };
+}
+
+template <class Law, class Model>
+void check_law(const char* name, const Law& law, const Model& m) {
+  const auto line = Polyline<double>::create(std::vector<Vec2<double>>{{0, 0}, {10, 0}}).value();
+  const auto ucurve = shapes::u_curve<double>(6.0, 2.5).value();  // open: its end is not its start
+  for (const Polyline<double>* path : {&line, &ucurve}) {
+    for (const auto& [where, q] : starts(*path)) {
+      const Run r = drive(law, m, *path, q);
+      INFO(name << " on " << Model::name << ", " << (path == &line ? "line" : "u-curve") << ", start " << where
+                << ": last status " << to_string(r.last) << " after " << r.steps << " steps, end distance "
+                << r.end_distance << " m");
+      CHECK(r.longest_ok_stall <= 50);
+      // Never goal_reached farther from the end than the tolerance allows.
+      if (r.last == Status::goal_reached) CHECK(r.end_distance <= 1.0 + 1e-9);
+      const std::string w = where;
+      if (w == "beside the end" || w == "beyond the end") {
+        // The path's end is behind or beside the robot: the law says so at once.
+        CHECK(r.last == Status::unreachable_goal);
+        CHECK(r.steps <= 5);  // within 0.1 s (the projection may first sit a few cm before the end)
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("GoalApproach::at_end is the one goal definition", "[goal][issue13]") {
+  GoalApproach<double> g;
+  CHECK(g.at_end(1.0, 0.0) == Status::ok);
+  const auto line = Polyline<double>::create(std::vector<Vec2<double>>{{0, 0}, {10, 0}}).value();
+  Observation<double> o;
+  o.pose = {10.5, 0.2, 0};
+  CHECK(detail::goal_status(g, 0.0, line, o) == Status::goal_reached);
+  o.pose = {11, 2, 0};
+  CHECK(detail::goal_status(g, 0.0, line, o) == Status::unreachable_goal);
+  o.pose = {11, 2, -2.0};  // heading roughly towards (10, 0) ...
+  o.twist.vx = 0.5;        // ... and driving: closing in
+  CHECK(detail::goal_status(g, 0.0, line, o) == Status::ok);
+  o.twist.vx = -0.5;  // reversing away from it
+  CHECK(detail::goal_status(g, 0.0, line, o) == Status::unreachable_goal);
+  o.pose = {7, 2, 0};
+  CHECK(detail::goal_status(g, 3.0, line, o) == Status::ok);
+  CHECK(g.at_end(0.04, 0.3) == Status::goal_reached);
+  CHECK(g.at_end(0.0, 1.0) == Status::goal_reached);
+  CHECK(g.at_end(0.0, 1.01) == Status::unreachable_goal);
+  CHECK(g.at_end(0.0, 2.24) == Status::unreachable_goal);
+  CHECK(g.at_end(0.0, 2.24, 0.5) == Status::ok);  // still closing in on the end point: keep driving
+  CHECK(g.at_end(0.0, 2.24, 0.02) == Status::unreachable_goal);  // below half the creep speed
+  CHECK(g.at_end(0.0, 2.24, -0.5) == Status::unreachable_goal);  // moving away
+  g.lateral_tolerance = 0;
+  CHECK(std::string(g.validate().field) == "lateral_tolerance");
+  CHECK(std::string(to_string(Status::unreachable_goal)) == "unreachable_goal");
+  CHECK_FALSE(is_operational(Status::unreachable_goal));
+}
+
+// The issue's reproduction: path (0,0)-(10,0), car at (11, 2, 0).
+TEST_CASE("Beside the end: unreachable_goal, not ok with a stop for ever, not goal_reached 2.2 m away",
+          "[goal][issue13][defects]") {
+  const auto path = Polyline<double>::create(std::vector<Vec2<double>>{{0, 0}, {10, 0}}).value();
+  const auto car = robot<Bicycle<double>>();
+  const Pose2<double> q{11, 2, 0};
+  CHECK(drive(Stanley<Bicycle<double>>(car, {}), car, path, q).last == Status::unreachable_goal);
+  CHECK(drive(InputScaling<Bicycle<double>>(car, {}), car, path, q).last == Status::unreachable_goal);
+  CHECK(drive(AckermannPid<Bicycle<double>>(car, {}), car, path, q).last == Status::unreachable_goal);
+  CHECK(drive(OrthExp<Bicycle<double>>(car, {}), car, path, q).last == Status::unreachable_goal);
+  CHECK(drive(PurePursuit<Bicycle<double>>(car, {}), car, path, q).last == Status::unreachable_goal);
+}
+
+TEST_CASE("No controller stalls with ok for more than 1 s (every controller x model, five starts)",
+          "[goal][issue13]") {
+  const auto uni = robot<Unicycle<double>>();
+  const auto skid = robot<SkidSteer<double>>();
+  const auto car = robot<Bicycle<double>>();
+  const auto bis = robot<BiSteer<double>>();
+  const auto omni = robot<Omni<double>>();
+  check_law("PurePursuit", PurePursuit<Unicycle<double>>(uni, {}), uni);
+  check_law("PurePursuit", PurePursuit<SkidSteer<double>>(skid, {}), skid);
+  check_law("PurePursuit", PurePursuit<Bicycle<double>>(car, {}), car);
+  check_law("PurePursuit", PurePursuit<BiSteer<double>>(bis, {}), bis);
+  check_law("PurePursuit", PurePursuit<Omni<double>>(omni, {}), omni);
+  check_law("Stanley", Stanley<Bicycle<double>>(car, {}), car);
+  check_law("Stanley", Stanley<BiSteer<double>>(bis, {}), bis);
+  check_law("InputScaling", InputScaling<Unicycle<double>>(uni, {}), uni);
+  check_law("InputScaling", InputScaling<Bicycle<double>>(car, {}), car);
+  check_law("InputScaling", InputScaling<BiSteer<double>>(bis, {}), bis);
+  check_law("AckermannPid", AckermannPid<Bicycle<double>>(car, {}), car);
+  check_law("OrthExp", OrthExp<Omni<double>>(omni, {}), omni);
+  check_law("OrthExp", OrthExp<Unicycle<double>>(uni, {}), uni);
+  check_law("OrthExp", OrthExp<SkidSteer<double>>(skid, {}), skid);
+  check_law("OrthExp", OrthExp<Bicycle<double>>(car, {}), car);
+  check_law("OrthExp", OrthExp<BiSteer<double>>(bis, {}), bis);
+  check_law("Hbz", Hbz<SkidSteer<double>>(skid, {}), skid);
+  check_law("HbzDynamic", HbzDynamic<SkidSteer<double>>(skid, {}), skid);
+  check_law("Slpinl", Slpinl<Unicycle<double>>(uni, {}), uni);
+  check_law("Slpinl", Slpinl<SkidSteer<double>>(skid, {}), skid);
+  check_law("Pbr", Pbr<SkidSteer<double>>(skid, {}), skid);
+  check_law("Dwa", Dwa<Unicycle<double>>(uni, {}), uni);
+  check_law("Dwa", Dwa<SkidSteer<double>>(skid, {}), skid);
+  check_law("PotentialField", PotentialField<Unicycle<double>>(uni, {}), uni);
+  check_law("PotentialField", PotentialField<Omni<double>>(omni, {}), omni);
+}
