@@ -21,6 +21,7 @@ pathctl_add_example(pathctl_tune_skid tune_skid.cpp)
 pathctl_add_example(pathctl_chapter3 chapter3.cpp)
 pathctl_add_example(pathctl_person_follow person_follow.cpp)
 pathctl_add_example(pathctl_chapter5 chapter5.cpp)
+pathctl_add_example(pathctl_adversarial adversarial.cpp)
 
 pathctl_add_example(pathctl_icr_calibrate icr_calibrate.cpp)
 

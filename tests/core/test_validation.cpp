@@ -13,7 +13,7 @@
 
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
-#include "test_support.hpp"
+#include "sim_support.hpp"
 
 using namespace pathctl;
 

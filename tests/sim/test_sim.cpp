@@ -12,7 +12,8 @@
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/scenarios.hpp"
-#include "test_support.hpp"
+#include "pathctl/sim/adversarial.hpp"
+#include "sim_support.hpp"
 
 using namespace pathctl;
 using pathctl_test::Rng;
@@ -466,4 +467,53 @@ TEST_CASE("Moving obstacles are scanned and counted as collisions; the target's 
   const auto r2 = sim::run(probe, plant2, path, cfg);
   REQUIRE(max_scan == 0);
   REQUIRE(r2.metrics.collisions == 1);
+}
+
+TEST_CASE("Adversarial scenarios are the courses their names say", "[sim][scenarios][issue13]") {
+  const auto robot = pathctl_test::robot<Unicycle<double>>();
+  const auto all = sim::scenarios::adversarial(robot, Footprint<double>{});
+  REQUIRE(all.size() == 16);
+  auto get = [&](const std::string& n) -> const sim::Scenario<Unicycle<double>>& {
+    for (const auto& s : all) {
+      if (s.name == n) return s;
+    }
+    FAIL("no scenario " << n);
+    return all.front();
+  };
+  for (const auto& s : all) {
+    INFO(s.name);
+    REQUIRE(!s.route.empty());
+    CHECK(s.start.is_finite());
+    CHECK(s.make_plant().ok());
+    CHECK(s.max_time >= 60 + 2.5 * s.length() - 1e-9);
+  }
+  CHECK(get("figure8_60m_5laps").length() == Approx(300).epsilon(1e-3));
+  CHECK(get("oval_overlaid_5x").length() == Approx(5 * shapes::oval<double>(8, 3).value().length()).epsilon(1e-6));
+  {
+    const auto& p = get("near_closed_loop").route.front();
+    CHECK(p.length() == Approx(76).epsilon(1e-3));
+    CHECK(std::hypot(p.back().x - p.front().x, p.back().y - p.front().y) == Approx(2.2).epsilon(0.01));
+  }
+  {
+    const auto& p = get("runs_back_beside").route.front();
+    CHECK(p.back().y == Approx(0.5).margin(1e-3));  // the return leg runs 0.5 m beside the outgoing one
+    CHECK(std::abs(wrap_angle(p.back().theta - 3.14159265358979)) < 1e-3);
+  }
+  for (const auto& [n, v] : {std::pair<const char*, double>{"sine_110m_1e3", 1e3}, {"sine_110m_1e5", 1e5},
+                             {"sine_110m_1e6", 1e6}}) {
+    const auto& p = get(n).route.front();
+    INFO(n << ": " << p.size() << " vertices, " << p.length() << " m");
+    CHECK(double(p.size()) > 0.9 * v);
+    CHECK(double(p.size()) < 1.1 * v);
+    CHECK(p.length() == Approx(110).epsilon(0.05));
+  }
+  CHECK(get("noisy_waypoints_1km").length() == Approx(1000).epsilon(0.1));
+  const auto& cusps = get("cusps").route;
+  REQUIRE(cusps.size() == 3);
+  CHECK(cusps[0].direction() == Direction::forward);
+  CHECK(cusps[1].direction() == Direction::reverse);
+  CHECK(cusps[2].direction() == Direction::forward);
+  CHECK(get("start_beyond_end").start.x == Approx(23));
+  const auto& loop = get("start_near_end_of_loop");
+  CHECK(std::hypot(loop.start.x - loop.route.front().back().x, loop.start.y - loop.route.front().back().y) < 1.05);
 }

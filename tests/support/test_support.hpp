@@ -11,7 +11,6 @@
 #include <type_traits>
 
 #include "pathctl/pathctl.hpp"
-#include "pathctl/sim/plant.hpp"
 
 namespace pathctl_test {
 
@@ -75,14 +74,6 @@ P valid_default() {
   } else {
     return P{};
   }
-}
-
-/// An ideal plant of the test robot: no lag, delay or noise.
-template <class Model>
-pathctl::sim::PlantParams<Model> ideal_plant() {
-  pathctl::sim::PlantParams<Model> p;
-  p.truth = robot<Model>();
-  return p;
 }
 
 /// Tolerance by scalar type.

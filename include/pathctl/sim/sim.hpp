@@ -4,6 +4,7 @@
 // does I/O, and firmware that only runs controllers need not compile it.
 #pragma once
 
+#include "pathctl/sim/adversarial.hpp"
 #include "pathctl/sim/any_controller.hpp"
 #include "pathctl/sim/calibration.hpp"
 #include "pathctl/sim/comparison.hpp"
