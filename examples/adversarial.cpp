@@ -26,10 +26,7 @@ std::string cell(const sim::Metrics<double>& m) {
     std::snprintf(b, sizeof b, "%.3f/%.3f", double(m.mean_abs_error), double(m.max_abs_error));
     return b;
   }
-  std::string r = m.stop_reason;
-  const std::string prefix = "controller status ";
-  if (r.rfind(prefix, 0) == 0) r = r.substr(prefix.size());
-  return "**" + r + "**";
+  return "**" + sim::short_stop_reason(m.stop_reason) + "**";
 }
 
 template <class Model>

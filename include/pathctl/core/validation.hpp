@@ -51,7 +51,7 @@ class Validator {
       r_.status = Status::invalid_params;
       r_.owner = owner_;
       r_.field = field;
-      r_.rule = rule;
+      r_.rule = robot_numbers_ && std::isnan(static_cast<double>(value)) ? kGiven : rule;
       r_.value = static_cast<double>(value);
     }
     return *this;
@@ -76,19 +76,21 @@ class Validator {
   Validator& in(const char* field, T v, T lo, T hi, const char* rule) noexcept {
     return that(std::isfinite(static_cast<double>(v)) && v >= lo && v <= hi, field, v, rule);
   }
-  /// A robot number that has no default: not NaN (the "not set" value of
-  /// every model field). Range rules follow in the model's own checks.
-  template <class T>
-  Validator& given(const char* field, T v) noexcept {
-    return that(!std::isnan(static_cast<double>(v)), field, v,
-                "given: a robot's numbers have no defaults (use your robot's value or pathctl/model/presets.hpp)");
+  /// The checks that follow are of robot numbers, which have no default:
+  /// a NaN (the "not set" value of every model field) fails with the rule
+  /// "given: ..." instead of the range rule.
+  Validator& robot_numbers() noexcept {
+    robot_numbers_ = true;
+    return *this;
   }
   /// The model was built from numbers (not default-constructed): `built` is
-  /// false for a default-constructed model, which stands for no robot.
+  /// false for a default-constructed model, which stands for no robot. The
+  /// checks that follow are of robot numbers (robot_numbers()).
   Validator& robot(bool built) noexcept {
-    return that(built, "robot", std::numeric_limits<double>::quiet_NaN(),
-                "built from your robot's numbers or a preset (pathctl/model/presets.hpp); a default-constructed "
-                "model is no robot");
+    that(built, "robot", std::numeric_limits<double>::quiet_NaN(),
+         "built from your robot's numbers or a preset (pathctl/model/presets.hpp); a default-constructed "
+         "model is no robot");
+    return robot_numbers();
   }
   /// A nested structure's validation, reported within `field`.
   Validator& sub(const char* field, const Validation& v) noexcept {
@@ -105,6 +107,9 @@ class Validator {
  private:
   const char* owner_;
   Validation r_{};
+  bool robot_numbers_{false};
+  static constexpr const char* kGiven =
+      "given: a robot's numbers have no defaults (use your robot's value or pathctl/model/presets.hpp)";
 };
 
 }  // namespace detail

@@ -75,11 +75,6 @@ class SteeredModel {
   Validation validate() const noexcept {
     return Validator(K == 1 ? "Bicycle" : "BiSteer")
         .robot(built_)
-        .given("params.wheelbase", p_.wheelbase)
-        .given("limits.max_speed", l_.max_speed)
-        .given("limits.max_steer", l_.max_steer)
-        .given("limits.max_steer_rate", l_.max_steer_rate)
-        .given("limits.max_accel", l_.max_accel)
         .positive("params.wheelbase", p_.wheelbase)
         .positive("limits.max_speed", l_.max_speed)
         .that(positive_finite(l_.max_steer) && l_.max_steer < pi<S>() / S(2), "limits.max_steer", l_.max_steer,

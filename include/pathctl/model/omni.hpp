@@ -65,9 +65,6 @@ class Omni {
   Validation validate() const noexcept {
     return detail::Validator("Omni")
         .robot(built_)
-        .given("limits.max_speed", l_.max_speed)
-        .given("limits.max_omega", l_.max_omega)
-        .given("limits.max_accel", l_.max_accel)
         .positive("limits.max_speed", l_.max_speed)
         .positive("limits.max_omega", l_.max_omega)
         .positive("limits.max_accel", l_.max_accel)

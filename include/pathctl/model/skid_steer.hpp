@@ -47,11 +47,7 @@ struct IcrParams {
   /// by y_icr_r - y_icr_l), alpha > 0. Static messages (firmware-safe).
   Validation validate() const noexcept {
     return pathctl::detail::Validator("IcrParams")
-        .given("x_icr", x_icr)
-        .given("y_icr_l", y_icr_l)
-        .given("y_icr_r", y_icr_r)
-        .given("alpha_l", alpha_l)
-        .given("alpha_r", alpha_r)
+        .robot_numbers()
         .finite("x_icr", x_icr)
         .finite("y_icr_l", y_icr_l)
         .finite("y_icr_r", y_icr_r)
@@ -119,8 +115,6 @@ class SkidSteer {
     return detail::Validator("SkidSteer")
         .robot(built_)
         .sub("params", p_.validate())
-        .given("limits.max_tread_speed", l_.max_tread_speed)
-        .given("limits.max_accel", l_.max_accel)
         .positive("limits.max_tread_speed", l_.max_tread_speed)
         .positive("limits.max_accel", l_.max_accel)
         .result();

@@ -76,11 +76,6 @@ class Unicycle {
   Validation validate() const noexcept {
     return detail::Validator("Unicycle")
         .robot(built_)
-        .given("params.track_width", p_.track_width)
-        .given("limits.max_speed", l_.max_speed)
-        .given("limits.max_omega", l_.max_omega)
-        .given("limits.max_wheel_speed", l_.max_wheel_speed)
-        .given("limits.max_accel", l_.max_accel)
         .positive("params.track_width", p_.track_width)
         .positive("limits.max_speed", l_.max_speed)
         .positive("limits.max_omega", l_.max_omega)

@@ -189,7 +189,7 @@ class Comparison {
             const std::string title =
                 ctrls[i] + ": " +
                 (done ? "mean |e| " + fmt3(r.m.mean_abs_error) + " m, max " + fmt3(r.m.max_abs_error) + " m"
-                      : "did not complete (" + short_reason(r.m.stop_reason) + ")");
+                      : "did not complete (" + short_stop_reason(r.m.stop_reason) + ")");
             Figure panel(title, "x [m]", "y [m]", true, 600, 460);
             draw_world(panel, label);
             panel.line(r.x, r.y, palette(i), 1.4, "driven");
@@ -253,11 +253,6 @@ class Comparison {
     char b[32];
     std::snprintf(b, sizeof b, "%.2f", v);
     return b;
-  }
-  // A stop reason short enough for a panel title ("controller status X" -> "X").
-  static std::string short_reason(const std::string& r) {
-    const std::string prefix = "controller status ";
-    return r.rfind(prefix, 0) == 0 ? r.substr(prefix.size()) : r;
   }
   static std::string fmt3(double v) {
     char b[32];

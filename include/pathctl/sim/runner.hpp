@@ -112,6 +112,13 @@ struct RunResult {
   }
 };
 
+/// A run's stop reason short enough for a table cell or a panel title:
+/// "controller status X" becomes "X"; other reasons stay as they are.
+inline std::string short_stop_reason(const std::string& reason) {
+  const std::string prefix = "controller status ";
+  return reason.rfind(prefix, 0) == 0 ? reason.substr(prefix.size()) : reason;
+}
+
 /// Configuration of a run.
 template <class S>
 struct RunConfig {
