@@ -76,3 +76,91 @@ BENCHMARK_TEMPLATE(BM_PurePursuitStep, SkidSteer<double>);
 BENCHMARK_TEMPLATE(BM_PurePursuitStep, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_PurePursuitStep, BiSteer<double>);
 BENCHMARK_TEMPLATE(BM_PurePursuitStep, Omni<double>);
+
+namespace {
+
+// The adversarial scenarios' 110 m sine (amplitude 1 m, wavelength 22 m)
+// sampled so that it has about `vertices` vertices.
+Polyline<double> sine_110m(long vertices) {
+  shapes::ShapeOptions<double> o;
+  o.spacing = 110.0 / double(vertices);
+  return shapes::sine<double>(1.0, 22.0, 105.0, o).value();
+}
+
+// Points near `path`, spread along it (0.3 m either side), for cold starts.
+std::vector<Vec2<double>> probes(const Polyline<double>& path, int count) {
+  std::vector<Vec2<double>> out;
+  for (int k = 0; k < count; ++k) {
+    const PathPoint<double> q = path.at(path.length() * (k + 0.5) / count);
+    const double off = 0.3 * std::sin(1.7 * k);
+    out.push_back({q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off});
+  }
+  return out;
+}
+
+}  // namespace
+
+// Warm projection on the same 110 m path at 1e3 ... 1e6 vertices (issue 13):
+// a robot driving at 1 m/s with a 50 Hz loop (2 cm per call) and a lateral
+// offset that varies. The cost must not depend on the vertex density.
+static void BM_ProjectionDensity(benchmark::State& state) {
+  const Polyline<double> path = sine_110m(state.range(0));
+  // The robot's positions over one lap, computed before timing so that the
+  // loop measures the projection alone.
+  std::vector<Vec2<double>> lap;
+  for (double s = 0.0; s < path.length(); s += 0.02) {
+    const PathPoint<double> q = path.at(s);
+    const double off = 0.2 * std::sin(0.5 * double(lap.size()) / 50.0);
+    lap.push_back({q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off});
+  }
+  ProjectionHint<double> hint;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Projection<double> pr = path.project(lap[k], hint);
+    benchmark::DoNotOptimize(pr);
+    if (++k == lap.size()) {
+      k = 0;
+      hint = {};
+    }
+  }
+  state.counters["vertices"] = double(path.size());
+}
+BENCHMARK(BM_ProjectionDensity)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// Cold start (empty hint) from points spread along two kinds of path with
+// 1e5 and 1e6 vertices: five overlaid laps of an oval (every point lies on
+// five passes) and a long sine at 5 cm spacing that never comes back.
+static void BM_ProjectionColdStart(benchmark::State& state) {
+  const long n = state.range(1);
+  Polyline<double> path;
+  shapes::ShapeOptions<double> o;
+  if (state.range(0) == 0) {
+    o.spacing = 5.0 * (20.0 + 2.0 * 3.14159265358979 * 5.0) / double(n);
+    path = shapes::oval<double>(10.0, 5.0, 5, o).value();
+  } else {
+    o.spacing = 0.05;
+    path = shapes::sine<double>(1.0, 22.0, 0.05 * double(n), o).value();
+  }
+  const std::vector<Vec2<double>> pts = probes(path, 64);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    ProjectionHint<double> hint;
+    const Projection<double> pr = path.project(pts[k++ % pts.size()], hint);
+    benchmark::DoNotOptimize(pr);
+  }
+  state.SetLabel(state.range(0) == 0 ? "overlaid oval x5" : "long sine");
+  state.counters["vertices"] = double(path.size());
+}
+BENCHMARK(BM_ProjectionColdStart)->Args({0, 100000})->Args({0, 1000000})->Args({1, 100000})->Args({1, 1000000});
+
+// Building a path (geometry and the projection index) from waypoints.
+static void BM_PolylineBuild(benchmark::State& state) {
+  const Polyline<double> src = sine_110m(state.range(0));
+  const std::vector<Vec2<double>> pts = src.points();
+  for (auto _ : state) {
+    auto r = Polyline<double>::create(pts);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["vertices"] = double(src.size());
+}
+BENCHMARK(BM_PolylineBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

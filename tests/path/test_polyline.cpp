@@ -247,3 +247,115 @@ TEMPLATE_TEST_CASE("dkappa/ds matches finite differences of kappa", "[path]", fl
     }
   }
 }
+
+namespace {
+
+// The windowed search as specified, by brute force over every segment: the
+// window holds segment i when v_{i+1}.s > hint.s - back and (i <= the hint's
+// segment + 1 or v_{i-1}.s <= hint.s + ahead + gain * motion); the result is
+// the nearest of them (ties: the lower index). Returns the arc length.
+template <class S>
+double window_oracle(const Polyline<S>& path, Vec2<S> p, const ProjectionHint<S>& h, const ProjectionParams<S>& pp,
+                     double* dist) {
+  const double moved = std::hypot(double(p.x - h.position.x), double(p.y - h.position.y));
+  const double lo = double(h.s) - double(pp.window_back);
+  const double hi = double(h.s) + double(pp.window_ahead) + double(pp.motion_gain) * moved;
+  double best = 1e300, best_s = 0;
+  for (Index i = 0; i + 1 < path.size(); ++i) {
+    const bool in = double(path.vertex(i + 1).s) > lo && (i <= h.segment + 1 || double(path.vertex(i - 1).s) <= hi);
+    if (!in) continue;
+    const auto a = path.vertex(i), b = path.vertex(i + 1);
+    const double ax = double(a.x), ay = double(a.y), bx = double(b.x), by = double(b.y);
+    const double len2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
+    double t = ((double(p.x) - ax) * (bx - ax) + (double(p.y) - ay) * (by - ay)) / len2;
+    t = std::min(1.0, std::max(0.0, t));
+    const double d = std::hypot(double(p.x) - (ax + t * (bx - ax)), double(p.y) - (ay + t * (by - ay)));
+    if (d < best) {
+      best = d;
+      best_s = double(a.s) + t * std::sqrt(len2);
+    }
+  }
+  *dist = best;
+  return best_s;
+}
+
+}  // namespace
+
+TEST_CASE("Windowed and global projection agree with brute force at any vertex density", "[path]") {
+  // Random walks, a dense sine (1e5 vertices over 110 m: the windows span
+  // hundreds of segments, searched through the capsule index) and five
+  // overlaid laps; robots that move along, jump, and start anywhere.
+  Rng rng(2026);
+  std::vector<Polyline<double>> paths;
+  for (int k = 0; k < 3; ++k) paths.push_back(Polyline<double>::create(random_walk<double>(rng, 400 + 900 * k)).value());
+  shapes::ShapeOptions<double> dense;
+  dense.spacing = 110.0 / 1e5;
+  paths.push_back(shapes::sine<double>(1.0, 22.0, 105.0, dense).value());
+  shapes::ShapeOptions<double> fine;
+  fine.spacing = 0.004;
+  paths.push_back(shapes::oval<double>(6.0, 2.0, 5, fine).value());
+  for (const auto& path : paths) {
+    const std::vector<Vec2<double>> pts = path.points();
+    ProjectionHint<double> hint;
+    ProjectionParams<double> pp;
+    double s = 0.0;
+    for (int step = 0; step < 300; ++step) {
+      // Mostly small moves along the path, sometimes a jump of metres.
+      s = std::min(path.length(), std::max(0.0, s + (rng.uniform(0.0, 1.0) < 0.1 ? rng.uniform(-5.0, 5.0)
+                                                                                   : rng.uniform(-0.02, 0.08))));
+      const PathPoint<double> q = path.at(s);
+      const double off = rng.uniform(-0.4, 0.4);
+      const Vec2<double> p{q.x - std::sin(q.theta) * off + rng.uniform(-0.05, 0.05), q.y + std::cos(q.theta) * off};
+      if (hint.valid) {
+        double d_win = 0;
+        const double s_win = window_oracle(path, p, hint, pp, &d_win);
+        ProjectionHint<double> h = hint;
+        const Projection<double> pr = path.project(p, h, pp);
+        if (!pr.reacquired) {
+          REQUIRE(pr.distance == Approx(d_win).margin(1e-12));
+          REQUIRE(pr.s == Approx(s_win).margin(1e-9));
+        }
+      }
+      const Projection<double> pr = path.project(p, hint, pp);
+      REQUIRE(std::isfinite(pr.s));
+      const auto bf = brute_force(pts, p);
+      REQUIRE(path.project_global(p).distance == Approx(bf.first).margin(1e-12));
+      REQUIRE(pr.distance >= bf.first - 1e-12);
+    }
+  }
+}
+
+TEST_CASE("Cold start at any density: the nearest pass, earliest in arc length among near-ties", "[path]") {
+  // Five overlaid laps: every point lies on five passes; the first call
+  // takes the earliest pass, as on a sparse path, at 2e4 and 2e5 vertices.
+  for (const double spacing : {0.02, 0.002}) {
+    shapes::ShapeOptions<double> o;
+    o.spacing = spacing;
+    const Polyline<double> path = shapes::oval<double>(10.0, 5.0, 5, o).value();
+    const double lap = path.length() / 5.0;
+    Rng rng(7);
+    for (int k = 0; k < 50; ++k) {
+      const double s = rng.uniform(0.0, lap);
+      const PathPoint<double> q = path.at(s);
+      ProjectionHint<double> hint;
+      const Projection<double> pr = path.project({q.x + 0.03, q.y - 0.02}, hint);
+      REQUIRE(pr.s < lap + 0.5);
+      REQUIRE(pr.distance < 0.04);
+    }
+  }
+}
+
+TEST_CASE("Regression: on a dense path the window covers its arc length, not 2048 segments", "[path]") {
+  // 0.1 mm spacing: the old window was cut at 2048 segments (0.2 m), so a
+  // robot that moved 0.5 m along the path in one call (a slow loop) was
+  // projected 0.2 m ahead of its old place, 0.3 m behind itself, and the
+  // projection fell behind for ever (seen failing before the capsule index).
+  shapes::ShapeOptions<double> o;
+  o.spacing = 1e-4;
+  const Polyline<double> path = shapes::line<double>(20.0, o).value();
+  ProjectionHint<double> hint;
+  (void)path.project({1.0, 0.1}, hint);
+  const Projection<double> pr = path.project({1.5, 0.1}, hint);
+  REQUIRE(pr.s == Approx(1.5).margin(1e-6));
+  REQUIRE(pr.distance == Approx(0.1).margin(1e-9));
+}

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
@@ -131,5 +134,33 @@ template <class S>
 constexpr S direction_sign(Direction d) noexcept {
   return d == Direction::forward ? S(1) : S(-1);
 }
+
+namespace detail {
+
+template <class P, class = void>
+struct has_path_id : std::false_type {};
+template <class P>
+struct has_path_id<P, std::void_t<decltype(std::declval<const P&>().id())>> : std::true_type {};
+
+/// The identity of a path (Polyline::id()), or 0 for path types without one.
+template <class Path>
+inline std::uint64_t path_id(const Path& path) noexcept {
+  if constexpr (has_path_id<Path>::value) {
+    return static_cast<std::uint64_t>(path.id());
+  } else {
+    (void)path;
+    return 0;
+  }
+}
+
+/// True when state remembered for the path with identity `remembered` is
+/// stale on `path` (both identities known and different).
+template <class Path>
+inline bool path_changed(std::uint64_t remembered, const Path& path) noexcept {
+  const std::uint64_t now = path_id(path);
+  return remembered != 0 && now != 0 && remembered != now;
+}
+
+}  // namespace detail
 
 }  // namespace pathctl

@@ -84,10 +84,9 @@ struct ProjectionParams {
   /// (the projection moves at most m / (1 - d kappa) for a motion m).
   S window_ahead{S(0.6)};
   /// Growth of the forward window per metre of motion since the last call [-].
+  /// The window is searched through the path's hierarchy of bounding
+  /// capsules, so its cost does not grow with the vertices it spans.
   S motion_gain{S(3)};
-  /// Upper bound on the segments scanned by the windowed search, so that the
-  /// cost of a step stays bounded on very densely sampled paths.
-  Index max_window_segments{2048};
   /// When the windowed match is farther than this from the robot, a global
   /// search runs [m].
   S reacquire_distance{S(1.0)};
@@ -140,30 +139,6 @@ constexpr Index kMaxCurvatureSamples = 4096;
 /// count is converted to an integer or any memory is sized from it.
 constexpr double kMaxGeneratedSamples = 2e6;
 
-template <class P, class = void>
-struct has_path_id : std::false_type {};
-template <class P>
-struct has_path_id<P, std::void_t<decltype(std::declval<const P&>().id())>> : std::true_type {};
-
-/// The identity of a path (Polyline::id()), or 0 for path types without one.
-template <class Path>
-inline std::uint64_t path_id(const Path& path) noexcept {
-  if constexpr (has_path_id<Path>::value) {
-    return static_cast<std::uint64_t>(path.id());
-  } else {
-    (void)path;
-    return 0;
-  }
-}
-
-/// True when state remembered for the path with identity `remembered` is
-/// stale on `path` (both identities known and different).
-template <class Path>
-inline bool path_changed(std::uint64_t remembered, const Path& path) noexcept {
-  const std::uint64_t now = path_id(path);
-  return remembered != 0 && now != 0 && remembered != now;
-}
-
 /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead]
 /// (clipped to the path), the discrete curvature measure of eq. 3.6. The
 /// sample count is computed in integers before the loop starts. Works on any
@@ -208,6 +183,25 @@ struct BuildStatus {
 };
 
 namespace detail {
+
+/// Segments held by a leaf node of a path's projection index.
+constexpr Index kIndexChunk = 16;
+/// Children of an inner node of the projection index.
+constexpr Index kIndexFan = 8;
+
+/// Nodes of all levels of the projection index for n vertices: at most
+/// ceil(segments / kIndexChunk) leaves, each level above at most
+/// ceil(previous / kIndexFan).
+constexpr Index index_nodes(Index n) noexcept {
+  Index total = 0;
+  Index count = n > 1 ? (n - 1 + kIndexChunk - 1) / kIndexChunk : 0;
+  while (count > 0) {
+    total += count;
+    if (count <= kIndexFan) break;
+    count = (count + kIndexFan - 1) / kIndexFan;
+  }
+  return total;
+}
 
 /// A vector-like array of fixed capacity Cap stored inline (no heap). Only
 /// the members that BasicPolyline uses; callers check capacity() first.
@@ -383,7 +377,7 @@ class BasicPolyline {
   void reserve(Index n) {
     v_.reserve(n);
     seg_.reserve(n);
-    boxes_.reserve(n / kChunk + 2);
+    nodes_.reserve(detail::index_nodes(n));
   }
 
   /// Number of vertices (0 for an empty path).
@@ -439,7 +433,7 @@ class BasicPolyline {
   /// Project point p onto the path. The search covers an arc-length window
   /// around the caller-owned hint (so it never jumps across a crossing or to
   /// the far side of a U-turn) and falls back to a global search, pruned by
-  /// chunk bounding boxes, when the robot is farther than
+  /// the hierarchy of bounding capsules, when the robot is farther than
   /// params.reacquire_distance from the windowed match or the hint is not yet
   /// valid. The hint is updated. Requires !empty() and finite p.
   Projection<S> project(const Vec2<S>& p, ProjectionHint<S>& hint,
@@ -480,7 +474,7 @@ class BasicPolyline {
   }
 
   /// The globally closest point (no hint, no tie-breaking): a scan of every
-  /// segment, pruned by chunk bounding boxes. Requires !empty().
+  /// segment, pruned by the hierarchy of bounding capsules. Requires !empty().
   Projection<S> project_global(const Vec2<S>& p) const noexcept {
     if (empty()) {
       return {};
@@ -518,15 +512,40 @@ class BasicPolyline {
     S len;     // length [m]
     S inv_len; // 1 / length [1/m]
   };
-  struct Box {
-    S xmin, ymin, xmax, ymax;
+  // A node of the projection index: the capsule (chord ab with radius r)
+  // that holds a run of consecutive vertices, and the arc lengths just
+  // outside the run (of the vertex before its first one, -inf for the
+  // first node; of its last vertex) for window and arc-length tests.
+  struct Node {
+    S ax, ay, bx, by;  // chord from the run's first to its last vertex [m]
+    S inv_len2;        // 1 / |b - a|^2, 0 for a point [1/m^2]
+    S r;               // every vertex of the run lies within r of the chord [m]
+    S s_before;        // arc length of the vertex before the run [m]
+    S s_last;          // arc length of the run's last vertex [m]
   };
   struct Candidate {
     S d2{std::numeric_limits<S>::max()};
     Index seg{0};
     S t{0};  // fraction along the segment
   };
-  static constexpr Index kChunk = 32;
+  // The projection index: a hierarchy of bounding capsules over runs of
+  // consecutive segments. A node of level 0 holds kChunk segments (both
+  // end vertices included); a node of level k + 1 holds kFan nodes of level
+  // k; the top level has at most kFan nodes. Level k lives in nodes_ from
+  // level_begin_[k]. A capsule hugs a smooth path far more tightly than an
+  // axis-aligned box (its radius is the chord's sagitta, kappa L^2 / 8), so
+  // a query that descends nearest-first and skips every node farther than
+  // the best match so far opens about one node per level: a windowed search
+  // costs O(log N) node tests whatever the vertex density, and a global
+  // search is sub-linear.
+  static constexpr Index kChunk = detail::kIndexChunk;
+  static constexpr Index kFan = detail::kIndexFan;
+  // Most levels of the index (heap storage only): kChunk * kFan^19
+  // segments, beyond any memory.
+  static constexpr unsigned kMaxLevels = 20;
+  // Longest window each way (segments) that the windowed search scans
+  // linearly instead of through the index.
+  static constexpr Index kLinearWindow = 24;
 
   // The failure result for st (the path is emptied), or success.
   BuildStatus fail(Status st, const char* message = nullptr, Index index = npos) noexcept {
@@ -594,7 +613,7 @@ class BasicPolyline {
     for (const auto& a : v_) {
       max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(a.kappa));
     }
-    build_boxes();
+    build_index();
     id_ = fingerprint();
     return Status::ok;
   }
@@ -620,7 +639,8 @@ class BasicPolyline {
   void clear_all() noexcept {
     v_.clear();
     seg_.clear();
-    boxes_.clear();
+    nodes_.clear();
+    levels_ = 0;
     id_ = 0;
   }
 
@@ -692,21 +712,157 @@ class BasicPolyline {
     }
   }
 
-  void build_boxes() noexcept {
+  // Distance from q to the chord of node n [m].
+  static S chord_distance(const Node& n, S qx, S qy) noexcept {
+    const S dx = n.bx - n.ax, dy = n.by - n.ay;
+    const S t = clamp(((qx - n.ax) * dx + (qy - n.ay) * dy) * n.inv_len2, S(0), S(1));
+    const S ex = qx - n.ax - t * dx, ey = qy - n.ay - t * dy;
+    return std::sqrt(ex * ex + ey * ey);  // +inf on overflow: never prunes wrongly (see node_d2)
+  }
+
+  // A node over vertices [first, last] with its chord (radius still 0).
+  Node make_node(Index first, Index last) const noexcept {
+    Node n;
+    n.ax = v_[first].x;
+    n.ay = v_[first].y;
+    n.bx = v_[last].x;
+    n.by = v_[last].y;
+    const S len2 = sq(n.bx - n.ax) + sq(n.by - n.ay);
+    n.inv_len2 = len2 > S(0) && is_finite(S(1) / len2) ? S(1) / len2 : S(0);
+    n.r = S(0);
+    n.s_before = first > 0 ? v_[first - 1].s : -std::numeric_limits<S>::infinity();
+    n.s_last = v_[last].s;
+    return n;
+  }
+
+  // Widen r by a few rounding errors of the coordinates so that a rounded
+  // distance never prunes a node that holds the true nearest point.
+  static S padded(S r, const Node& n) noexcept {
+    const S scale = std::abs(n.ax) + std::abs(n.ay) + std::abs(n.bx) + std::abs(n.by) + r;
+    return r + S(64) * std::numeric_limits<S>::epsilon() * scale;
+  }
+
+  void build_index() noexcept {
     const Index nseg = seg_.size();
-    boxes_.clear();
-    boxes_.reserve((nseg + kChunk - 1) / kChunk);
+    nodes_.clear();
+    levels_ = 0;
+    if constexpr (capacity != 0) return;  // fixed storage has no index (see global_search)
+    nodes_.reserve(detail::index_nodes(v_.size()));
+    level_begin_[0] = 0;
     for (Index c = 0; c * kChunk < nseg; ++c) {
       const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
-      Box b{v_[lo].x, v_[lo].y, v_[lo].x, v_[lo].y};
-      for (Index i = lo; i <= hi; ++i) {
-        b.xmin = std::min(b.xmin, v_[i].x);
-        b.xmax = std::max(b.xmax, v_[i].x);
-        b.ymin = std::min(b.ymin, v_[i].y);
-        b.ymax = std::max(b.ymax, v_[i].y);
+      Node n = make_node(lo, hi);
+      for (Index i = lo + 1; i < hi; ++i) {
+        n.r = std::max(n.r, chord_distance(n, v_[i].x, v_[i].y));
       }
-      boxes_.push_back(b);
+      n.r = padded(n.r, n);
+      nodes_.push_back(n);
     }
+    levels_ = 1;
+    level_size_[0] = nodes_.size();
+    while (level_size_[levels_ - 1] > kFan && levels_ < kMaxLevels) {
+      const Index below = level_begin_[levels_ - 1], count = level_size_[levels_ - 1];
+      const Index span = chunk_span(levels_);
+      level_begin_[levels_] = nodes_.size();
+      for (Index c = 0; c < count; c += kFan) {
+        const Index j = c / kFan;
+        Node n = make_node(j * span, std::min(nseg, (j + 1) * span));
+        // Every point of a child lies within r_child of the child's chord,
+        // and the distance to the parent chord is convex along the child's
+        // chord: the children's chord ends bound the parent's radius.
+        for (Index k = c; k < std::min(count, c + kFan); ++k) {
+          const Node& o = nodes_[below + k];
+          const S d = std::max(chord_distance(n, o.ax, o.ay), chord_distance(n, o.bx, o.by));
+          n.r = std::max(n.r, d + o.r);
+        }
+        n.r = padded(n.r, n);
+        nodes_.push_back(n);
+      }
+      level_size_[levels_] = nodes_.size() - level_begin_[levels_];
+      ++levels_;
+    }
+  }
+
+  // Segments held by a node of `level`.
+  static constexpr Index chunk_span(unsigned level) noexcept {
+    Index r = kChunk;
+    for (unsigned k = 0; k < level; ++k) r *= kFan;
+    return r;
+  }
+
+  // Lower bound of the squared distance from p to the points of node n.
+  static S node_d2(const Vec2<S>& p, const Node& n) noexcept {
+    const S g = chord_distance(n, p.x, p.y) - n.r;
+    // Overflowing coordinates give inf or NaN: bound 0, the node is opened.
+    return g > S(0) && g < std::numeric_limits<S>::infinity() ? g * g : S(0);
+  }
+
+  // Best-first descent of the index. key(node, &k) returns false for a node
+  // to skip and sets its priority k (smaller first); open(k) says whether a
+  // node of priority k is still worth opening when it is popped (the bound
+  // may have tightened since it was pushed); leaf(first, last) is called for
+  // the segments of each level-0 node opened.
+  template <class Key, class Open, class Leaf>
+  void descend(Key&& key, Open&& open, Leaf&& leaf) const noexcept {
+    struct Item {
+      unsigned level;
+      Index j;
+      S k;
+    };
+    // Each opened node replaces itself with at most kFan children: the
+    // stack never holds more than (kFan - 1) per level plus the top level.
+    Item stack[(kFan - 1) * kMaxLevels + kFan + 1];
+    int top = 0;
+    const Index nseg = seg_.size();
+    // Push nodes [c0, c1) of `level`, the smallest priority on top.
+    auto push = [&](unsigned level, Index c0, Index c1) {
+      const int first = top;
+      for (Index c = c0; c < c1; ++c) {
+        S k{};
+        if (!key(nodes_[level_begin_[level] + c], k)) continue;
+        int at = top++;
+        while (at > first && stack[at - 1].k < k) {
+          stack[at] = stack[at - 1];
+          --at;
+        }
+        stack[at] = {level, c, k};
+      }
+    };
+    push(levels_ - 1, 0, level_size_[levels_ - 1]);
+    while (top > 0) {
+      const Item n = stack[--top];
+      if (!open(n.k)) continue;
+      if (n.level == 0) {
+        leaf(n.j * kChunk, std::min(n.j * kChunk + kChunk, nseg) - 1);
+        continue;
+      }
+      push(n.level - 1, n.j * kFan, std::min((n.j + 1) * kFan, level_size_[n.level - 1]));
+    }
+  }
+
+  // The nearest point to p among the segments whose arc-length range meets
+  // the window: segment i when v_{i+1}.s > s_lo and v_{i-1}.s <= s_hi.
+  // Starts from `best`; ties go to the lower segment index, as a scan in
+  // path order would give.
+  Candidate nearest(const Vec2<S>& p, S s_lo, S s_hi, Candidate best) const noexcept {
+    auto key = [&](const Node& n, S& k) {
+      if (!(n.s_last > s_lo && n.s_before <= s_hi)) return false;
+      k = node_d2(p, n);
+      return k <= best.d2;
+    };
+    auto open = [&best](S k) { return k <= best.d2; };
+    descend(key, open, [&](Index a, Index b) {
+      for (Index i = a; i <= b; ++i) {
+        // Segment i spans [v_i.s, v_{i+1}.s]; it is in the window when it
+        // reaches past s_lo and its predecessor starts at or before s_hi.
+        if (!(v_[i + 1].s > s_lo && (i == 0 || v_[i - 1].s <= s_hi))) continue;
+        const Candidate c = on_segment(p, i);
+        if (c.d2 < best.d2 || (c.d2 == best.d2 && c.seg < best.seg)) {
+          best = c;
+        }
+      }
+    });
+    return best;
   }
 
   // Segment index i with v_[i].s <= s <= v_[i+1].s.
@@ -777,74 +933,93 @@ class BasicPolyline {
     const S moved = distance(p, hint.position);
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
-    const Index cap = std::max<Index>(params.max_window_segments, 1);
-    Index lo = start;
+    // The window's segments: from the last one starting at or before s_lo
+    // (or the first) to the first one after the hint's that starts beyond
+    // s_hi (or the last); the hint's segment is always in it. A window of
+    // up to kLinearWindow segments each way is scanned in path order (the
+    // common case at centimetre spacing); a longer one (dense paths, large
+    // motions) is searched through the index.
+    // Fixed storage (firmware) always scans: its paths are small, and one
+    // search routine less is flash saved.
+    const Index cap = capacity != 0 ? nseg : kLinearWindow;
+    Index lo = start, hi = start;
     Index count = 0;
-    while (lo > 0 && v_[lo].s > s_lo && count < cap / 2) {
+    while (lo > 0 && v_[lo].s > s_lo && count < cap) {
       --lo;
       ++count;
     }
+    bool linear = !(lo > 0 && v_[lo].s > s_lo);
+    for (count = 0; linear; ++count) {
+      if (hi + 1 >= nseg || (v_[hi].s > s_hi && hi > start)) break;
+      if (count >= cap) linear = false;
+      else ++hi;
+    }
     Candidate best;
-    count = 0;
-    for (Index i = lo; i < nseg && count < cap; ++i, ++count) {
-      const Candidate c = on_segment(p, i);
-      // Strict < keeps the earliest segment on ties, so the projection does
-      // not skip ahead at vertices.
-      if (c.d2 < best.d2) {
-        best = c;
+    if (linear) {
+      for (Index i = lo; i <= hi; ++i) {
+        const Candidate c = on_segment(p, i);
+        // Strict < keeps the earliest segment on ties, so the projection
+        // does not skip ahead at vertices.
+        if (c.d2 < best.d2) best = c;
       }
-      if (v_[i].s > s_hi && i > start) {
-        break;
-      }
+    } else if constexpr (capacity == 0) {
+      best = nearest(p, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), on_segment(p, start));
     }
     return best;
   }
 
+  // The nearest point of the whole path (ties: the lower index). Fixed
+  // storage (firmware paths, at most `capacity` vertices) scans every
+  // segment and keeps no index: less flash and RAM, and a bounded cost
+  // that is paid on the first call and on re-acquisition only.
   Candidate global_search(const Vec2<S>& p, Candidate best) const noexcept {
-    const Index nseg = seg_.size();
-    for (Index c = 0; c < boxes_.size(); ++c) {
-      const Box& b = boxes_[c];
-      const S dx = std::max({b.xmin - p.x, S(0), p.x - b.xmax});
-      const S dy = std::max({b.ymin - p.y, S(0), p.y - b.ymax});
-      if (dx * dx + dy * dy >= best.d2) {
-        continue;
+    if constexpr (capacity != 0) {
+      for (Index i = 0; i < seg_.size(); ++i) {
+        const Candidate c = on_segment(p, i);
+        if (c.d2 < best.d2 || (c.d2 == best.d2 && c.seg < best.seg)) best = c;
       }
-      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
-      for (Index i = lo; i < hi; ++i) {
-        const Candidate k = on_segment(p, i);
-        if (k.d2 < best.d2) {
-          best = k;
-        }
-      }
+      return best;
+    } else {
+      const S inf = std::numeric_limits<S>::infinity();
+      return nearest(p, -inf, inf, best);
     }
-    return best;
   }
 
   // Among the segments within distance `limit` of p, the candidate whose arc
-  // length is closest to s_ref (chunk-pruned scan). `fallback` if none.
+  // length is closest to s_ref (ties: the lower segment index). `fallback`
+  // if none.
   Candidate nearest_in_s(const Vec2<S>& p, S limit, S s_ref, const Candidate& fallback) const noexcept {
-    const Index nseg = seg_.size();
     const S limit2 = limit * limit;
     Candidate best = fallback;
     S best_ds = std::abs(v_[fallback.seg].s + fallback.t * seg_[fallback.seg].len - s_ref);
-    for (Index c = 0; c < boxes_.size(); ++c) {
-      const Box& b = boxes_[c];
-      const S dx = std::max({b.xmin - p.x, S(0), p.x - b.xmax});
-      const S dy = std::max({b.ymin - p.y, S(0), p.y - b.ymax});
-      if (dx * dx + dy * dy > limit2) {
-        continue;
-      }
-      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
-      for (Index i = lo; i < hi; ++i) {
+    bool fallback_best = true;
+    // Nodes nearest in arc length first; a node opens when it may hold a
+    // point within `limit` whose arc length is no farther from s_ref than
+    // the best so far.
+    auto key = [&](const Node& n, S& k) {
+      if (node_d2(p, n) > limit2) return false;
+      k = std::max({n.s_before - s_ref, s_ref - n.s_last, S(0)});
+      return k <= best_ds;
+    };
+    auto open = [&best_ds](S k) { return k <= best_ds; };
+    auto leaf = [&](Index a, Index b) {
+      for (Index i = a; i <= b; ++i) {
         const Candidate k = on_segment(p, i);
         if (k.d2 <= limit2) {
           const S ds = std::abs(v_[i].s + k.t * seg_[i].len - s_ref);
-          if (ds < best_ds) {
+          // The fallback keeps ties; among the others the lower index wins.
+          if (ds < best_ds || (ds == best_ds && !fallback_best && i < best.seg)) {
             best = k;
             best_ds = ds;
+            fallback_best = false;
           }
         }
       }
+    };
+    if constexpr (capacity != 0) {
+      leaf(0, seg_.size() - 1);  // fixed storage: one scan of a small path (first call, re-acquisition)
+    } else {
+      descend(key, open, leaf);
     }
     return best;
   }
@@ -882,10 +1057,13 @@ class BasicPolyline {
   }
 
   static constexpr Index kVertexCap = Storage::capacity;
-  static constexpr Index kBoxCap = kVertexCap / kChunk + 2;
+  static constexpr Index kNodeCap = 1;  // fixed storage keeps no index (see global_search)
   typename Storage::template array<Vertex, kVertexCap> v_;
   typename Storage::template array<Segment, kVertexCap> seg_;
-  typename Storage::template array<Box, kBoxCap> boxes_;
+  typename Storage::template array<Node, kNodeCap> nodes_;
+  Index level_begin_[kMaxLevels]{};
+  Index level_size_[kMaxLevels]{};
+  unsigned levels_{0};
   Direction direction_{Direction::forward};
   S max_abs_kappa_{0};
   std::uint64_t id_{0};
@@ -945,7 +1123,7 @@ class Polyline : public BasicPolyline<S, detail::HeapStorage> {
 /// std::string, no exceptions, for firmware. Build it with assign(),
 /// assign_samples() or generate() (shapes:: and smooth_path write into it);
 /// every controller accepts it wherever it accepts a Polyline. Memory:
-/// about N * 10 scalars (vertices, segments, chunk boxes) inside the object.
+/// about N * 11 scalars (vertices, segments, index nodes) inside the object.
 template <class S, Index N>
 using StaticPolyline = BasicPolyline<S, detail::FixedStorage<N>>;
 
