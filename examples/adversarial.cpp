@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
-// pathctl_adversarial: every controller of the comparison registry
-// (examples/controllers.hpp) on every model it supports through every
-// adversarial scenario (sim/adversarial.hpp), at 1 m/s commanded. Prints one
+// pathctl_adversarial: every controller of adversarial_controllers() (the
+// comparison registry, the obstacle-aware laws, HbzDynamic and
+// PlannedFollower; examples/controllers.hpp) on every model it supports
+// through every adversarial scenario (sim/adversarial.hpp), at 1 m/s
+// commanded (0.5 m/s for gain sets tuned there): the product the
+// conformance test (tests/sim/test_conformance.cpp) asserts on. Prints one
 // markdown table per model: scenario x controller, each cell "mean/max |e|
 // [m]" when the run completed, otherwise how it ended (the runner's stop
 // reason: a status such as unreachable_goal, "stalled" or "timeout"). The
@@ -50,9 +53,8 @@ void table(const char* title, const Model& robot, const Footprint<double>& fp,
         std::printf(" plant: %s |", plant.message().c_str());
         continue;
       }
-      sim::RunConfig<double> cfg = sc.run_config();
-      cfg.record_trace = false;
-      const auto r = sim::run(c.make(sc, 1.0), plant.value(), sc.route, cfg);
+      const double v = commanded_speed(c.name);
+      const auto r = sim::run(c.make(sc, v), plant.value(), sc.route, adversarial_config(sc, v));
       std::printf(" %s |", cell(r.metrics).c_str());
     }
     std::printf("\n");
@@ -73,16 +75,16 @@ int main(int argc, char** argv) {
     }
   }
   namespace rb = sim::robots;
-  std::printf("pathctl adversarial scenarios at 1 m/s commanded: mean/max |e| [m] of completed runs, otherwise how "
-              "the run ended\n");
+  std::printf("pathctl adversarial scenarios at 1 m/s commanded (0.5 m/s for the 0.5 m/s gain sets): mean/max |e| [m] "
+              "of completed runs, otherwise how the run ended\n");
   table("Summit XL on grass", rb::summit_xl(IcrParams<double>::grass()), rb::summit_xl_footprint<double>(),
-        skid_steer_controllers(), only);
-  table("Gloin, Ackermann", rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true), bicycle_controllers(),
+        adversarial_controllers<SkidSteer<double>>(), only);
+  table("Gloin, Ackermann", rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true), adversarial_controllers<Bicycle<double>>(),
         only);
-  table("Gloin, bi-steer", rb::gloin<BiSteer<double>>(), rb::gloin_footprint<double>(false), bi_steer_controllers(),
+  table("Gloin, bi-steer", rb::gloin<BiSteer<double>>(), rb::gloin_footprint<double>(false), adversarial_controllers<BiSteer<double>>(),
         only);
-  table("Arnie, omnidirectional", rb::arnie<double>(), rb::arnie_footprint<double>(), omni_controllers(), only);
+  table("Arnie, omnidirectional", rb::arnie<double>(), rb::arnie_footprint<double>(), adversarial_controllers<Omni<double>>(), only);
   table("Differential drive (presets::lab)", presets::lab<Unicycle<double>>(), Footprint<double>{},
-        unicycle_controllers(), only);
+        adversarial_controllers<Unicycle<double>>(), only);
   return 0;
 }

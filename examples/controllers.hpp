@@ -5,6 +5,8 @@
 // comparison by adding an entry here.
 #pragma once
 
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "pathctl/pathctl.hpp"
@@ -180,6 +182,89 @@ inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers(
   return {slpinl_entry<Unicycle<double>>(), input_scaling_entry<Unicycle<double>>(),
           orth_exp_entry<Unicycle<double>>(false), orth_exp_entry<Unicycle<double>>(true),
           pure_pursuit_entry<Unicycle<double>>()};
+}
+
+/// Beyond the comparison registry: the obstacle-aware laws (Dwa,
+/// PotentialField), the dynamic HBZ and the composition PlannedFollower
+/// (LocalPlanner + HBZ, whose local paths must keep the global progress).
+template <class Model>
+std::vector<sim::ControllerEntry<Model>> more_controllers() {
+  std::vector<sim::ControllerEntry<Model>> out;
+  constexpr bool skid = std::is_same<Model, SkidSteer<double>>::value;
+  constexpr bool uni = std::is_same<Model, Unicycle<double>>::value;
+  if constexpr (skid || uni) {
+    out.push_back({"Dwa", [](const sim::Scenario<Model>& sc, double v) {
+                     typename Dwa<Model>::Params p;
+                     p.v_max = v;
+                     p.footprint = sc.footprint;
+                     return sim::AnyController<Model>("Dwa", Dwa<Model>(sc.nominal, p));
+                   },
+                   ""});
+  }
+  if constexpr (skid || uni || std::is_same<Model, Omni<double>>::value) {
+    out.push_back({"PotentialField", [](const sim::Scenario<Model>& sc, double v) {
+                     typename PotentialField<Model>::Params p;
+                     p.speed = v;
+                     p.footprint = sc.footprint;
+                     return sim::AnyController<Model>("PotentialField", PotentialField<Model>(sc.nominal, p));
+                   },
+                   ""});
+  }
+  if constexpr (skid) {
+    out.push_back({"HbzDynamic", [](const sim::Scenario<Model>& sc, double v) {
+                     HbzDynamic<SkidSteer<double>>::Params p;
+                     p.v_max = v;
+                     return sim::AnyController<Model>("HbzDynamic", HbzDynamic<SkidSteer<double>>(sc.nominal, p));
+                   },
+                   ""});
+    out.push_back({"LocalPlanner + HBZ", [](const sim::Scenario<Model>& sc, double v) {
+                     LocalPlanner<SkidSteer<double>>::Params lp;
+                     lp.footprint = sc.footprint;
+                     Hbz<SkidSteer<double>>::Params hp;
+                     hp.v_max = v;
+                     hp.max_omega = sc.max_omega;
+                     using Planned = PlannedFollower<LocalPlanner<SkidSteer<double>>, Hbz<SkidSteer<double>>>;
+                     return sim::AnyController<Model>(
+                         "LocalPlanner + HBZ",
+                         Planned(LocalPlanner<SkidSteer<double>>(lp, sc.nominal), Hbz<SkidSteer<double>>(sc.nominal, hp)));
+                   },
+                   ""});
+  }
+  return out;
+}
+
+/// Every controller of a model that the adversarial scenarios run (the
+/// conformance test tests/sim/test_conformance.cpp and pathctl_adversarial):
+/// the comparison registry plus more_controllers().
+template <class Model>
+std::vector<sim::ControllerEntry<Model>> adversarial_controllers() {
+  std::vector<sim::ControllerEntry<Model>> v;
+  if constexpr (std::is_same<Model, SkidSteer<double>>::value) v = skid_steer_controllers();
+  if constexpr (std::is_same<Model, Bicycle<double>>::value) v = bicycle_controllers();
+  if constexpr (std::is_same<Model, BiSteer<double>>::value) v = bi_steer_controllers();
+  if constexpr (std::is_same<Model, Omni<double>>::value) v = omni_controllers();
+  if constexpr (std::is_same<Model, Unicycle<double>>::value) v = unicycle_controllers();
+  for (auto& e : more_controllers<Model>()) v.push_back(std::move(e));
+  return v;
+}
+
+/// The run settings of an adversarial run at commanded speed v [m/s]: the
+/// scenario's, no trace, and a time limit of 60 s plus 3 s per metre of
+/// route at 1 m/s (scaled by 1 / v).
+template <class Model>
+sim::RunConfig<double> adversarial_config(const sim::Scenario<Model>& sc, double v) {
+  sim::RunConfig<double> cfg = sc.run_config();
+  double length = 0;
+  for (const auto& p : sc.route) length += p.length();
+  cfg.max_time = 60.0 + 3.0 * length / v;
+  cfg.record_trace = false;
+  return cfg;
+}
+
+/// The speed [m/s] at which the adversarial runs command an entry: 1 m/s, or
+/// the speed a gain set was tuned for when its name says so ("0.5 m/s gains").
+inline double commanded_speed(const std::string& name) {
+  return name.find("0.5 m/s gains") != std::string::npos ? 0.5 : 1.0;
 }
 
 }  // namespace pathctl_examples

@@ -110,12 +110,19 @@ pathctl_add_test(test_planned_follower compose/test_planned_follower.cpp)
 pathctl_add_test(test_generic control/test_generic.cpp)
 pathctl_add_test(test_hardening test_hardening.cpp)
 pathctl_add_test(test_battery test_battery.cpp)
+# Every controller of the comparison registry (examples/controllers.hpp) x
+# model x adversarial scenario (issue 13.4).
+pathctl_add_test(test_conformance sim/test_conformance.cpp)
+target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_compile_options(test_conformance PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_battery PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_static_polyline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 if(PATHCTL_SANITIZE)
   # 1e6 steps run in the optimised build; under the sanitizers 1e5 (the
   # same cases, a tenth of them) keep the test command within its budget.
   set_tests_properties(test_battery PROPERTIES ENVIRONMENT "PATHCTL_TEST_COUNT=10")
+  # A seeded quarter of the conformance product under the sanitizers.
+  set_tests_properties(test_conformance PROPERTIES ENVIRONMENT "PATHCTL_CONFORMANCE_STRIDE=4")
 endif()
 
 # libFuzzer targets (clang only): the controllers (every law x model through

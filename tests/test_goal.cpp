@@ -3,8 +3,9 @@
 // every model it supports, from starts on the path, beside it, facing
 // backwards, beside the end and beyond the end: no run of more than 50
 // steps (1 s at 50 Hz) answers Status::ok with a command that does not move
-// the robot, and a robot beside or beyond the end is told unreachable_goal
-// (never ok with a stop, never goal_reached far from the end).
+// the robot; a robot beside or beyond the end is driven back onto it when it
+// can turn in place, and a car is told unreachable_goal (never ok with a
+// stop, never goal_reached far from the end).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -85,9 +86,16 @@ void check_law(const char* name, const Law& law, const Model& m) {
       if (r.last == Status::goal_reached) CHECK(r.end_distance <= 1.0 + 1e-9);
       const std::string w = where;
       if (w == "beside the end" || w == "beyond the end") {
-        // The path's end is behind or beside the robot: the law says so at once.
-        CHECK(r.last == Status::unreachable_goal);
-        CHECK(r.steps <= 5);  // within 0.1 s (the projection may first sit a few cm before the end)
+        if (detail::has_turning_limit<Model>::value) {
+          // A car cannot drive back without a manoeuvre: it says so at once.
+          CHECK(r.last == Status::unreachable_goal);
+          CHECK(r.steps <= 5);  // within 0.1 s (the projection may first sit a few cm before the end)
+        } else {
+          // A robot that turns in place drives back onto the end (status
+          // fallback on the way) and reaches it.
+          CHECK(r.last == Status::goal_reached);
+          CHECK(r.end_distance <= 1.0 + 1e-9);
+        }
       }
     }
   }
@@ -101,16 +109,21 @@ TEST_CASE("GoalApproach::at_end is the one goal definition", "[goal][issue13]") 
   const auto line = Polyline<double>::create(std::vector<Vec2<double>>{{0, 0}, {10, 0}}).value();
   Observation<double> o;
   o.pose = {10.5, 0.2, 0};
-  CHECK(detail::goal_status(g, 0.0, line, o) == Status::goal_reached);
+  CHECK(detail::goal_status(presets::lab<Bicycle<double>>(), g, 0.0, line, o) == Status::goal_reached);
   o.pose = {11, 2, 0};
-  CHECK(detail::goal_status(g, 0.0, line, o) == Status::unreachable_goal);
+  CHECK(detail::goal_status(presets::lab<Bicycle<double>>(), g, 0.0, line, o) == Status::unreachable_goal);
   o.pose = {11, 2, -2.0};  // heading roughly towards (10, 0) ...
   o.twist.vx = 0.5;        // ... and driving: closing in
-  CHECK(detail::goal_status(g, 0.0, line, o) == Status::ok);
+  CHECK(detail::goal_status(presets::lab<Bicycle<double>>(), g, 0.0, line, o) == Status::ok);
   o.twist.vx = -0.5;  // reversing away from it
-  CHECK(detail::goal_status(g, 0.0, line, o) == Status::unreachable_goal);
+  CHECK(detail::goal_status(presets::lab<Bicycle<double>>(), g, 0.0, line, o) == Status::unreachable_goal);
   o.pose = {7, 2, 0};
-  CHECK(detail::goal_status(g, 3.0, line, o) == Status::ok);
+  CHECK(detail::goal_status(presets::lab<Bicycle<double>>(), g, 3.0, line, o) == Status::ok);
+  // A robot that turns in place is sent back to the end point instead.
+  o.pose = {11, 2, 0};
+  CHECK(detail::goal_status(presets::lab<Unicycle<double>>(), g, 0.0, line, o) == Status::fallback);
+  o.pose = {10.5, 0.2, 0};
+  CHECK(detail::goal_status(presets::lab<Unicycle<double>>(), g, 0.0, line, o) == Status::goal_reached);
   CHECK(g.at_end(0.04, 0.3) == Status::goal_reached);
   CHECK(g.at_end(0.0, 1.0) == Status::goal_reached);
   CHECK(g.at_end(0.0, 1.01) == Status::unreachable_goal);
@@ -169,4 +182,50 @@ TEST_CASE("No controller stalls with ok for more than 1 s (every controller x mo
   check_law("Dwa", Dwa<SkidSteer<double>>(skid, {}), skid);
   check_law("PotentialField", PotentialField<Unicycle<double>>(uni, {}), uni);
   check_law("PotentialField", PotentialField<Omni<double>>(omni, {}), omni);
+}
+
+TEST_CASE("A turn tighter than a car can drive: infeasible_path, stopped before it", "[goal][issue13][defects]") {
+  // Gloin-like Ackermann car: minimum radius 0.36 m / tan(0.42) = 0.81 m.
+  // A U-turn of radius 0.4 m after 6 m of straight: the car used to drive
+  // into it and leave the path by 0.8-0.9 m with Status::ok (seen failing
+  // before the turn check). Now it stops before the turn and says why.
+  const Bicycle<double> car = presets::gloin<Bicycle<double>>();
+  const auto tight = shapes::u_curve<double>(6.0, 0.4).value();
+  const auto wide = shapes::u_curve<double>(6.0, 1.2).value();
+  auto check = [&](const char* name, auto law) {
+    INFO(name);
+    const Run r = drive(law, car, tight, {0, 0, 0}, 2000);
+    CHECK(r.last == Status::infeasible_path);
+    CHECK(r.longest_ok_stall <= 50);
+    const Run ok = drive(law, car, wide, {0, 0, 0}, 3000);
+    CHECK(ok.last == Status::goal_reached);  // a turn the car can drive is driven
+  };
+  check("PurePursuit", PurePursuit<Bicycle<double>>(car, {}));
+  check("Stanley", Stanley<Bicycle<double>>(car, {}));
+  check("InputScaling", InputScaling<Bicycle<double>>(car, {}));
+  check("AckermannPid", AckermannPid<Bicycle<double>>(car, {}));
+  check("OrthExp", OrthExp<Bicycle<double>>(car, {}));
+  // Where the car stops: before the turn begins (6 m), not in it.
+  PurePursuit<Bicycle<double>> pp(car, {});
+  PurePursuit<Bicycle<double>>::State st;
+  auto x = car.make_state({0, 0, 0});
+  Status last = Status::ok;
+  for (int k = 0; k < 2000 && is_operational(last); ++k) {
+    Observation<double> o;
+    o.dt = 0.02;
+    o.pose = x.pose;
+    o.steering = steering_of(x);
+    const auto out = pp(o, tight, st);
+    last = out.status;
+    x = car.integrate(x, out.command, 0.02);
+  }
+  CHECK(last == Status::infeasible_path);
+  CHECK(x.pose.x <= 6.0 + 0.06);
+  CHECK(std::abs(x.pose.y) < 0.05);
+  CHECK(std::string(to_string(Status::infeasible_path)) == "infeasible_path");
+  CHECK_FALSE(is_operational(Status::infeasible_path));
+  // The bi-steered Gloin turns twice as tight (0.40 m): the same U-turn is
+  // just feasible and is driven.
+  const BiSteer<double> bis = presets::gloin<BiSteer<double>>();
+  CHECK(drive(PurePursuit<BiSteer<double>>(bis, {}), bis, tight, {0, 0, 0}, 3000).last == Status::goal_reached);
 }

@@ -517,3 +517,28 @@ TEST_CASE("Adversarial scenarios are the courses their names say", "[sim][scenar
   const auto& loop = get("start_near_end_of_loop");
   CHECK(std::hypot(loop.start.x - loop.route.front().back().x, loop.start.y - loop.route.front().back().y) < 1.05);
 }
+
+TEST_CASE("Regression: a robot that re-acquires its own pass is not called stalled", "[sim][issue13][defects]") {
+  // start_off_path_5m puts the Summit XL 1 m from the oval's far straight
+  // and 5 m from its own start: the first projection lands on the far
+  // straight (s = 15.2 m), the robot turns towards its start and the
+  // projection re-acquires s = 2.2 m. The runner measured progress as the
+  // largest s so far, so the next 15 s showed "no progress" and it stopped
+  // HBZ as "stalled" (seen failing before the fix); progress is now summed
+  // from continuous motion along the reference only.
+  const auto robot = sim::robots::summit_xl(IcrParams<double>::grass());
+  for (const auto& sc : sim::scenarios::adversarial(robot, sim::robots::summit_xl_footprint<double>())) {
+    if (sc.name != "start_off_path_5m") continue;
+    Hbz<SkidSteer<double>>::Params p;
+    p.v_max = 1.0;
+    p.max_omega = sc.max_omega;
+    auto plant = sc.make_plant();
+    REQUIRE(plant.ok());
+    sim::RunConfig<double> cfg = sc.run_config();
+    cfg.record_trace = false;
+    const auto r = sim::run(sim::AnyController<SkidSteer<double>>("HBZ", Hbz<SkidSteer<double>>(sc.nominal, p)),
+                            plant.value(), sc.route, cfg);
+    INFO(r.metrics.stop_reason);
+    CHECK(r.metrics.completed);
+  }
+}

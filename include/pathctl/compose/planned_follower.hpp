@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "pathctl/core/contract.hpp"
@@ -76,6 +77,7 @@ class PlannedFollower {
     Status plan_status{Status::not_found};  ///< status of the last replan
     int replans{0};  ///< replans so far
     bool reserved{false};  ///< the workspace has its capacity (reserve())
+    bool aligning{false};  ///< turning in place to face the direction of travel before the first plan (robots that can)
 
     /// Call when the global path was replaced: forget its projection and
     /// replan at the next step (the workspace is kept).
@@ -112,10 +114,39 @@ class PlannedFollower {
     if (detail::path_changed(st.global.path, global)) st.have_plan = false;  // planned on another path
     const Projection<S> gp = global.project(obs.pose.position(), st.global, p_.projection);
     const S remaining = std::max(global.length() - gp.s, S(0));
-    if (const Status g = detail::goal_status(p_.goal, remaining, global, obs); g != Status::ok) {
+    if (const Status g = detail::goal_status(follower_.model(), p_.goal, remaining, global, obs); g != Status::ok) {
       Output out = stop_command(obs, g);
       detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
+      const auto& m = follower_.model();
+      detail::end_of_path(m, m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0)), out, g, global,
+                          p_.goal);
       return checked(obs, out);
+    }
+    // A robot that can turn in place and starts facing against the
+    // direction of travel (more than 90 degrees off) first turns to face it
+    // (until within 45 degrees; Status::fallback): the local planner's
+    // forward arcs would otherwise all lead backwards along the path, and
+    // the robot would follow the path the wrong way round. Only before the
+    // first plan: later, a heading far from the projection's tangent is the
+    // robot cutting a tight turn.
+    if constexpr (!detail::has_turning_limit<std::decay_t<decltype(follower_.model())>>::value) {
+      const S ref = global.direction() == Direction::forward ? gp.theta : gp.theta + pi<S>();
+      const S off = angle_diff(ref, obs.pose.theta);
+      if (st.replans == 0 && std::abs(off) > pi<S>() / S(2)) st.aligning = true;
+      if (std::abs(off) < pi<S>() / S(4)) st.aligning = false;
+      if (st.aligning) {
+        const auto& m = follower_.model();
+        const auto x = m.make_state(obs.pose, is_finite(obs.steering) ? obs.steering : S(0));
+        Output out = stop_command(obs, Status::fallback);
+        detail::fill_errors(out.diag, gp, obs.pose, global.length(), global.direction());
+        out.command = m.saturate(m.from_body(S(0), clamp(S(2) * off, -m.max_omega(), m.max_omega()), x), x);
+        const Twist2<S> tw = m.body_twist(x, out.command);
+        out.diag.v = tw.vx;
+        out.diag.omega = tw.omega;
+        out.status = Status::fallback;
+        st.have_plan = false;  // plan afresh once facing the way
+        return checked(obs, out);
+      }
     }
     st.since_plan += obs.dt;
     if (!st.have_plan || st.since_plan >= p_.replan_period) {
@@ -152,6 +183,9 @@ class PlannedFollower {
     out.diag.lyapunov = lyap;
     out.diag.has_lyapunov = has;
     if (out.status == Status::ok && st.plan_status == Status::fallback) out.status = Status::fallback;
+    // The progress is the global projection's: when it re-acquired (the
+    // robot far from its pass), the step says so.
+    if (gp.reacquired && (out.status == Status::ok || out.status == Status::fallback)) out.status = Status::lost;
     return checked(obs, out);
   }
 

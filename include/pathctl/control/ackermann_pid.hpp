@@ -88,6 +88,7 @@ class AckermannPid {
     typename Pid<S>::State pid{};  ///< the steering PID's state
     Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S s_next{-1};  ///< arc length of wp_n (-1: not yet chosen)
+    TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -121,11 +122,16 @@ class AckermannPid {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
-    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
-      return detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
+    }
+    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    S to_stop = out.diag.remaining;
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, f);
     }
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
+    const S v = p_.cruise(model_.max_speed(), to_stop, pr.kappa);
     // Prediction over the dead time with the current steering (flipped
     // frame when reversing: the robot seen backwards moves forwards with
     // curvature minus the real one).

@@ -158,9 +158,9 @@ class Dwa {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-    if (const Status g = detail::goal_status(p_.goal, out.diag.remaining, path, obs); g != Status::ok) {
+    if (const Status g = detail::goal_status(model_, p_.goal, out.diag.remaining, path, obs); g != Status::ok) {
       st.v = st.w = S(0);
-      return detail::stop_at_goal(model_, x, out, g);
+      return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
     const PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
     st.segment = aim.segment;

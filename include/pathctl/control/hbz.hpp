@@ -177,9 +177,9 @@ class Hbz {
 
     // Goal (GoalApproach::at_end): within the tolerance of the end along
     // the path (remaining = L - s - x_e) and near the end point.
-    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
+    if (const Status g = detail::goal_status(model_, p_.goal, remaining, path, obs); g != Status::ok) {
       out.diag.lyapunov = S(0);
-      return detail::stop_at_goal(model_, x, out, g);
+      return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
 
     // Speed scheme (eq. 4.33) with V of the current errors and the turn

@@ -160,8 +160,8 @@ class HbzDynamic {
 
     Output out;
     const S remaining = detail::fill_target_diag(out.diag, path, st.target.s, e, reacquired);
-    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
-      out = detail::safe_output_as<Output>(model_, x, g);
+    if (const Status g = detail::goal_status(model_, p_.goal, remaining, path, obs); g != Status::ok) {
+      detail::end_of_path(model_, x, out, g, path, p_.goal);
       st.v_cmd = st.w_cmd = S(0);
       return out;
     }

@@ -181,6 +181,7 @@ class InputScaling {
     bool turning{false};   ///< the heading manoeuvre is running (hysteresis)
     bool centring{false};  ///< the centre-of-curvature manoeuvre is running
     S centring_heading{0}; ///< heading the centring manoeuvre drives along (fixed at its start) [rad]
+    TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -208,9 +209,14 @@ class InputScaling {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
-      out = detail::safe_output_as<Output>(model_, x, g);
-      out.diag.remaining = S(0);
+    if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
+      return out;
+    }
+    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    S to_stop = out.diag.remaining;
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+      detail::stop_at_goal(model_, x, out, f);
       return out;
     }
     // Path coordinates against the path tangent (no flip: see the header).
@@ -276,7 +282,7 @@ class InputScaling {
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
     // stays within the model's speed limit.
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    S u1 = p_.cruise(model_.max_speed(), out.diag.remaining, c);
+    S u1 = p_.cruise(model_.max_speed(), to_stop, c);
     u1 = std::min(u1, model_.max_speed() * std::abs(ct) / std::abs(g));
     const S k = p_.k;
     if constexpr (!steered) {

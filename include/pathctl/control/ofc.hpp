@@ -139,8 +139,8 @@ class Ofc {
       if (path.empty()) return detail::safe_output(model_, x, Status::empty_path);
       const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
       detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-      if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
-        return detail::stop_at_goal(model_, x, out, g);
+      if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+        return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
       }
       const PathPoint<S> t = path.at(std::min(pr.s + p_.path_lookahead, path.length()), st.segment);
       st.segment = t.segment;

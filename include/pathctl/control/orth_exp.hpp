@@ -106,6 +106,7 @@ class OrthExp {
     typename Pid<S>::State pid{};  ///< the steering PID's state
     S prev_error{0};  ///< previous heading error [rad] (for its derivative)
     bool started{false};  ///< false until the first step
+    TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -135,12 +136,17 @@ class OrthExp {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
-    if (const Status g = detail::goal_status(p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
-      return detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
+    }
+    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    S to_stop = out.diag.remaining;
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, f);
     }
     const S phi_c = std::atan(-p_.k * pr.lateral);  // eq. 3.2
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    const S v = p_.cruise(model_.max_speed(), out.diag.remaining, pr.kappa);
+    const S v = p_.cruise(model_.max_speed(), to_stop, pr.kappa);
     const S sgn = fwd ? S(1) : S(-1);
     if constexpr (omni) {
       // Eq. 3.4: move in world direction phi_c + theta_t (the path tangent is

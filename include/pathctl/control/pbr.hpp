@@ -329,8 +329,8 @@ class Pbr {
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
     out.diag.lyapunov = S(0);
     const S remaining = out.diag.remaining;
-    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
-      detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.goal, remaining, path, obs); g != Status::ok) {
+      detail::end_of_path(model_, x, out, g, path, p_.goal);
       st.last = out.command;
       return out;
     }

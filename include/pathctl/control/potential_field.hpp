@@ -112,8 +112,8 @@ class PotentialField {
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
-    if (const Status g = detail::goal_status(p_.goal, out.diag.remaining, path, obs); g != Status::ok) {
-      return detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.goal, out.diag.remaining, path, obs); g != Status::ok) {
+      return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
     const Vec2<S> q = obs.pose.position();
     const PathPoint<S> g = path.at(std::min(pr.s + p_.goal_distance, path.length()), st.segment);

@@ -70,6 +70,7 @@ class PurePursuit {
   struct State {
     ProjectionHint<S> hint{};  ///< windowed projection hint
     Index target_segment{Polyline<S>::npos};  ///< lookup hint for the look-ahead point
+    TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -102,12 +103,17 @@ class PurePursuit {
     // Goal (GoalApproach::at_end): within the tolerance of the end along the
     // path (past the end counts as remaining = 0) and near the end point;
     // beside or beyond the end: unreachable_goal, stopped.
-    if (const Status g = detail::goal_status(p_.cruise.goal, remaining, path, obs); g != Status::ok) {
-      return detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.cruise.goal, remaining, path, obs); g != Status::ok) {
+      return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
+    }
+    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    S to_stop = remaining;
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+      return detail::stop_at_goal(model_, x, out, f);
     }
 
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    S v = p_.cruise(model_.max_speed(), remaining, S(0));
+    S v = p_.cruise(model_.max_speed(), to_stop, S(0));
     const S l = clamp(p_.lookahead_gain * detail::law_speed(p_.speed_source, obs, v), p_.lookahead_min,
                       p_.lookahead_max);
     const PathPoint<S> target = path.at(std::min(proj.s + l, path.length()), st.target_segment);
@@ -119,9 +125,13 @@ class PurePursuit {
     // Distance guarded below by l_min / 2 so the curvature stays bounded when
     // the point is the path end and the robot is almost there.
     const S l_ah = std::max(b.norm(), p_.lookahead_min / S(2));
-    const S sin_alpha = b.norm() > tiny<S>() ? b.y / b.norm() : S(0);
+    // A look-ahead point behind the robot (|alpha| > 90 degrees, a robot
+    // facing against the path) is steered to as if it were abeam: the
+    // tightest look-ahead circle towards it. Eq. 6.18 as written gives
+    // kappa -> 0 as alpha -> 180 degrees and the robot drives away from it.
+    const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b.norm() > tiny<S>() ? b.y / b.norm() : S(0));
     const S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
-    v = std::min(v, p_.cruise(model_.max_speed(), remaining, kappa));
+    v = std::min(v, p_.cruise(model_.max_speed(), to_stop, kappa));
     // Reverse: the real robot moves with -v; its curvature is -kappa.
     const S sgn = direction_sign<S>(dir);
     out.command = model_.from_curvature(sgn * v, sgn * kappa, x);

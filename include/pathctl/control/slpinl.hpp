@@ -117,8 +117,8 @@ class Slpinl {
     const S delta = -p_.theta_a * th;
     const S z = angle_diff(e.th_e, delta);
     out.diag.lyapunov = (sq(e.x_e) + sq(e.y_e)) / S(2) + sq(z) / (S(2) * p_.gamma);
-    if (const Status g = detail::goal_status(p_.goal, remaining, path, obs); g != Status::ok) {
-      return detail::stop_at_goal(model_, x, out, g);
+    if (const Status g = detail::goal_status(model_, p_.goal, remaining, path, obs); g != Status::ok) {
+      return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
     // Speed, eq. 4.54 (and the goal approach).
     const S v_m = detail::model_capped(p_.v_max, model_.max_speed(), out.diag);

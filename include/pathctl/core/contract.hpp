@@ -13,9 +13,11 @@
 // ok and the model's safe command (stop, hold steering).
 #pragma once
 
-#include <limits>
-
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
@@ -101,6 +103,10 @@ struct Diagnostics {
   /// less than the parameters say (for example a cruise speed of 8 m/s on a
   /// model limited to 1.5 m/s).
   bool limited{false};
+  /// The robot finished the path beside or beyond its end and this step's
+  /// command drives it back to the end point (Status::fallback; see
+  /// detail::end_of_path). Speed policies leave such a command unscaled.
+  bool homing{false};
 };
 
 /// Result of a control step: the model's native command, a Status and
@@ -274,9 +280,123 @@ inline Out reset_state(const Model& model, const typename Model::State& x, State
   return safe_output_as<Out>(model, x, Status::numerical_error);
 }
 
+/// True for models that steer a wheel and cannot turn in place (Bicycle,
+/// BiSteer: their curvature is bounded, they have steer_for_curvature()).
+template <class Model, class = void>
+struct has_turning_limit : std::false_type {};
+template <class Model>
+struct has_turning_limit<Model, std::void_t<decltype(std::declval<const Model&>().steer_for_curvature(
+                                    std::declval<typename Model::Scalar>()))>> : std::true_type {};
+
+/// Turning beyond a robot's reach that makes a stretch of path infeasible:
+/// the integral of (|kappa| - kappa_max) over a run where |kappa| exceeds
+/// the robot's largest curvature [rad]. 0.35 rad (20 degrees): a sharp raw
+/// corner the robot cuts by centimetres passes; a U-turn of half the
+/// robot's minimum radius (pi / 2 rad) does not.
+template <class S>
+constexpr S kInfeasibleTurn = S(0.35);
+/// Spacing at which the turn check samples the path's curvature [m].
+template <class S>
+constexpr S kTurnCheckSpacing = S(0.05);
+
+}  // namespace detail
+
+/// Caller-owned memory of the turn-feasibility check of the car-like laws
+/// (detail::infeasible_ahead): how far the path was examined and where the
+/// first stretch tighter than the robot can turn begins. Each stretch of
+/// path is examined once, so the check costs O(1) per step on average.
+template <class S>
+struct TurnCheck {
+  S checked{S(0)};        ///< arc length up to which the path was examined [m]
+  S run_start{S(-1)};     ///< start of the current run with |kappa| > kappa_max (-1: none) [m]
+  S run_excess{S(0)};     ///< turning beyond the robot's reach over that run [rad]
+  S infeasible_at{std::numeric_limits<S>::infinity()};  ///< start of the first infeasible run (inf: none) [m]
+  Index hint{static_cast<Index>(-1)};  ///< segment hint of the last sample
+  std::uint64_t path{0};  ///< identity of the examined path (0: none yet)
+};
+
+namespace detail {
+
+/// Distance [m] from arc length s to the first stretch of `path` within
+/// `lookahead` metres ahead that turns tighter than `model` can (see
+/// kInfeasibleTurn), +inf when there is none; `tc` remembers what was
+/// examined (reset on another path). Models that can turn in place: +inf.
+template <class Model, class Path, class S>
+inline S infeasible_ahead(const Model& model, const Path& path, S s, S lookahead, TurnCheck<S>& tc) noexcept {
+  if constexpr (!has_turning_limit<Model>::value) {
+    (void)model, (void)path, (void)s, (void)lookahead, (void)tc;
+    return std::numeric_limits<S>::infinity();
+  } else {
+    if (path_changed(tc.path, path) || tc.path == 0) {
+      tc = TurnCheck<S>{};
+      tc.path = path_id(path);
+      if (tc.path == 0) tc.path = 1;  // path types without an identity: remembered as "seen"
+    }
+    const S kmax = model.max_curvature();
+    const S end = std::min(path.length(), s + std::max(lookahead, S(0)));
+    const S h = kTurnCheckSpacing<S>;
+    // At most a bounded number of samples per step (a long look-ahead on a
+    // first call is spread over the following steps).
+    for (int n = 0; n < 256 && tc.checked < end && tc.infeasible_at == std::numeric_limits<S>::infinity(); ++n) {
+      const S a = tc.checked, b = std::min(a + h, path.length());
+      const auto q = path.at(b, tc.hint);
+      tc.hint = q.segment;
+      const S excess = std::abs(q.kappa) - kmax;
+      if (excess > S(0)) {
+        if (tc.run_start < S(0)) tc.run_start = a;
+        tc.run_excess += excess * (b - a);
+        if (tc.run_excess > kInfeasibleTurn<S>) tc.infeasible_at = tc.run_start;
+      } else {
+        tc.run_start = S(-1);
+        tc.run_excess = S(0);
+      }
+      tc.checked = b > a ? b : path.length();
+    }
+    return tc.infeasible_at - s;
+  }
+}
+
+/// The turn check of a car-like law's step: Status::infeasible_path once the
+/// robot is within the goal tolerance of a stretch it cannot turn (stop
+/// there); otherwise ok, with `remaining` [m] cut to the distance to that
+/// stretch so that the law's speed plans the stop before it. The look-ahead
+/// covers the stopping distance from the top speed plus 1 m.
+template <class Model, class Path, class Goal, class S>
+inline Status turn_limit(const Model& model, const Path& path, const Goal& goal, S s, S& remaining,
+                         TurnCheck<S>& tc) noexcept {
+  if constexpr (!has_turning_limit<Model>::value) {
+    (void)model, (void)path, (void)goal, (void)s, (void)remaining, (void)tc;
+    return Status::ok;
+  } else {
+    const S vmax = model.max_speed();
+    const S lookahead = vmax * vmax / (S(2) * goal.max_decel) + S(1);
+    const S ahead = infeasible_ahead(model, path, s, lookahead, tc);
+    if (ahead <= goal.tolerance) return Status::infeasible_path;
+    remaining = std::min(remaining, ahead);
+    return Status::ok;
+  }
+}
+
+/// The command that drives a robot able to turn in place back to the end
+/// point `end` of a path it has finished beside or beyond: turn towards the
+/// point (yaw rate 2 rad/s per rad of bearing, saturated), and drive at the
+/// goal approach's speed for the distance (GoalApproach::limit: the creep
+/// speed at least, beyond the tolerance) scaled by the cosine of the bearing
+/// (no forward motion while facing away).
+template <class Model, class Goal, class S = typename Model::Scalar>
+inline typename Model::Command home_to_end(const Model& model, const typename Model::State& x, const Vec2<S>& end,
+                                           const Goal& goal) noexcept {
+  const S dx = end.x - x.pose.x, dy = end.y - x.pose.y;
+  const S d = std::hypot(dx, dy);
+  const S bearing = angle_diff(std::atan2(dy, dx), x.pose.theta);
+  const S w = clamp(S(2) * bearing, -model.max_omega(), model.max_omega());
+  const S v = std::max(goal.limit(d, model.max_speed()), goal.min_speed) * std::max(std::cos(bearing), S(0));
+  return model.saturate(model.from_body(v, w, x), x);
+}
+
 /// The goal output: the model's stop command with `status` (goal_reached,
-/// or unreachable_goal: GoalApproach::at_end) and the diagnostics already
-/// in `out`, finalized. Returns `out`.
+/// unreachable_goal or infeasible_path) and the diagnostics already in
+/// `out`, finalized. Returns `out`.
 template <class Model, class S = typename Model::Scalar>
 inline Output<typename Model::Command, S>& stop_at_goal(const Model& model, const typename Model::State& x,
                                                          Output<typename Model::Command, S>& out,
@@ -287,18 +407,48 @@ inline Output<typename Model::Command, S>& stop_at_goal(const Model& model, cons
   return out;
 }
 
+/// The output of a step that goal_status() did not answer with ok: for
+/// Status::fallback (a robot that can turn in place, beside or beyond the
+/// end) the command that drives it back to the end point (home_to_end),
+/// status fallback; otherwise the stop of stop_at_goal(). Returns `out`.
+template <class Model, class Path, class Goal, class S = typename Model::Scalar>
+inline Output<typename Model::Command, S>& end_of_path(const Model& model, const typename Model::State& x,
+                                                        Output<typename Model::Command, S>& out, Status status,
+                                                        const Path& path, const Goal& goal) noexcept {
+  if (status != Status::fallback) return stop_at_goal(model, x, out, status);
+  const auto b = path.at(path.length());
+  out.command = home_to_end(model, x, Vec2<S>{b.x, b.y}, goal);
+  const Twist2<S> tw = model.body_twist(x, out.command);
+  out.diag.v = tw.vx;
+  out.diag.omega = tw.omega;
+  out.diag.homing = true;
+  out.status = Status::fallback;
+  finalize(model, x, out);
+  return out;
+}
+
 /// The goal status of a step (GoalApproach::at_end, the one goal
 /// definition): `remaining` [m] left on `path`, the robot's pose and
 /// measured twist in `obs`. The distance to the end point and the speed at
 /// which the robot closes in on it are only computed when the remaining
 /// length is within the tolerance, so a step costs nothing extra before the
 /// end.
-template <class Goal, class Path, class S>
-inline Status goal_status(const Goal& goal, S remaining, const Path& path, const Observation<S>& obs) noexcept {
+///
+/// A robot that can turn in place (every model but the car-like ones) is
+/// driven back onto the end instead: beside or beyond it, the answer is
+/// Status::fallback, and end_of_path() gives the command that drives it
+/// back (no ok with a stop, no unreachable_goal while it can get there).
+template <class Model, class Goal, class Path, class S>
+inline Status goal_status(const Model& model, const Goal& goal, S remaining, const Path& path,
+                          const Observation<S>& obs) noexcept {
+  (void)model;
   if (!goal.reached(remaining)) return Status::ok;
   const auto b = path.at(path.length());
   const S dx = b.x - obs.pose.x, dy = b.y - obs.pose.y;
   const S d = std::hypot(dx, dy);
+  if (!has_turning_limit<Model>::value) {
+    return d <= goal.lateral_tolerance ? Status::goal_reached : Status::fallback;
+  }
   // Closing speed: the measured world velocity along the direction to the end point.
   const S c = std::cos(obs.pose.theta), s = std::sin(obs.pose.theta);
   const S vx = c * obs.twist.vx - s * obs.twist.vy, vy = s * obs.twist.vx + c * obs.twist.vy;

@@ -30,6 +30,8 @@ enum class Status {
   capacity_exceeded, ///< fixed caller-provided storage is too small (StaticPolyline)
   unreachable_goal,  ///< at the end of the path but not within the goal tolerance of it (beside or
                      ///< beyond the end): this law cannot drive back onto it; the command is a stop
+  infeasible_path,   ///< the path ahead turns tighter than the robot can (a car-like robot's minimum
+                     ///< turning radius): the robot stopped before that turn; the command is a stop
 };
 
 /// A short, stable, lower-case name for a Status.
@@ -38,6 +40,7 @@ inline const char* to_string(Status s) noexcept {
     case Status::ok: return "ok";
     case Status::goal_reached: return "goal_reached";
     case Status::unreachable_goal: return "unreachable_goal";
+    case Status::infeasible_path: return "infeasible_path";
     case Status::invalid_input: return "invalid_input";
     case Status::invalid_params: return "invalid_params";
     case Status::empty_path: return "empty_path";

@@ -38,6 +38,7 @@ struct TraceRow {
   S omega_cmd{0};          ///< commanded yaw rate [rad/s]
   S speed{0};              ///< true forward speed v_x [m/s] (negative when reversing)
   S s{0};                  ///< arc length of the true pose on the reference (whole route) [m]
+  S progress{0};           ///< the controller's own progress, Diagnostics::s on the route [m]
   S error{0};              ///< true cross-track error, positive left [m]
   S theta_e{0};            ///< true heading error [rad]
   S lyapunov{0};           ///< the controller's Lyapunov value (0 if none)
@@ -123,7 +124,8 @@ inline std::string short_stop_reason(const std::string& reason) {
 template <class S>
 struct RunConfig {
   S max_time{S(600)};        ///< stop after this simulated time [s]
-  S stall_time{S(15)};       ///< stop when the reference progress is < 5 cm over this long [s]
+  S stall_time{S(15)};       ///< stop when the reference progress is < 5 cm over this long [s] (progress: continuous
+                             ///< forward motion along the reference; a jump of its projection to another pass is none)
   S lap_length{S(0)};        ///< length of one lap for the lap count [m] (0: none)
   bool record_trace{true};   ///< keep the per-step trace
   std::vector<Obstacle<S>> obstacles;  ///< static obstacles of the world
@@ -208,7 +210,11 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
   bool in_contact = false;
   bool was_blocked = false;
   m.min_clearance = std::numeric_limits<S>::max();
-  S best_s = S(0), stall_s = S(0), stall_t = S(0);
+  // Stall detection: forward motion along the reference since stall_t,
+  // summed from continuous increases of s only (a jump of the projection to
+  // another pass, as when a robot started on the wrong pass re-acquires its
+  // own, is not progress; driving back before turning round is not a stall).
+  S best_s = S(0), stall_t = S(0), stall_progress = S(0), last_s = std::numeric_limits<S>::quiet_NaN();
   const S dt = plant.dt();
   const long max_steps = static_cast<long>(std::ceil(cfg.max_time / dt));
   m.stop_reason = "timeout";
@@ -251,6 +257,7 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
     row.omega_cmd = out.diag.omega;
     row.speed = plant.true_twist().vx;
     row.s = s_offset + pr.s;
+    row.progress = s_offset + out.diag.s;
     row.error = pr.lateral;
     const S ref_heading = route[sub].direction() == Direction::forward ? pr.theta : pr.theta + pi<S>();
     row.theta_e = angle_diff(truth.theta, ref_heading);
@@ -307,8 +314,10 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
     m.max_abs_error = std::max(m.max_abs_error, std::abs(row.error));
     m.max_speed = std::max(m.max_speed, std::abs(row.speed));
     best_s = std::max(best_s, row.s);
-    if (best_s > stall_s + S(0.05)) {
-      stall_s = best_s;
+    if (is_finite(last_s) && row.s > last_s && row.s - last_s < S(0.5)) stall_progress += row.s - last_s;
+    last_s = row.s;
+    if (stall_progress > S(0.05)) {
+      stall_progress = S(0);
       stall_t = t;
     } else if (t - stall_t > cfg.stall_time) {
       m.stop_reason = "stalled";

@@ -190,7 +190,7 @@ class WithSpeedPolicy {
                                            Status::invalid_params);
     }
     Output out = c_(obs, path, st.law);
-    if (!is_operational(out.status)) return out;
+    if (!is_operational(out.status) || out.diag.homing) return out;
     const S f = detail::unit_factor(p_(obs, path, out.diag, st.policy));
     out.command = detail::scale_command(out.command, f);
     out.diag.v *= f;
