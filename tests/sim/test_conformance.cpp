@@ -10,7 +10,7 @@
 //    or "timeout";
 //  - keep its own progress (Diagnostics::s) continuous: between steps it
 //    moves by less than 0.5 m plus 2.5 times the distance to the path (at a
-//    raw corner the nearest point moves round it), except on a step that
+//    raw corner or a tight turn the nearest point moves round it), except on a step that
 //    reports Status::lost (a re-acquisition says so);
 //  - never answer ok with a command that does not move the robot for more
 //    than 50 steps (1 s);
@@ -79,19 +79,9 @@ void conform(const Model& robot, const Footprint<double>& fp, const std::vector<
       INFO(c.name << " on " << Model::name << ", " << sc.name << " at " << v << " m/s: " << m.stop_reason
                   << ", mean/max |e| " << m.mean_abs_error << "/" << m.max_abs_error << " m");
       CHECK(m.nan_count == 0);
-      // Completed, or a documented status that names why not. One known
-      // failure is asserted as such (so that a fix shows here): Dwa on the
-      // lab differential drive stops inside the 0.4 m U-turn, its objective
-      // (heading to an aim point 2 m ahead, clearance, speed) having a local
-      // minimum at v = 0 there; it answers ok with a yaw rate of a few
-      // hundredths of a rad/s and the runner ends the run as "stalled".
-      const bool known = c.name == "Dwa" && std::string(Model::name) == "unicycle" && sc.name == "u_turn_0.4m";
+      // Completed, or a documented status that names why not.
       const bool named = m.final_status == Status::unreachable_goal || m.final_status == Status::infeasible_path;
-      if (known) {
-        CHECK(m.stop_reason == "stalled");
-      } else {
-        CHECK((m.completed || named));
-      }
+      CHECK((m.completed || named));
       if (sc.name == "start_beyond_end") {
         // A robot that turns in place drives back onto the end; a car says it cannot.
         if (car) {
@@ -113,10 +103,12 @@ void conform(const Model& robot, const Footprint<double>& fp, const std::vector<
         const bool moves = std::abs(row.v_cmd) + std::abs(row.omega_cmd) > 1e-6;
         stall = (row.status == Status::ok && !moves) ? stall + 1 : 0;
         worst_stall = std::max(worst_stall, stall);
-        // A raw corner moves the nearest point around it by up to twice the
-        // distance to the path: that is the same pass, not a jump.
+        // A raw corner or a tight turn moves the nearest point round it by up
+        // to about 2.5 times the distance to the path (before or after the
+        // step): that is the same pass, not a jump.
+        const double off = k > 0 ? std::max(std::abs(row.error), std::abs(r.trace[k - 1].error)) : 0.0;
         if (k > 0 && row.subpath == r.trace[k - 1].subpath && row.status != Status::lost &&
-            std::abs(row.progress - r.trace[k - 1].progress) >= 0.5 + 2.5 * std::abs(row.error)) {
+            std::abs(row.progress - r.trace[k - 1].progress) >= 0.5 + 2.5 * off) {
           if (continuous) {
             jump = "progress jumps at t = " + std::to_string(row.t) + " s: " + std::to_string(r.trace[k - 1].progress) +
                    " -> " + std::to_string(row.progress) + " m, status " + to_string(row.status);
@@ -127,7 +119,7 @@ void conform(const Model& robot, const Footprint<double>& fp, const std::vector<
           if (!(std::abs(row.command[i]) <= limits[i] * (1 + 1e-9) + 1e-12)) within = false;
         }
       }
-      if (!known) CHECK(worst_stall <= 50);
+      CHECK(worst_stall <= 50);
       INFO(jump);
       CHECK(continuous);
       CHECK(within);

@@ -162,7 +162,18 @@ class Dwa {
       st.v = st.w = S(0);
       return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
-    const PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
+    PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
+    // A robot that cut a tight turn can stand beside a later part of the
+    // path while its projection stays on the earlier one (the window keeps
+    // it there until the robot is lost): the aim point 2 m ahead of the
+    // projection is then next to the robot, and the heading term has no
+    // direction to give (the robot stopped inside a 0.4 m U-turn). Aim at
+    // least half the aim distance away from the robot, further along.
+    for (int k = 0; k < 8 && aim.s < path.length() &&
+                    std::hypot(aim.x - obs.pose.x, aim.y - obs.pose.y) < p_.aim_distance / S(2);
+         ++k) {
+      aim = path.at(std::min(aim.s + p_.aim_distance / S(4), path.length()), aim.segment);
+    }
     st.segment = aim.segment;
     detail::model_capped(p_.v_max, model_.max_speed(), out.diag);
     const S v_lim = std::min({p_.v_max, model_.max_speed(), p_.goal.limit(out.diag.remaining, p_.v_max)});
