@@ -41,6 +41,7 @@ if(PATHCTL_BUILD_TESTS)
   add_test(NAME docs_figures
     COMMAND ${CMAKE_COMMAND} ${_figure_args} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/docs-figures-check
       -P ${PROJECT_SOURCE_DIR}/cmake/docs_figures.cmake)
+  set_tests_properties(docs_figures PROPERTIES COST 100)  # a long run: start it first
 endif()
 
 if(PATHCTL_BUILD_TESTS)

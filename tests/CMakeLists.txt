@@ -37,7 +37,8 @@ foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
 endforeach()
 add_library(pathctl_header_check OBJECT ${_header_tus} instantiate.cpp)
 target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings)
-target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti)
+# A compile check only (nothing runs): -O0 saves most of its compile time.
+target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti -O0)
 
 # The folders of include/pathctl/ form a stack (docs/concepts.md): no header
 # includes one from a folder above its own.
@@ -117,12 +118,19 @@ target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/exampl
 target_compile_options(test_conformance PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_battery PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_static_polyline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+# The longest runs start first (ctest -j: a fresh build tree has no timings).
+set_tests_properties(test_battery test_conformance test_icr_fit PROPERTIES COST 100)
 if(PATHCTL_SANITIZE)
   # 1e6 steps run in the optimised build; under the sanitizers 1e5 (the
   # same cases, a tenth of them) keep the test command within its budget.
   set_tests_properties(test_battery PROPERTIES ENVIRONMENT "PATHCTL_TEST_COUNT=10")
   # A seeded quarter of the conformance product under the sanitizers.
   set_tests_properties(test_conformance PROPERTIES ENVIRONMENT "PATHCTL_CONFORMANCE_STRIDE=4")
+  # The sanitizer pass compiles at -O0 (tests/run_all.sh): half the compile
+  # time of -O1. The tests whose runs dominate that pass keep -O1.
+  foreach(t test_battery test_conformance test_icr_fit test_generic test_slpinl_pbr)
+    target_compile_options(${t} PRIVATE -O1)
+  endforeach()
 endif()
 
 # libFuzzer targets (clang only): the controllers (every law x model through
@@ -146,9 +154,12 @@ if(PATHCTL_BUILD_FUZZERS)
     add_executable(${f} ${f}.cpp)
     target_link_libraries(${f} PRIVATE pathctl::pathctl)
     target_include_directories(${f} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    target_compile_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+    target_compile_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
     target_link_options(${f} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+  # The controller fuzzer runs (replay and 60 s): optimised, for executions
+  # per second. The other two are built, not run, by the test command.
+  target_compile_options(fuzz_controllers PRIVATE -O1)
   set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/controllers)
   add_test(NAME fuzz_controllers_replay COMMAND fuzz_controllers -runs=0 -rss_limit_mb=4096 ${_corpus})
   add_test(NAME fuzz_controllers_60s
@@ -156,5 +167,6 @@ if(PATHCTL_BUILD_FUZZERS)
       $<TARGET_FILE:fuzz_controllers> -max_total_time=60 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1
       ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work ${_corpus})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work)
-  set_tests_properties(fuzz_controllers_60s PROPERTIES TIMEOUT 300)
+  set_tests_properties(fuzz_controllers_60s PROPERTIES TIMEOUT 300 COST 1000)
+  set_tests_properties(fuzz_controllers_replay PROPERTIES COST 500)
 endif()

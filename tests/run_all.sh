@@ -4,7 +4,8 @@
 #  1. g++, Release, -Werror: unit and property tests, header self-containment
 #     and -fno-exceptions/-fno-rtti checks, the installed-package consumer,
 #     the demo smoke test; benchmarks and examples are built.
-#  2. clang, Debug, AddressSanitizer + UndefinedBehaviorSanitizer: the unit,
+#  2. clang, Debug (-O0; -O1 for the tests whose runs are long, see
+#     tests/CMakeLists.txt), AddressSanitizer + UndefinedBehaviorSanitizer: the unit,
 #     property and closed-loop tests (examples and benchmarks are not rebuilt
 #     there; the library code they run is covered by the tests), the
 #     adversarial battery at 1e5 steps, and the libFuzzer target over every
@@ -28,7 +29,7 @@ echo "== clang Debug, ASan + UBSan =="
 cmake -S . -B "$root/clang-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DPATHCTL_SANITIZE=address,undefined -DPATHCTL_BUILD_BENCHMARKS=OFF -DPATHCTL_BUILD_EXAMPLES=OFF \
   -DPATHCTL_BUILD_FUZZERS=ON \
-  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+  -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g"
 cmake --build "$root/clang-asan" -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/clang-asan" --output-on-failure -j "$jobs" -E package_consumer
