@@ -5,6 +5,7 @@
 // comparison by adding an entry here.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -185,7 +186,7 @@ inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers(
 }
 
 /// Beyond the comparison registry: the obstacle-aware laws (Dwa,
-/// PotentialField), the dynamic HBZ and the composition PlannedFollower
+/// PotentialField), Ofc in path mode, the dynamic HBZ and the composition PlannedFollower
 /// (LocalPlanner + HBZ, whose local paths must keep the global progress).
 template <class Model>
 std::vector<sim::ControllerEntry<Model>> more_controllers() {
@@ -210,6 +211,15 @@ std::vector<sim::ControllerEntry<Model>> more_controllers() {
                    },
                    ""});
   }
+  out.push_back({"Ofc, path mode", [](const sim::Scenario<Model>& sc, double v) {
+                   typename Ofc<Model>::Params p;
+                   p.mode = Ofc<Model>::Mode::path;
+                   p.cruise.speed = v;
+                   p.max_speed = std::max(p.max_speed, v);
+                   if (sc.max_omega > 0) p.max_omega = sc.max_omega;
+                   return sim::AnyController<Model>("Ofc, path mode", Ofc<Model>(sc.nominal, p));
+                 },
+                 "the object-following law of sec. 6.4.5 chasing a point 1.5 m ahead on the path"});
   if constexpr (skid) {
     out.push_back({"HbzDynamic", [](const sim::Scenario<Model>& sc, double v) {
                      HbzDynamic<SkidSteer<double>>::Params p;

@@ -101,6 +101,14 @@ void check_law(const char* name, const Law& law, const Model& m) {
   }
 }
 
+// Ofc (sec. 6.4.5) in path mode: the object is a point ahead on the path.
+template <class Model>
+Ofc<Model> ofc_path(const Model& m) {
+  typename Ofc<Model>::Params p;
+  p.mode = Ofc<Model>::Mode::path;
+  return Ofc<Model>(m, p);
+}
+
 }  // namespace
 
 TEST_CASE("GoalApproach::at_end is the one goal definition", "[goal][issue13]") {
@@ -182,6 +190,11 @@ TEST_CASE("No controller stalls with ok for more than 1 s (every controller x mo
   check_law("Dwa", Dwa<SkidSteer<double>>(skid, {}), skid);
   check_law("PotentialField", PotentialField<Unicycle<double>>(uni, {}), uni);
   check_law("PotentialField", PotentialField<Omni<double>>(omni, {}), omni);
+  check_law("Ofc, path mode", ofc_path(uni), uni);
+  check_law("Ofc, path mode", ofc_path(skid), skid);
+  check_law("Ofc, path mode", ofc_path(car), car);
+  check_law("Ofc, path mode", ofc_path(bis), bis);
+  check_law("Ofc, path mode", ofc_path(omni), omni);
 }
 
 TEST_CASE("A turn tighter than a car can drive: infeasible_path, stopped before it", "[goal][issue13][defects]") {
@@ -205,6 +218,7 @@ TEST_CASE("A turn tighter than a car can drive: infeasible_path, stopped before 
   check("InputScaling", InputScaling<Bicycle<double>>(car, {}));
   check("AckermannPid", AckermannPid<Bicycle<double>>(car, {}));
   check("OrthExp", OrthExp<Bicycle<double>>(car, {}));
+  check("Ofc, path mode", ofc_path(car));  // cut the U-turn by 0.88 m with ok before its turn check
   // Where the car stops: before the turn begins (6 m), not in it.
   PurePursuit<Bicycle<double>> pp(car, {});
   PurePursuit<Bicycle<double>>::State st;
