@@ -42,6 +42,23 @@ target_include_directories(pathctl INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pathctl INTERFACE Eigen3::Eigen)
 
+# The tuner (include/pathctl/tune/, issue 17): a component of its own,
+# pathctl::tune, because it needs NLopt (Debian libnlopt-cxx-dev); the core
+# stays Eigen-only. Skipped, with a message, when NLopt is not installed.
+find_package(NLopt CONFIG QUIET)
+if(NLopt_FOUND)
+  add_library(pathctl_tuner INTERFACE)
+  add_library(pathctl::tune ALIAS pathctl_tuner)
+  set_target_properties(pathctl_tuner PROPERTIES EXPORT_NAME tune)
+  find_package(Threads REQUIRED)
+  target_link_libraries(pathctl_tuner INTERFACE pathctl ${NLOPT_LIBRARIES} Threads::Threads)
+  set(PATHCTL_HAVE_TUNE ON)
+else()
+  set(PATHCTL_HAVE_TUNE OFF)
+  message(WARNING "pathctl: NLopt not found: the tuner component (pathctl::tune), its test and "
+                  "pathctl_tune are skipped; install the Debian package libnlopt-cxx-dev")
+endif()
+
 # Installation (PATHCTL_INSTALL): headers, the exported target
 # and the package configuration. Header-only, so the package is architecture
 # independent and lives under share/.
@@ -50,6 +67,10 @@ if(PATHCTL_INSTALL)
   install(TARGETS pathctl EXPORT pathctlTargets)
   install(DIRECTORY include/pathctl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT pathctlTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
+  if(PATHCTL_HAVE_TUNE)
+    install(TARGETS pathctl_tuner EXPORT pathctlTuneTargets)
+    install(EXPORT pathctlTuneTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
+  endif()
   configure_package_config_file(cmake/pathctlConfig.cmake.in
     ${PROJECT_BINARY_DIR}/pathctlConfig.cmake
     INSTALL_DESTINATION ${PATHCTL_CMAKE_DIR})

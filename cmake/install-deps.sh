@@ -6,6 +6,8 @@
 set -euo pipefail
 
 packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev doxygen)
+# The tuner component (pathctl::tune): NLopt.
+packages+=(libnlopt-cxx-dev)
 # The firmware test: the Cortex-M4F cross toolchain with newlib and QEMU.
 packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 if [[ "${PATHCTL_WITH_CLANG:-0}" == 1 ]]; then

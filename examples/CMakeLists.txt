@@ -17,6 +17,11 @@ endif()
 pathctl_add_example(pathctl_compare compare.cpp)
 
 pathctl_add_example(pathctl_tune_skid tune_skid.cpp)
+# The tuner applied the same way to every skid-steer law (needs NLopt).
+if(PATHCTL_HAVE_TUNE)
+  pathctl_add_example(pathctl_tune tune.cpp)
+  target_link_libraries(pathctl_tune PRIVATE pathctl::tune)
+endif()
 
 pathctl_add_example(pathctl_chapter3 chapter3.cpp)
 pathctl_add_example(pathctl_person_follow person_follow.cpp)

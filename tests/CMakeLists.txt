@@ -28,6 +28,9 @@ pathctl_add_test(test_allocations test_allocations.cpp)
 # Every header compiles on its own, without exceptions and RTTI, warning-free.
 file(GLOB_RECURSE PATHCTL_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/include/pathctl/*.hpp)
+if(NOT PATHCTL_HAVE_TUNE)
+  list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/tune/")  # needs NLopt (warned above)
+endif()
 set(_header_tus "")
 foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER "${h}" _id)
@@ -36,7 +39,8 @@ foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
   list(APPEND _header_tus ${_tu})
 endforeach()
 add_library(pathctl_header_check OBJECT ${_header_tus} instantiate.cpp)
-target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings)
+target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings
+  $<$<BOOL:${PATHCTL_HAVE_TUNE}>:pathctl::tune>)
 # A compile check only (nothing runs): -O0 saves most of its compile time.
 target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti -O0)
 
@@ -118,6 +122,12 @@ target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/exampl
 target_compile_options(test_conformance PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_battery PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 target_compile_options(test_static_polyline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
+# The tuner (issue 17): only with NLopt (the top-level CMakeLists.txt warns
+# when it is missing).
+if(PATHCTL_HAVE_TUNE)
+  pathctl_add_test(test_tune tune/test_tune.cpp)
+  target_link_libraries(test_tune PRIVATE pathctl::tune)
+endif()
 # The longest runs start first (ctest -j: a fresh build tree has no timings).
 set_tests_properties(test_battery test_conformance test_icr_fit PROPERTIES COST 100)
 if(PATHCTL_SANITIZE)

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The layer check of docs/concepts.md: the folders of include/pathctl/ in
 # data-flow order, bottom-up,
-#   core path model world estimate speed control plan compose sim
+#   core path model world estimate speed control plan compose sim tune
 # A header includes only headers of its own folder, of folders below it in
 # that list, and detail/. A detail/ header sits at the highest folder it
 # includes, so a header may include it only from that folder or above.
@@ -12,7 +12,7 @@
 if(NOT PATHCTL_INCLUDE_DIR)
   message(FATAL_ERROR "check_layering: set -DPATHCTL_INCLUDE_DIR")
 endif()
-set(_layers core path model world estimate speed control plan compose sim)
+set(_layers core path model world estimate speed control plan compose sim tune)
 get_filename_component(_root "${PATHCTL_INCLUDE_DIR}/pathctl" ABSOLUTE)
 
 function(_rank folder out)

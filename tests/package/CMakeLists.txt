@@ -4,8 +4,18 @@
 cmake_minimum_required(VERSION 3.16)
 project(pathctl_consumer LANGUAGES CXX)
 
-find_package(pathctl 0.1 CONFIG REQUIRED)
+find_package(pathctl 0.1 CONFIG REQUIRED OPTIONAL_COMPONENTS tune)
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE pathctl::pathctl)
 target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+
+# The tuner component, when the package has it (NLopt installed).
+if(pathctl_tune_FOUND)
+  add_executable(consumer_tune tune_main.cpp)
+  target_link_libraries(consumer_tune PRIVATE pathctl::tune)
+  target_compile_options(consumer_tune PRIVATE -Wall -Wextra -Werror)
+else()
+  message(WARNING "pathctl consumer: the tune component was not found (NLopt, Debian libnlopt-cxx-dev): "
+                  "consumer_tune is skipped")
+endif()

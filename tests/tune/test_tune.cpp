@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// Tests of the tuner (pathctl/tune): it finds the known minimum of a
+// synthetic objective, improves deliberately bad gains in closed loop,
+// applies the smoothness limits to every law, is reproducible for a seed
+// whatever the thread count, and rejects bad settings with a message.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pathctl/pathctl.hpp"
+#include "pathctl/sim/sim.hpp"
+#include "pathctl/tune/laws.hpp"
+#include "pathctl/tune/tune.hpp"
+
+using namespace pathctl;
+
+namespace {
+
+// A short tuning case: the Summit XL on grass (reference conditions) on
+// one lap of a 4 m x 2 m-radius oval, at 1 m/s.
+tune::Case<SkidSteer<double>> small_case(double speed = 1.0) {
+  auto sc = sim::scenarios::reference<double>();
+  sc.route = {shapes::oval<double>(4.0, 2.0, 1).value()};
+  sc.lap_length = 0;
+  const auto a = sc.route.front().front();
+  sc.start = {a.x, a.y, a.theta};
+  sc.max_time = 120;
+  return {sc, speed};
+}
+
+}  // namespace
+
+TEST_CASE("minimize finds the known minimum of a synthetic objective", "[tune]") {
+  // f = sum of squared log-distances to c (log-scaled gains) plus a linear
+  // variable with its minimum at 0.3: the minimum is known exactly.
+  const std::vector<double> c = {0.7, 12.0, 3.0};
+  auto f = [&](const std::vector<double>& x) {
+    double v = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) v += std::pow(std::log(x[i] / c[i]), 2);
+    return v + std::pow(x[3] - 0.3, 2);
+  };
+  const std::vector<tune::Gain> vars = {
+      {"a", 0.01, 100, true, 1.0}, {"b", 0.1, 1000, true, 1.0}, {"c", 0.1, 100, true, 50.0}, {"d", -1, 1, false, 0.9}};
+  tune::Options o;
+  o.max_evaluations = 300;
+  const tune::Minimum m = tune::minimize(f, vars, o);
+  REQUIRE(m.message.empty());
+  REQUIRE(m.x.size() == 4);
+  for (std::size_t i = 0; i < c.size(); ++i) CHECK(std::abs(std::log(m.x[i] / c[i])) < 0.02);
+  CHECK(std::abs(m.x[3] - 0.3) < 0.01);
+  CHECK(m.evaluations <= 300);
+  CHECK(m.value < 1e-3);
+  // The same seed gives the same point; the starting point was evaluated first.
+  const tune::Minimum again = tune::minimize(f, vars, o);
+  CHECK(again.x == m.x);
+  CHECK(again.evaluations == m.evaluations);
+}
+
+TEST_CASE("minimize on one variable and a multimodal function", "[tune]") {
+  // One variable: Nelder-Mead only (BOBYQA needs two).
+  auto f1 = [](const std::vector<double>& x) { return std::pow(x[0] - 2.5, 2); };
+  tune::Options o;
+  o.max_evaluations = 80;
+  const tune::Minimum m1 = tune::minimize(f1, {{"x", 0, 10, false, 9.0}}, o);
+  REQUIRE(m1.message.empty());
+  CHECK(std::abs(m1.x[0] - 2.5) < 1e-3);
+  // Two variables, a local minimum next to the start (f = 0.5 at (0.2, 0.2))
+  // and the global one far away (f = 0 at (0.8, 0.8)): the global stage
+  // finds it.
+  auto f2 = [](const std::vector<double>& x) {
+    const double a = std::pow(x[0] - 0.2, 2) + std::pow(x[1] - 0.2, 2);
+    const double b = std::pow(x[0] - 0.8, 2) + std::pow(x[1] - 0.8, 2);
+    return std::min(0.5 + 10 * a, 10 * b);
+  };
+  o.max_evaluations = 200;
+  const tune::Minimum m2 = tune::minimize(f2, {{"x", 0, 1, false, 0.25}, {"y", 0, 1, false, 0.25}}, o);
+  CHECK(std::abs(m2.x[0] - 0.8) < 0.01);
+  CHECK(std::abs(m2.x[1] - 0.8) < 0.01);
+}
+
+TEST_CASE("bad tuner settings are rejected with a message", "[tune]") {
+  auto f = [](const std::vector<double>& x) { return x[0]; };
+  tune::Options o;
+  CHECK(tune::minimize(f, {}, o).message == "no variables");
+  const std::string bounds = tune::minimize(f, {{"k", 2, 1, false, 1.5}}, o).message;
+  CHECK(bounds.find("gain k") != std::string::npos);
+  CHECK(tune::minimize(f, {{"k", 0, 1, true, 0.5}}, o).message.find("lo > 0") != std::string::npos);
+  CHECK(tune::minimize(f, {{"k", 0.1, 1, true, 5}}, o).message.find("outside") != std::string::npos);
+  CHECK(tune::minimize(f, {{"k", 0.1, 1, true, 0.5}}, {1, 0.5, 1, 0}).message.find("max_evaluations") !=
+        std::string::npos);
+  CHECK(tune::minimize(f, {{"k", std::nan(""), 1, false, 0.5}}, o).message.find("finite") != std::string::npos);
+  // A NaN objective counts as +inf: the search still returns a point.
+  const tune::Minimum m = tune::minimize([](const std::vector<double>&) { return std::nan(""); },
+                                         {{"k", 0.1, 1, true, 0.5}}, {10, 0.5, 1, 0});
+  CHECK(m.message.empty());
+  CHECK(m.x.size() == 1);
+  CHECK(std::isinf(m.value));
+  CHECK(tune::tune(tune::laws::pbr(), std::vector<tune::Case<SkidSteer<double>>>{}).message == "no tuning cases");
+}
+
+TEST_CASE("the tuner improves deliberately bad gains in closed loop, reproducibly", "[tune][closed-loop]") {
+  auto law = tune::laws::pbr();
+  law.gains[0].initial = 0.12;  // k1 far too low: the robot drifts wide
+  law.gains[1].initial = 0.12;
+  const std::vector<tune::Case<SkidSteer<double>>> cases = {small_case(0.8), small_case(1.2)};
+  tune::Options o;
+  o.max_evaluations = 40;
+  const tune::Result r = tune::tune(law, cases, {}, o);
+  REQUIRE(r.ok());
+  INFO("defaults: cost " << r.at_defaults.cost << " mean " << r.at_defaults.mean_abs_error << "; tuned k1 "
+                         << r.gains[0] << " k2 " << r.gains[1] << " cost " << r.best.cost << " mean "
+                         << r.best.mean_abs_error);
+  CHECK(r.evaluations == 40);
+  CHECK(r.best.feasible());
+  CHECK(r.best.cost < 0.5 * r.at_defaults.cost);
+  CHECK(r.best.mean_abs_error < r.at_defaults.mean_abs_error);
+  CHECK(r.defaults == std::vector<double>{0.12, 0.12});
+  // The figures reported are those of the reported gains.
+  const tune::Evaluation check = tune::evaluate(law, r.gains, cases, {});
+  CHECK(check.cost == r.best.cost);
+  // Same seed: same gains, one thread or several.
+  o.threads = 1;
+  const tune::Result one = tune::tune(law, cases, {}, o);
+  CHECK(one.gains == r.gains);
+  CHECK(one.best.cost == r.best.cost);
+}
+
+TEST_CASE("the robust objective is the worst case over the cases (terrains)", "[tune][closed-loop]") {
+  // The same path on grass and on vinyl (plant and controller told the
+  // same terrain): the mean and the worst-case aggregates of one gain set.
+  auto grass = small_case();
+  auto vinyl = small_case();
+  vinyl.scenario.plant.truth = sim::robots::summit_xl(IcrParams<double>::vinyl());
+  vinyl.scenario.nominal = sim::robots::summit_xl(IcrParams<double>::vinyl());
+  const std::vector<tune::Case<SkidSteer<double>>> cases = {grass, vinyl};
+  tune::Objective mean, worst;
+  worst.worst_case = true;
+  const auto law = tune::laws::slpinl<SkidSteer<double>>();
+  const tune::Evaluation a = tune::evaluate(law, {0.25, 2, 2}, cases, mean);
+  const tune::Evaluation b = tune::evaluate(law, {0.25, 2, 2}, cases, worst);
+  REQUIRE(a.detail.size() == 2);
+  CHECK(a.detail[0].cost != a.detail[1].cost);  // the terrains differ
+  CHECK(a.cost == Approx((a.detail[0].cost + a.detail[1].cost) / 2));
+  CHECK(b.cost == std::max(b.detail[0].cost, b.detail[1].cost));
+}
+
+TEST_CASE("the smoothness limits apply to every law", "[tune][closed-loop]") {
+  // PBR with very high gains rides the yaw-rate limit: not smooth, so
+  // penalised, though it completes; the same limits hold for HBZ.
+  const auto c = small_case();
+  const tune::Objective obj;
+  const tune::RunFigures hot = tune::run_case(tune::laws::pbr(), {64, 64}, c, obj);
+  INFO("PBR 64/64: yaw step " << hot.mean_yaw_step << " saturated " << hot.saturated << " completed "
+                              << hot.completed);
+  CHECK_FALSE(hot.smooth);
+  CHECK(hot.cost > obj.penalty);
+  const tune::RunFigures calm = tune::run_case(tune::laws::pbr(), {2, 2}, c, obj);
+  CHECK(calm.smooth);
+  CHECK(calm.completed);
+  CHECK(calm.cost < 1.0);
+  const tune::RunFigures hbz_hot = tune::run_case(tune::laws::hbz(), {64, 200, 20, 10}, c, obj);
+  INFO("HBZ 64/200/20/10: yaw step " << hbz_hot.mean_yaw_step << " saturated " << hbz_hot.saturated);
+  CHECK_FALSE(hbz_hot.smooth);
+  // A run that does not complete costs more than the penalty.
+  auto stuck = c;
+  stuck.scenario.max_time = 3;
+  const tune::RunFigures cut = tune::run_case(tune::laws::pbr(), {2, 2}, stuck, obj);
+  CHECK_FALSE(cut.completed);
+  CHECK(cut.cost > obj.penalty);
+}
