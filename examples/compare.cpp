@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
   const std::vector<double> summit = {0.5, 1.0, 1.5, 2.0, 2.5}, summit_q = {1.0, 2.5};
   add(cmp, opt, sc::reference<double>(), skid_steer_controllers(), summit, summit_q, "reference_grass");
   add(cmp, opt, sc::summit_field<double>(), skid_steer_controllers(), summit, summit_q, "summit_field_grass");
+  // The same two scenarios with the gains the tuner found for the Summit XL
+  // on other paths (pathctl_tune, docs/tuning.md).
+  add(cmp, opt, sc::reference<double>(), skid_steer_tuned_controllers(), summit, summit_q, "reference_grass_tuned");
+  add(cmp, opt, sc::summit_field<double>(), skid_steer_tuned_controllers(), summit, summit_q,
+      "summit_field_grass_tuned");
   add(cmp, opt, sc::summit_lemniscate<double>(I::vinyl(), I::vinyl()), skid_steer_controllers(), summit, summit_q,
       "summit_lemniscate_vinyl");
   add(cmp, opt, sc::summit_lemniscate<double>(I::macadam(), I::macadam(), true), skid_steer_controllers(), summit,
@@ -82,6 +87,8 @@ int main(int argc, char** argv) {
   const std::vector<double> rmp = {0.5, 1.0, 1.5, 2.0, 3.0}, rmp_q = {1.0, 3.0};
   add(cmp, opt, sc::rmp440<double>(false), skid_steer_controllers(), rmp, rmp_q);
   add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), rmp, rmp_q);
+  add(cmp, opt, sc::rmp440<double>(false), skid_steer_tuned_controllers(), rmp, rmp_q, "rmp440_oval_tuned");
+  add(cmp, opt, sc::rmp440<double>(true), skid_steer_tuned_controllers(), rmp, rmp_q, "rmp440_lemniscate_tuned");
   // Commanded faster than feasible (Figure 4.26): 3.5 against 6 m/s.
   add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), {3.5, 6.0}, {3.5, 6.0},
       "rmp440_faster_than_feasible");

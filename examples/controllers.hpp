@@ -12,6 +12,7 @@
 
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/comparison.hpp"
+#include "pathctl/tune/laws.hpp"
 
 namespace pathctl_examples {
 
@@ -109,6 +110,55 @@ inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_controlle
           pbr_entry(),
           pbr_entry(true),
           pure_pursuit_entry<SkidSteer<double>>()};
+}
+
+/// Gains found by the tuner for the skid-steered robots (pathctl_tune,
+/// examples/tune.cpp: budget 150, seed 1, tuning paths disjoint from the
+/// comparison's; docs/tuning.md), as it prints them (three significant
+/// digits), in the order of the tune::laws gains: for the RMP 440 or the
+/// Summit XL on grass.
+struct TunedSkidGains {
+  std::vector<double> hbz;           ///< gamma, zeta, sigma, k_psi
+  std::vector<double> hbz_printed;   ///< the same, without the crab-angle compensation
+  std::vector<double> slpinl;        ///< k1, k2, gamma
+  std::vector<double> pbr;           ///< k1, k2
+  std::vector<double> pbr_ff;        ///< k1, k2 with the curvature feed-forward
+  std::vector<double> pure_pursuit;  ///< lookahead_gain, lookahead_min
+};
+inline TunedSkidGains tuned_skid_gains(bool rmp440) {
+  if (rmp440) {
+    return {{0.0707, 12.1, 1.22, 1.12}, {0.05, 72.2, 0.0493, 1.67}, {0.00382, 36.8, 0.715},
+            {0.424, 1.44},              {0.111, 0.443},             {0.446, 0.99}};
+  }
+  return {{0.05, 1.04, 0.0312, 3.48}, {0.05, 0.998, 0.0121, 3.48}, {0.002, 6.66, 2.42},
+          {0.711, 1.39},              {0.0752, 0.53},              {0.642, 0.395}};
+}
+
+/// Every skid-steer law of skid_steer_controllers() (PBR also with the
+/// curvature feed-forward, at its defaults and tuned), built by tune::laws
+/// with the gains the tuner found for the scenario's robot: the RMP 440's
+/// when the scenario's name starts with "rmp440", else the Summit XL's.
+inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_tuned_controllers() {
+  using Skid = SkidSteer<double>;
+  using Gains = std::vector<double> TunedSkidGains::*;
+  auto entry = [](tune::Law<Skid> law, const char* name, Gains member) {
+    return sim::ControllerEntry<Skid>{
+        name,
+        [law, member](const sim::Scenario<Skid>& sc, double v) {
+          std::vector<double> x;  // the tuned gains, or without `member` the defaults
+          if (member) x = tuned_skid_gains(sc.name.rfind("rmp440", 0) == 0).*member;
+          for (std::size_t i = x.size(); i < law.gains.size(); ++i) x.push_back(law.gains[i].initial);
+          return law.make(sc, v, x);
+        },
+        member ? "gains tuned by pathctl_tune for this robot" : "the default gains"};
+  };
+  return {entry(tune::laws::hbz(true), "HBZ, tuned", &TunedSkidGains::hbz),
+          entry(tune::laws::hbz(false), "HBZ as printed, tuned", &TunedSkidGains::hbz_printed),
+          entry(tune::laws::slpinl<Skid>(), "SLPINL, tuned", &TunedSkidGains::slpinl),
+          entry(tune::laws::pbr(false), "PBR, tuned", &TunedSkidGains::pbr),
+          entry(tune::laws::pbr(true), "PBR + feed-forward", nullptr),
+          entry(tune::laws::pbr(true), "PBR + feed-forward, tuned", &TunedSkidGains::pbr_ff),
+          entry(tune::laws::pure_pursuit<Skid>(), "PurePursuit, tuned", &TunedSkidGains::pure_pursuit)};
 }
 
 template <class Model>

@@ -29,7 +29,7 @@ pathctl_add_test(test_allocations test_allocations.cpp)
 file(GLOB_RECURSE PATHCTL_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/include/pathctl/*.hpp)
 if(NOT PATHCTL_HAVE_TUNE)
-  list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/tune/")  # needs NLopt (warned above)
+  list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/tune/tune.hpp$")  # needs NLopt (warned above)
 endif()
 set(_header_tus "")
 foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // pathctl - the tunable gains of the library's path-following laws, for
-// tune::tune (pathctl/tune/tune.hpp).
+// tune::tune (pathctl/tune/tune.hpp) and for tools that build a law from a
+// gain vector (no NLopt needed here).
 //
 // Each function returns a tune::Law: the gains the tuner may move, with
 // bounds wide enough to hold every value the thesis, the original code and
@@ -26,7 +27,7 @@
 #include "pathctl/control/slpinl.hpp"
 #include "pathctl/control/stanley.hpp"
 #include "pathctl/model/skid_steer.hpp"
-#include "pathctl/tune/tune.hpp"
+#include "pathctl/tune/law.hpp"
 
 namespace pathctl {
 namespace tune {

@@ -2,10 +2,11 @@
 // pathctl - the tuner (issue 17): one procedure that searches any law's
 // gains for a robot, the same way for every law.
 //
-// A law is described by a tune::Law: its tunable gains (name, bounds, linear
-// or logarithmic scale, the published default) and a factory that builds the
-// controller for a scenario, a commanded speed and a gain vector
-// (pathctl/tune/laws.hpp declares the library's laws). A tuning problem is a
+// A law is described by a tune::Law (pathctl/tune/law.hpp): its tunable
+// gains (name, bounds, linear or logarithmic scale, the published default)
+// and a factory that builds the controller for a scenario, a commanded speed
+// and a gain vector (pathctl/tune/laws.hpp declares the library's laws;
+// neither header needs NLopt). A tuning problem is a
 // set of cases (scenario x commanded speed: the robot, its plant with lag,
 // delay and noise, and the paths). Every candidate gain set is run through
 // every case in closed loop (sim::run) and scored by tune::Objective:
@@ -48,31 +49,12 @@
 #include <utility>
 #include <vector>
 
-#include "pathctl/sim/any_controller.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/scenarios.hpp"
+#include "pathctl/tune/law.hpp"
 
 namespace pathctl {
 namespace tune {
-
-/// One tunable gain of a law.
-struct Gain {
-  std::string name;      ///< the Params field it sets, e.g. "gains.zeta"
-  double lo{0};          ///< lower bound (the field's unit)
-  double hi{1};          ///< upper bound (the field's unit), > lo
-  bool log_scale{true};  ///< searched in log(value) (then lo > 0): for gains that span decades
-  double initial{0};     ///< the published default, evaluated first (within [lo, hi])
-};
-
-/// A law as the tuner sees it: its gains and how to build it from them.
-template <class Model>
-struct Law {
-  std::string name;         ///< display name
-  std::vector<Gain> gains;  ///< the tunable gains, in the order of the gain vectors
-  /// Builds the controller for a scenario, a commanded speed [m/s] and gain
-  /// values (in the order of `gains`).
-  std::function<sim::AnyController<Model>(const sim::Scenario<Model>&, double, const std::vector<double>&)> make;
-};
 
 /// One tuning or evaluation case: a scenario at a commanded speed.
 template <class Model>
