@@ -105,6 +105,14 @@ int main(int argc, char** argv) {
   add(cmp, opt, sc::u_curve(ack, rb::gloin_footprint<double>(true)), bicycle_controllers(), car, car_q);
   add(cmp, opt, sc::lemniscate(ack, rb::gloin_footprint<double>(true), 1), bicycle_controllers(), car, car_q);
   add(cmp, opt, sc::sine(ack, rb::gloin_footprint<double>(true)), bicycle_controllers(), car, car_q);
+  // The Ackermann laws with the gains the tuner found for the Gloin on
+  // other paths (pathctl_tune --robot gloin, docs/tuning.md).
+  add(cmp, opt, sc::u_curve(ack, rb::gloin_footprint<double>(true)), bicycle_tuned_controllers(), car, car_q,
+      "u_curve_bicycle_tuned");
+  add(cmp, opt, sc::lemniscate(ack, rb::gloin_footprint<double>(true), 1), bicycle_tuned_controllers(), car, car_q,
+      "lemniscate_bicycle_tuned");
+  add(cmp, opt, sc::sine(ack, rb::gloin_footprint<double>(true)), bicycle_tuned_controllers(), car, car_q,
+      "sine_bicycle_tuned");
   add(cmp, opt, sc::u_curve(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::lemniscate(bis, rb::gloin_footprint<double>(false), 1), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::sine(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);

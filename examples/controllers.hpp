@@ -216,6 +216,34 @@ inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_controllers() 
           orth_exp_entry<Bicycle<double>>(false), orth_exp_entry<Bicycle<double>>(true)};
 }
 
+/// Gains found by the tuner for the Ackermann Gloin (pathctl_tune --robot
+/// gloin: budget 150, seed 1; docs/tuning.md), as it prints them, in the
+/// order of the tune::laws gains.
+struct TunedCarGains {
+  std::vector<double> pure_pursuit{0.6, 0.1};                   ///< lookahead_gain, lookahead_min
+  std::vector<double> stanley{12.9, 3.48, 0.455};               ///< k, k_soft, k_heading
+  std::vector<double> input_scaling{1.63};                      ///< k
+  std::vector<double> ackermann_pid{0.173, 4.31, 0.00196, 0.418};  ///< kp, ki, kd, dead_time
+  std::vector<double> orth_exp{2.46, 1.29, 0.197};              ///< k, kp, kd
+};
+
+/// The Ackermann laws of bicycle_controllers() (OrthExp at constant speed)
+/// with the gains the tuner found for the Gloin, built by tune::laws.
+inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_tuned_controllers() {
+  using Car = Bicycle<double>;
+  const TunedCarGains t;
+  auto entry = [](tune::Law<Car> law, const char* name, std::vector<double> x) {
+    return sim::ControllerEntry<Car>{
+        name, [law, x](const sim::Scenario<Car>& sc, double v) { return law.make(sc, v, x); },
+        "gains tuned by pathctl_tune for the Gloin"};
+  };
+  return {entry(tune::laws::pure_pursuit<Car>(), "PurePursuit, tuned", t.pure_pursuit),
+          entry(tune::laws::stanley<Car>(), "Stanley, tuned", t.stanley),
+          entry(tune::laws::input_scaling<Car>(), "InputScaling, tuned", t.input_scaling),
+          entry(tune::laws::ackermann_pid<Car>(), "AckermannPid, tuned", t.ackermann_pid),
+          entry(tune::laws::orth_exp<Car>(), "OrthExp, constant v, tuned", t.orth_exp)};
+}
+
 /// Every controller for a bi-steerable robot.
 inline std::vector<sim::ControllerEntry<BiSteer<double>>> bi_steer_controllers() {
   return {pure_pursuit_entry<BiSteer<double>>(), stanley_entry<BiSteer<double>>(),

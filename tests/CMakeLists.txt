@@ -127,6 +127,7 @@ target_compile_options(test_static_polyline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wn
 if(PATHCTL_HAVE_TUNE)
   pathctl_add_test(test_tune tune/test_tune.cpp)
   target_link_libraries(test_tune PRIVATE pathctl::tune)
+  set_tests_properties(test_tune PROPERTIES COST 100)  # a long run under the sanitizers: start it early
 endif()
 # The longest runs start first (ctest -j: a fresh build tree has no timings).
 set_tests_properties(test_battery test_conformance test_icr_fit PROPERTIES COST 100)
@@ -138,7 +139,11 @@ if(PATHCTL_SANITIZE)
   set_tests_properties(test_conformance PROPERTIES ENVIRONMENT "PATHCTL_CONFORMANCE_STRIDE=4")
   # The sanitizer pass compiles at -O0 (tests/run_all.sh): half the compile
   # time of -O1. The tests whose runs dominate that pass keep -O1.
-  foreach(t test_battery test_conformance test_icr_fit test_generic test_slpinl_pbr)
+  set(_long_runs test_battery test_conformance test_icr_fit test_generic test_slpinl_pbr)
+  if(PATHCTL_HAVE_TUNE)
+    list(APPEND _long_runs test_tune)  # 131 s at -O0
+  endif()
+  foreach(t IN LISTS _long_runs)
     target_compile_options(${t} PRIVATE -O1)
   endforeach()
 endif()
