@@ -36,7 +36,6 @@
 // other's evaluation set.
 //
 // Usage: pathctl_tune [--robot summit|rmp440|skid|gloin|all] [--budget N] [--seed N] [--threads N]
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -71,7 +70,7 @@ std::string gains_text(const tune::Law<Model>& law, const std::vector<double>& x
   for (std::size_t i = 0; i < x.size(); ++i) {
     const tune::Gain& g = law.gains[i];
     // On a bound: within 1 % of the range (in the searched scale) of it.
-    const double u = g.log_scale ? std::log(x[i] / g.lo) / std::log(g.hi / g.lo) : (x[i] - g.lo) / (g.hi - g.lo);
+    const double u = g.unit(x[i]);
     std::snprintf(buf, sizeof buf, "%s%s %.3g%s", i ? ", " : "", g.name.c_str(), x[i],
                   u < 0.01 || u > 0.99 ? " (bound)" : "");
     s += buf;

@@ -14,6 +14,7 @@
 
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
+#include "pathctl/tune/law.hpp"
 
 using namespace pathctl;
 
@@ -35,13 +36,8 @@ double cost(const Controller& c, double max_omega) {
   auto plant = sc.make_plant().value();
   const auto r = sim::run(c, plant, sc.route, sc.run_config());
   if (!r.metrics.completed) return 10.0;
-  double steps = 0, saturated = 0;
-  for (std::size_t i = 1; i < r.trace.size(); ++i) {
-    steps += std::abs(r.trace[i].omega_cmd - r.trace[i - 1].omega_cmd);
-    saturated += std::abs(r.trace[i].omega_cmd) >= 0.99 * max_omega ? 1.0 : 0.0;
-  }
-  const double n = double(std::max<std::size_t>(1, r.trace.size() - 1));
-  if (steps / n > kMaxMeanYawStep || saturated / n > kMaxSaturated) return 10.0;
+  const auto [yaw_step, saturated] = tune::yaw_smoothness(r.trace, max_omega);
+  if (yaw_step > kMaxMeanYawStep || saturated > kMaxSaturated) return 10.0;
   return r.metrics.mean_abs_error;
 }
 

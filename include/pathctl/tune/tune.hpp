@@ -120,19 +120,6 @@ struct Result {
   bool ok() const noexcept { return message.empty(); }  ///< the search ran
 };
 
-/// Smoothness of a run's commanded yaw rate: (mean |w_k - w_{k-1}| [rad/s
-/// per period], fraction of periods with |w| >= 0.99 max_omega).
-template <class S>
-std::pair<double, double> yaw_smoothness(const std::vector<sim::TraceRow<S>>& trace, double max_omega) {
-  double steps = 0, saturated = 0;
-  for (std::size_t i = 1; i < trace.size(); ++i) {
-    steps += std::abs(double(trace[i].omega_cmd) - double(trace[i - 1].omega_cmd));
-    saturated += std::abs(double(trace[i].omega_cmd)) >= 0.99 * max_omega ? 1.0 : 0.0;
-  }
-  const double n = double(std::max<std::size_t>(1, trace.size() > 0 ? trace.size() - 1 : 0));
-  return {steps / n, saturated / n};
-}
-
 /// One run of `law` with gains `x` on case `c`, scored by `obj`.
 template <class Model>
 RunFigures run_case(const Law<Model>& law, const std::vector<double>& x, const Case<Model>& c, const Objective& obj) {
@@ -255,32 +242,18 @@ inline Minimum minimize(const std::function<double(const std::vector<double>&)>&
     m.message = "options: max_evaluations >= 2 and global_fraction in [0, 1]";
     return m;
   }
-  // Unit coordinates u in [0, 1] per variable.
+  // Unit coordinates u in [0, 1] per variable (Gain::unit / Gain::value).
   auto to_value = [&vars](const double* u) {
     std::vector<double> x(vars.size());
-    for (std::size_t i = 0; i < vars.size(); ++i) {
-      const Gain& g = vars[i];
-      const double t = std::clamp(u[i], 0.0, 1.0);
-      x[i] = g.log_scale ? g.lo * std::pow(g.hi / g.lo, t) : g.lo + t * (g.hi - g.lo);
-    }
+    for (std::size_t i = 0; i < vars.size(); ++i) x[i] = vars[i].value(u[i]);
     return x;
-  };
-  auto to_unit = [&vars](const std::vector<double>& x) {
-    std::vector<double> u(vars.size());
-    for (std::size_t i = 0; i < vars.size(); ++i) {
-      const Gain& g = vars[i];
-      u[i] = g.log_scale ? std::log(x[i] / g.lo) / std::log(g.hi / g.lo) : (x[i] - g.lo) / (g.hi - g.lo);
-      u[i] = std::clamp(u[i], 0.0, 1.0);
-    }
-    return u;
   };
   struct Ctx {
     const std::function<double(const std::vector<double>&)>* f;
     decltype(to_value)* map;
     Minimum* m;
     std::vector<double> best_u;
-    int budget;
-  } ctx{&f, &to_value, &m, {}, opt.max_evaluations};
+  } ctx{&f, &to_value, &m, {}};
   auto call = [](unsigned, const double* u, double*, void* data) -> double {
     Ctx& c = *static_cast<Ctx*>(data);
     const std::vector<double> x = (*c.map)(u);
@@ -294,9 +267,8 @@ inline Minimum minimize(const std::function<double(const std::vector<double>&)>&
     }
     return v;
   };
-  std::vector<double> start(n);
-  for (std::size_t i = 0; i < n; ++i) start[i] = vars[i].initial;
-  std::vector<double> u0 = to_unit(start);
+  std::vector<double> u0(n);
+  for (std::size_t i = 0; i < n; ++i) u0[i] = vars[i].unit(vars[i].initial);
   call(unsigned(n), u0.data(), nullptr, &ctx);  // the published default first
   const std::vector<double> lo(n, 0.0), hi(n, 1.0);
   nlopt_srand(opt.seed);
