@@ -26,6 +26,7 @@ option(PATHCTL_BUILD_BENCHMARKS "Build the pathctl benchmarks" ${PATHCTL_TOP_LEV
 option(PATHCTL_BUILD_EXAMPLES "Build the pathctl examples" ${PATHCTL_TOP_LEVEL})
 option(PATHCTL_INSTALL "Install pathctl (headers, CMake package); off when added with add_subdirectory"
   ${PATHCTL_TOP_LEVEL})
+option(PATHCTL_BUILD_PYTHON "Build the Python bindings (pybind11; python/)" ${PATHCTL_TOP_LEVEL})
 option(PATHCTL_WERROR "Treat warnings as errors in pathctl's own targets" ${PATHCTL_TOP_LEVEL})
 set(PATHCTL_SANITIZE "" CACHE STRING "Sanitizers for tests and examples, e.g. address,undefined")
 
@@ -97,6 +98,36 @@ endif()
 
 if(PATHCTL_BUILD_TESTS OR PATHCTL_BUILD_BENCHMARKS OR PATHCTL_BUILD_EXAMPLES)
   include(cmake/pathctl_warnings.cmake)
+endif()
+# The Python bindings (issue 21): pybind11 (Debian pybind11-dev) for the
+# interpreter PATHCTL_PYTHON, Debian's python3 by default (its numpy,
+# pytest and matplotlib are Debian packages too). Skipped, with a message,
+# when either is missing.
+if(PATHCTL_BUILD_PYTHON)
+  if(EXISTS /usr/bin/python3)
+    set(_pathctl_python_default /usr/bin/python3)
+  else()
+    set(_pathctl_python_default "")
+  endif()
+  set(PATHCTL_PYTHON "${_pathctl_python_default}" CACHE FILEPATH "Python interpreter of the bindings")
+  if(PATHCTL_PYTHON)
+    set(Python3_EXECUTABLE "${PATHCTL_PYTHON}")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(PATHCTL_HAVE_PYTHON ON)
+    if(PATHCTL_BUILD_TESTS)
+      enable_testing()
+    endif()
+    add_subdirectory(python)
+  else()
+    set(PATHCTL_HAVE_PYTHON OFF)
+    message(WARNING "pathctl: the Python bindings, their tests and examples are skipped: "
+                    "install the Debian packages pybind11-dev python3-dev python3-numpy (and python3-pytest, "
+                    "python3-matplotlib for the tests), or set PATHCTL_BUILD_PYTHON=OFF")
+  endif()
 endif()
 if(PATHCTL_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,9 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev doxygen)
 # The tuner component (pathctl::tune): NLopt.
 packages+=(libnlopt-cxx-dev)
+# The Python bindings: pybind11 and Debian's python3 with numpy; pytest and
+# matplotlib for their tests and examples.
+packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 # The firmware test: the Cortex-M4F cross toolchain with newlib and QEMU.
 packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 if [[ "${PATHCTL_WITH_CLANG:-0}" == 1 ]]; then

@@ -86,6 +86,8 @@ add_test(NAME package_consumer
     -DPATHCTL_BINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DPYTHON=$<$<BOOL:${PATHCTL_HAVE_PYTHON}>:${Python3_EXECUTABLE}>"
+    "-DPYTHON_DIR=$<$<BOOL:${PATHCTL_HAVE_PYTHON}>:${PATHCTL_PYTHON_INSTALL_DIR}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 # The replaced global operator new/delete pair malloc/free by design.
 target_compile_options(test_allocations PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)

@@ -3,7 +3,8 @@
 # Build everything and run every test of pathctl:
 #  1. g++, Release, -Werror: unit and property tests, header self-containment
 #     and -fno-exceptions/-fno-rtti checks, the installed-package consumer,
-#     the demo smoke test; benchmarks and examples are built.
+#     the demo smoke test; benchmarks and examples are built; the Python
+#     bindings are built and their pytest suite runs (python_bindings).
 #  2. clang, Debug (-O0; -O1 for the tests whose runs are long, see
 #     tests/CMakeLists.txt), AddressSanitizer + UndefinedBehaviorSanitizer: the unit,
 #     property and closed-loop tests (examples and benchmarks are not rebuilt
@@ -28,6 +29,7 @@ ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
 echo "== clang Debug, ASan + UBSan =="
 cmake -S . -B "$root/clang-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DPATHCTL_SANITIZE=address,undefined -DPATHCTL_BUILD_BENCHMARKS=OFF -DPATHCTL_BUILD_EXAMPLES=OFF \
+  -DPATHCTL_BUILD_PYTHON=OFF \
   -DPATHCTL_BUILD_FUZZERS=ON \
   -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g"
 cmake --build "$root/clang-asan" -j "$jobs"

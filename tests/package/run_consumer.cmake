@@ -20,3 +20,15 @@ run(${WORK_DIR}/build/consumer)
 if(EXISTS ${WORK_DIR}/build/consumer_tune)
   run(${WORK_DIR}/build/consumer_tune)
 endif()
+# The Python package, when it was built: installed under the prefix in the
+# interpreter's site-packages layout, imported from there (not from the
+# build tree) and driven through one closed-loop run.
+if(PYTHON AND PYTHON_DIR)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+    "import pathctl as pc, sys; assert pc.__file__.startswith(sys.argv[1]), pc.__file__; sc = pc.sim.scenarios.reference(); r = sc.run(pc.Hbz(sc.nominal, v_max=1.0)); assert r.metrics.completed; print('installed Python package:', pc.__file__, 'mean |e| %.3f m' % r.metrics.mean_abs_error)"
+    ${prefix}
+    WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the installed Python package failed (${rc})")
+  endif()
+endif()
