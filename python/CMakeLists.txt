@@ -20,15 +20,20 @@ pybind11_add_module(pathctl_python MODULE NO_EXTRAS  # no LTO: its serial link s
 set_target_properties(pathctl_python PROPERTIES OUTPUT_NAME _pathctl
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pathctl)
 target_include_directories(pathctl_python PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen ${CMAKE_CURRENT_SOURCE_DIR}/src)
-if(TARGET pathctl_warnings)
-  target_link_libraries(pathctl_python PRIVATE pathctl_warnings)  # the project's warnings, -Werror
-endif()
-if(PATHCTL_HAVE_TUNE)
-  target_link_libraries(pathctl_python PRIVATE pathctl::tune)
-  target_compile_definitions(pathctl_python PRIVATE PATHCTL_HAVE_TUNE=1)
-else()
-  target_link_libraries(pathctl_python PRIVATE pathctl::pathctl)
-endif()
+# The library (with the tuner when NLopt was found) and the project's
+# warnings (-Werror) for the module and the C++ reference of its tests.
+function(pathctl_python_link target)
+  if(TARGET pathctl_warnings)
+    target_link_libraries(${target} PRIVATE pathctl_warnings)
+  endif()
+  if(PATHCTL_HAVE_TUNE)
+    target_link_libraries(${target} PRIVATE pathctl::tune)
+    target_compile_definitions(${target} PRIVATE PATHCTL_HAVE_TUNE=1)
+  else()
+    target_link_libraries(${target} PRIVATE pathctl::pathctl)
+  endif()
+endfunction()
+pathctl_python_link(pathctl_python)
 
 file(GLOB _py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pathctl/*.py)
 foreach(_f ${_py_sources})
@@ -51,7 +56,7 @@ endif()
 # the examples run headless (matplotlib's Agg backend).
 if(PATHCTL_BUILD_TESTS)
   add_executable(pathctl_py_reference tests/cpp_reference.cpp)
-  target_link_libraries(pathctl_py_reference PRIVATE pathctl::pathctl)
+  pathctl_python_link(pathctl_py_reference)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy, matplotlib"
     RESULT_VARIABLE _pytest_missing OUTPUT_QUIET ERROR_QUIET)
   if(_pytest_missing)
@@ -61,6 +66,6 @@ if(PATHCTL_BUILD_TESTS)
     add_test(NAME python_bindings
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python_bindings PROPERTIES COST 60
-      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PATHCTL_CPP_REFERENCE=$<TARGET_FILE:pathctl_py_reference>;PATHCTL_PYTHON_EXAMPLES=${PROJECT_SOURCE_DIR}/examples/python;MPLBACKEND=Agg")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PATHCTL_CPP_REFERENCE=$<TARGET_FILE:pathctl_py_reference>;PATHCTL_PYTHON_EXAMPLES=${PROJECT_SOURCE_DIR}/examples/python;PATHCTL_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include;MPLBACKEND=Agg")
   endif()
 endif()

@@ -16,11 +16,19 @@ import pytest
 import pathctl as pc
 
 
-def cpp_reference():
+def cpp_reference(*args):
+    """The C++ program's answer for the same inputs (python/tests/cpp_reference.cpp), as JSON."""
     exe = os.environ.get("PATHCTL_CPP_REFERENCE")
     if not exe:
         pytest.skip("PATHCTL_CPP_REFERENCE is not set (run through ctest)")
-    return json.loads(subprocess.run([exe], check=True, capture_output=True, text=True).stdout)
+    return json.loads(subprocess.run([exe, *args], check=True, capture_output=True, text=True).stdout)
+
+
+def reference_run(record_trace=True):
+    """HBZ at 0.5 m/s on the reference lemniscate cut at 200 s: 10,000 steps (as cpp_reference run)."""
+    sc = pc.sim.scenarios.reference()
+    sc.max_time = 200.0
+    return sc.run(pc.Hbz(sc.nominal, v_max=0.5), record_trace=record_trace)
 
 
 def reference_hbz_run():
@@ -30,20 +38,61 @@ def reference_hbz_run():
 
 # --- round trips against C++ -------------------------------------------------
 
-def test_closed_loop_run_is_the_cpp_run():
-    """The same scenario and law run from Python give the C++ program's figures and trace."""
-    ref = cpp_reference()
-    r = reference_hbz_run()
-    m = r.metrics
+def test_closed_loop_run_gives_the_identical_trace(tmp_path):
+    """The same scenario and law run from Python give the C++ program's trace, every column, bit for bit."""
+    csv = tmp_path / "trace.csv"
+    ref = cpp_reference("run", str(csv))
+    cpp = np.genfromtxt(csv, delimiter=",", names=True)
+    r = reference_run()
     tr = r.trace
-    assert m.completed == ref["completed"]
-    assert len(r) == ref["steps"]
-    for key, value in (("mean_abs_error", m.mean_abs_error), ("max_abs_error", m.max_abs_error),
-                       ("mean_speed", m.mean_speed), ("time", m.time)):
-        assert value == pytest.approx(ref[key], rel=1e-12, abs=1e-15), key
-    assert float(np.sum(tr["x"] + tr["y"])) == pytest.approx(ref["sum_xy"], rel=1e-12)
-    assert float(np.sum(tr["error"])) == pytest.approx(ref["sum_error"], rel=1e-9, abs=1e-12)
-    assert float(np.sum(tr["v_left"] - tr["v_right"])) == pytest.approx(ref["sum_cmd"], rel=1e-9, abs=1e-12)
+    assert len(r) == ref["steps"] == 10000 and r.metrics.stop_reason == ref["stop_reason"]
+    for name in cpp.dtype.names:
+        np.testing.assert_array_equal(tr[name], cpp[name], err_msg=name)
+    m = r.metrics
+    assert (m.mean_abs_error, m.max_abs_error, m.mean_speed, m.time, m.completed) == (
+        ref["mean_abs_error"], ref["max_abs_error"], ref["mean_speed"], ref["time"], ref["completed"])
+
+
+def test_fit_icr_is_the_cpp_fit():
+    """fit_icr from Python on the simulated calibration log gives the C++ fit, bit for bit."""
+    ref = cpp_reference("fit")
+    log = pc.simulated_calibration_log(pc.presets.summit_xl(pc.IcrParams.grass()), False, 3.0, 1)
+    total = 0.0
+    for x in log["x"]:  # summed in order, as the C++ program does (np.sum sums pairwise)
+        total += float(x)
+    assert len(log["t"]) == ref["log_samples"] and total == ref["log_sum_x"]
+    fit = pc.fit_icr(log)
+    for k in ("x_icr", "y_icr_l", "y_icr_r", "alpha_l", "alpha_r"):
+        assert getattr(fit.params, k) == ref[k], k
+    assert fit.rms_position == ref["rms_position"] and fit.samples == ref["samples"]
+
+
+def test_projection_is_the_cpp_projection():
+    """project_many gives the C++ windowed projection of the same points in the same order."""
+    ref = cpp_reference("project")
+    i = np.arange(500)
+    a, rad = 0.05 * i, 0.5 + 0.01 * i
+    out = pc.shapes.lemniscate(22.15, laps=2).project_many(np.stack([rad * np.cos(a), rad * np.sin(a)], axis=1))
+    np.testing.assert_array_equal(out["s"], ref["s"])
+    np.testing.assert_array_equal(out["lateral"], ref["lateral"])
+
+
+@pytest.mark.skipif(not pc.have_tune, reason="the tuner needs NLopt (libnlopt-cxx-dev)")
+def test_tuner_is_the_cpp_tuner():
+    ref = cpp_reference("tune")
+    sc = pc.sim.scenarios.u_curve(pc.presets.gloin(), pc.sim.scenarios.gloin_footprint(True))
+    res = pc.tune.tune(pc.tune.laws.stanley_bicycle(), [pc.tune.Case_Bicycle(sc, 0.6)],
+                       options=pc.tune.Options(max_evaluations=6, seed=3, threads=1))
+    assert res.gains == ref["gains"] and res.best.cost == ref["cost"] and res.evaluations == ref["evaluations"]
+
+
+def test_structures_round_trip():
+    """A structure rebuilt from its to_dict() equals the original, field for field (nested ones too)."""
+    p = pc.params_of("Hbz", pc.presets.summit_xl(), v_max=1.7, gains={"zeta": 21.0, "crab_compensation": False})
+    q = type(p)(**p.to_dict())
+    assert q.to_dict() == p.to_dict() and repr(q) == repr(p)
+    pts = np.array([[0.0, 0.0], [1.5, 0.25], [3.0, -1.0]])
+    np.testing.assert_array_equal(pc.Polyline(pts).points(), pts)
 
 
 def test_stepping_from_python_reproduces_the_runner():
@@ -161,7 +210,7 @@ def test_point_arrays_shapes_and_dtypes():
 
 
 def test_trace_columns():
-    r = reference_hbz_run()
+    r = reference_run()
     tr = r.trace
     n = len(r)
     assert r.channel_names == ["v_left", "v_right"]
