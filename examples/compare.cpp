@@ -93,6 +93,16 @@ int main(int argc, char** argv) {
   add(cmp, opt, sc::rmp440<double>(true), skid_steer_controllers(), {3.5, 6.0}, {3.5, 6.0},
       "rmp440_faster_than_feasible");
   add(cmp, opt, sc::rmp440_large<double>(), skid_steer_controllers(), {2.0, 3.5, 6.0}, {3.5, 6.0});
+  // The same three with the gains pathctl_tune found for the robot (issue 17), and Table 4.2's
+  // mismatch and the macadam jump with the Summit XL's tuned gains.
+  add(cmp, opt, sc::rmp440<double>(true), skid_steer_tuned_controllers(), {3.5, 6.0}, {3.5, 6.0},
+      "rmp440_faster_than_feasible_tuned");
+  add(cmp, opt, sc::rmp440_large<double>(), skid_steer_tuned_controllers(), {2.0, 3.5, 6.0}, {3.5, 6.0},
+      "rmp440_large_tuned");
+  add(cmp, opt, sc::reference<double>(I::vinyl(), I::grass()), skid_steer_tuned_controllers(), summit, summit_q,
+      "mismatch_grass_params_on_vinyl_tuned");
+  add(cmp, opt, sc::summit_lemniscate<double>(I::macadam(), I::macadam(), true), skid_steer_tuned_controllers(),
+      summit, summit_q, "summit_lemniscate_macadam_jump_tuned");
   // Table 4.2: HBZ on vinyl told grass, vinyl or macadam ICR parameters, 2 m/s.
   add(cmp, opt, sc::summit_lemniscate<double>(I::vinyl(), I::vinyl()),
       std::vector<sim::ControllerEntry<SkidSteer<double>>>{hbz_with_terrain("HBZ grass params", I::grass()),

@@ -34,6 +34,15 @@ function(pathctl_python_link target)
   endif()
 endfunction()
 pathctl_python_link(pathctl_python)
+# The test command builds the module at -O1 (PATHCTL_PYTHON_OPTIMIZE=-O1 in
+# tests/run_all.sh: half the compile time of -O3, the same results bit for
+# bit, which the round-trip tests check against the -O3 C++ reference); by
+# default it gets the build type's flags (Release: -O3), which the timing
+# in docs/python.md uses.
+set(PATHCTL_PYTHON_OPTIMIZE "" CACHE STRING "Optimisation flag of the Python module (empty: the build type's)")
+if(PATHCTL_PYTHON_OPTIMIZE)
+  target_compile_options(pathctl_python PRIVATE ${PATHCTL_PYTHON_OPTIMIZE})
+endif()
 
 file(GLOB _py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pathctl/*.py)
 foreach(_f ${_py_sources})

@@ -22,7 +22,8 @@ root="${PATHCTL_BUILD_ROOT:-build}"
 jobs="$(nproc)"
 
 echo "== g++ Release =="
-cmake -S . -B "$root/gcc-release" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+# The Python module at -O1: half its -O3 compile time (python/CMakeLists.txt).
+cmake -S . -B "$root/gcc-release" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DPATHCTL_PYTHON_OPTIMIZE=-O1
 cmake --build "$root/gcc-release" -j "$jobs"
 ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
 

@@ -31,10 +31,20 @@ namespace {
 using namespace pathctl;
 using Skid = SkidSteer<double>;
 
-/// The run of `run`: HBZ at 0.5 m/s on the reference scenario cut at 200 s.
+/// The scenario of `run`: the reference scenario cut at 200 s (built once,
+/// as the Python side builds it once).
+const sim::Scenario<Skid>& reference_scenario() {
+  static const sim::Scenario<Skid> sc = [] {
+    auto s = sim::scenarios::reference<double>();
+    s.max_time = 200.0;
+    return s;
+  }();
+  return sc;
+}
+
+/// The run of `run`: HBZ at 0.5 m/s on reference_scenario(), a fresh plant.
 sim::RunResult<double> reference_run(bool trace) {
-  auto sc = sim::scenarios::reference<double>();
-  sc.max_time = 200.0;
+  const auto& sc = reference_scenario();
   Hbz<Skid>::Params p;
   p.v_max = 0.5;
   const Hbz<Skid> law(sc.nominal, p);
