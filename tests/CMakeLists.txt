@@ -31,7 +31,15 @@ file(GLOB_RECURSE PATHCTL_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
 if(NOT PATHCTL_HAVE_TUNE)
   list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/tune/tune.hpp$")  # needs NLopt (warned above)
 endif()
+# PATHCTL_HEADER_CHECK_EACH=OFF keeps instantiate.cpp (every template for
+# float and double) and drops the one-TU-per-header check: the clang pass
+# of tests/run_all.sh sets it, because clang uses the same libstdc++ here,
+# so a header that misses an include fails the g++ pass's check alike.
+option(PATHCTL_HEADER_CHECK_EACH "Compile every public header on its own" ON)
 set(_header_tus "")
+if(NOT PATHCTL_HEADER_CHECK_EACH)
+  set(PATHCTL_PUBLIC_HEADERS "")
+endif()
 foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER "${h}" _id)
   set(_tu ${CMAKE_CURRENT_BINARY_DIR}/headers/${_id}.cpp)

@@ -6,7 +6,9 @@
 #     the demo smoke test; benchmarks and examples are built; the Python
 #     bindings are built and their pytest suite runs (python_bindings).
 #  2. clang, Debug (-O0; -O1 for the tests whose runs are long, see
-#     tests/CMakeLists.txt), AddressSanitizer + UndefinedBehaviorSanitizer: the unit,
+#     tests/CMakeLists.txt), AddressSanitizer + UndefinedBehaviorSanitizer
+#     (instantiate.cpp compiles every template under clang; the per-header
+#     check runs in pass 1 only, the standard library being the same): the unit,
 #     property and closed-loop tests (examples and benchmarks are not rebuilt
 #     there; the library code they run is covered by the tests), the
 #     adversarial battery at 1e5 steps, and the libFuzzer target over every
@@ -30,7 +32,7 @@ ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
 echo "== clang Debug, ASan + UBSan =="
 cmake -S . -B "$root/clang-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DPATHCTL_SANITIZE=address,undefined -DPATHCTL_BUILD_BENCHMARKS=OFF -DPATHCTL_BUILD_EXAMPLES=OFF \
-  -DPATHCTL_BUILD_PYTHON=OFF \
+  -DPATHCTL_BUILD_PYTHON=OFF -DPATHCTL_HEADER_CHECK_EACH=OFF \
   -DPATHCTL_BUILD_FUZZERS=ON \
   -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g"
 cmake --build "$root/clang-asan" -j "$jobs"
