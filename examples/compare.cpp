@@ -8,11 +8,10 @@
 // --quick runs fewer speeds; --only keeps experiments whose name contains
 // the substring (repeatable). Without options the full default comparison runs.
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "comparison_cli.hpp"
 #include "controllers.hpp"
 
 using namespace pathctl;
@@ -20,19 +19,7 @@ using namespace pathctl_examples;
 
 namespace {
 
-struct Options {
-  std::string out = ".";
-  bool traces = false;
-  bool quick = false;
-  std::vector<std::string> only;
-  bool wanted(const std::string& name) const {
-    if (only.empty()) return true;
-    for (const auto& o : only) {
-      if (name.find(o) != std::string::npos) return true;
-    }
-    return false;
-  }
-};
+using Options = ComparisonOptions;
 
 template <class Model>
 void add(sim::Comparison& cmp, const Options& opt, sim::Scenario<Model> sc,
@@ -49,27 +36,12 @@ void add(sim::Comparison& cmp, const Options& opt, sim::Scenario<Model> sc,
 
 int main(int argc, char** argv) {
   Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) opt.out = argv[++i];
-    else if (a == "--traces") opt.traces = true;
-    else if (a == "--quick") opt.quick = true;
-    else if (a == "--only" && i + 1 < argc) opt.only.push_back(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--traces] [--quick] [--only SUBSTRING]...\n", argv[0]);
-      return 2;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(opt.out, ec);
-  if (ec) {
-    std::fprintf(stderr, "cannot create %s: %s\n", opt.out.c_str(), ec.message().c_str());
-    return 1;
-  }
+  if (const int rc = parse_comparison_options(argc, argv, opt); rc >= 0) return rc;
   namespace sc = sim::scenarios;
   namespace rb = sim::robots;
   using I = IcrParams<double>;
   sim::Comparison cmp(opt.out, opt.traces);
+  cmp.set_threads(0);  // the machine's cores (the rows keep their order)
   const std::vector<double> summit = {0.5, 1.0, 1.5, 2.0, 2.5}, summit_q = {1.0, 2.5};
   add(cmp, opt, sc::reference<double>(), skid_steer_controllers(), summit, summit_q, "reference_grass");
   add(cmp, opt, sc::summit_field<double>(), skid_steer_controllers(), summit, summit_q, "summit_field_grass");

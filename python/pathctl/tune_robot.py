@@ -164,7 +164,7 @@ def load_path(text):
         raise RobotFileError("%s: %s" % (text, e)) from None
 
 
-def make_scenario(kind, model, plant, rate, max_omega, footprint, path, name):
+def make_scenario(model, plant, rate, max_omega, footprint, path, name):
     sc = pc.scenario(model, name=name, rate_hz=rate, max_omega=max_omega, footprint=footprint)
     pp = pc.plant_params(model, **plant)
     sc.plant = pp
@@ -318,9 +318,9 @@ def main(argv=None):
         overlap = sorted(set(tune_specs) & set(eval_specs))
         if overlap:
             raise RobotFileError("the tuning and evaluation paths must be disjoint: %s is both" % overlap[0])
-        tune_sc = [make_scenario(kind, model, plant, rate, max_omega, footprint, load_path(t), "tune %s" % t)
+        tune_sc = [make_scenario(model, plant, rate, max_omega, footprint, load_path(t), "tune %s" % t)
                    for t in tune_specs]
-        eval_sc = [make_scenario(kind, model, plant, rate, max_omega, footprint, load_path(t), "eval %s" % t)
+        eval_sc = [make_scenario(model, plant, rate, max_omega, footprint, load_path(t), "eval %s" % t)
                    for t in eval_specs]
     except RobotFileError as e:
         print("pathctl.tune_robot: %s" % e, file=sys.stderr)

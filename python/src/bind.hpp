@@ -61,7 +61,7 @@ class Struct {
 
   /// A new class `name` in `scope` with docstring `doc`.
   Struct(py::handle scope, const char* name, const char* doc)
-      : cls_(scope, name, doc), name_(name), names_(std::make_shared<std::vector<std::string>>()) {}
+      : cls_(scope, name, doc), names_(std::make_shared<std::vector<std::string>>()) {}
 
   /// Bind field `name` (called by the generated fields_* functions).
   template <class M>
@@ -144,7 +144,6 @@ class Struct {
 
  private:
   Class cls_;
-  std::string name_;
   std::shared_ptr<std::vector<std::string>> names_;
 };
 

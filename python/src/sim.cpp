@@ -2,9 +2,9 @@
 // pathctl Python bindings - the simulator: plants, the closed-loop runner
 // (traces as dicts of numpy arrays), scenarios, parallel batches of runs
 // and the comparison runner. Runs execute in C++ with the GIL released.
-#include <thread>
 
 #include "bind.hpp"
+#include "pathctl/sim/parallel.hpp"
 
 namespace pathctl_py {
 
@@ -57,21 +57,6 @@ std::vector<Polyline<S>> route_from(const py::handle& h) {
   } catch (const py::cast_error&) {
     throw py::type_error("route: expected a Polyline or a list of Polyline");
   }
-}
-
-/// Run jobs 0..n-1 on `threads` threads (0: the machine's cores).
-template <class Job>
-void parallel(std::size_t n, unsigned threads, Job job) {
-  unsigned t = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  t = static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>(n, 1)));
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k + 1 < t; ++k)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < n;) job(i);
-    });
-  for (std::size_t i; (i = next++) < n;) job(i);
-  for (auto& th : pool) th.join();
 }
 
 /// Comparison::run without the GIL (make() takes it when it is a Python function).
@@ -180,7 +165,7 @@ void bind_sim_model(py::module_& m, py::module_& sc) {
         std::vector<PyRun> out(controllers.size());
         {
           py::gil_scoped_release release;
-          parallel(controllers.size(), threads, [&](std::size_t i) {
+          sim::parallel_for(controllers.size(), threads, [&](std::size_t i) {
             auto plant = scs[i].make_plant();
             if (!plant) {
               out[i].r.metrics.stop_reason = "plant: " + plant.message();
@@ -221,7 +206,6 @@ void bind_sim_model(py::module_& m, py::module_& sc) {
         .def_readwrite("speeds", &X::speeds)
         .def_readwrite("label", &X::label);
   }
-  (void)sc;
 }
 
 }  // namespace

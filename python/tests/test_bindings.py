@@ -70,9 +70,11 @@ def test_fit_icr_is_the_cpp_fit():
 def test_projection_is_the_cpp_projection():
     """project_many gives the C++ windowed projection of the same points in the same order."""
     ref = cpp_reference("project")
-    i = np.arange(500)
-    a, rad = 0.05 * i, 0.5 + 0.01 * i
-    out = pc.shapes.lemniscate(22.15, laps=2).project_many(np.stack([rad * np.cos(a), rad * np.sin(a)], axis=1))
+    # The points through libm's cos and sin, as the C++ program computes
+    # them: numpy's own vectorised cos/sin (AVX-512 on some hosts) may differ
+    # in the last bit, and so would the points (seen on 2026-12-21).
+    pts = [(0.5 + 0.01 * i) * np.array([math.cos(0.05 * i), math.sin(0.05 * i)]) for i in range(500)]
+    out = pc.shapes.lemniscate(22.15, laps=2).project_many(np.array(pts))
     np.testing.assert_array_equal(out["s"], ref["s"])
     np.testing.assert_array_equal(out["lateral"], ref["lateral"])
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pathctl/sim/any_controller.hpp"
+#include "pathctl/sim/parallel.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/scenarios.hpp"
 #include "pathctl/sim/svg.hpp"
@@ -61,9 +62,17 @@ class Comparison {
   explicit Comparison(std::string out_dir = ".", bool write_traces = false)
       : out_(std::move(out_dir)), traces_(write_traces) {}
 
-  /// Run every controller of `ex` at every speed.
+  /// Run every controller of `ex` at every speed on the scenario's plant.
   template <class Model>
   void run(const Experiment<Model>& ex) {
+    run(ex, [](const Scenario<Model>& sc) { return sc.make_plant(); });
+  }
+
+  /// The same on the plants `make_plant(scenario)` returns (a Result of
+  /// sim::Plant or of any plant with its interface: the physics plant of
+  /// sim/mujoco_plant.hpp), one fresh plant per run.
+  template <class Model, class MakePlant>
+  void run(const Experiment<Model>& ex, MakePlant&& make_plant) {
     using S = typename Model::Scalar;
     const std::string label = ex.label.empty() ? ex.scenario.name : ex.label;
     order_.push_back(label);
@@ -87,37 +96,47 @@ class Comparison {
     }
     for (const auto& entry : ex.controllers) {
       if (!entry.note.empty()) notes_[label][entry.name] = entry.note;
-      for (double v : ex.speeds) {
-        auto plant = ex.scenario.make_plant();
-        ResultRow row;
-        row.experiment = label;
-        row.controller = entry.name;
-        row.v_cmd = v;
-        if (!plant) {
-          row.m.stop_reason = "plant: " + plant.message();
-          rows_.push_back(row);
-          continue;
-        }
-        const AnyController<Model> c = entry.make(ex.scenario, v);
-        RunConfig<S> cfg = ex.scenario.run_config();
-        const RunResult<S> r = sim::run(c, plant.value(), ex.scenario.route, cfg);
-        row.m = convert(r.metrics);
-        const std::size_t step = std::max<std::size_t>(1, r.trace.size() / 1200);
-        for (std::size_t i = 0; i < r.trace.size(); i += step) {
-          row.x.push_back(double(r.trace[i].true_pose.x));
-          row.y.push_back(double(r.trace[i].true_pose.y));
-          row.s.push_back(double(r.trace[i].s));
-          row.e.push_back(double(r.trace[i].error));
-        }
-        if (traces_) {
-          char name[256];
-          std::snprintf(name, sizeof name, "%s/%s_%s_%.2f.csv", out_.c_str(), label.c_str(), entry.name.c_str(), v);
-          r.write_csv(sanitize(name));
-        }
-        rows_.push_back(std::move(row));
-      }
     }
+    // One job per (controller, speed), on threads_ threads; the rows keep
+    // the order of the sequential loop, so output does not depend on it.
+    const std::size_t nv = ex.speeds.size(), jobs = ex.controllers.size() * nv;
+    std::vector<ResultRow> rows(jobs);
+    parallel_for(jobs, threads_, [&](std::size_t j) {
+      const auto& entry = ex.controllers[j / nv];
+      const double v = ex.speeds[j % nv];
+      ResultRow& row = rows[j];
+      row.experiment = label;
+      row.controller = entry.name;
+      row.v_cmd = v;
+      auto plant = make_plant(ex.scenario);
+      if (!plant) {
+        row.m.stop_reason = "plant: " + plant.message();
+        return;
+      }
+      const AnyController<Model> c = entry.make(ex.scenario, v);
+      RunConfig<S> cfg = ex.scenario.run_config();
+      const RunResult<S> r = sim::run(c, plant.value(), ex.scenario.route, cfg);
+      row.m = convert(r.metrics);
+      const std::size_t step = std::max<std::size_t>(1, r.trace.size() / 1200);
+      for (std::size_t i = 0; i < r.trace.size(); i += step) {
+        row.x.push_back(double(r.trace[i].true_pose.x));
+        row.y.push_back(double(r.trace[i].true_pose.y));
+        row.s.push_back(double(r.trace[i].s));
+        row.e.push_back(double(r.trace[i].error));
+      }
+      if (traces_) {
+        char name[256];
+        std::snprintf(name, sizeof name, "%s/%s_%s_%.2f.csv", out_.c_str(), label.c_str(), entry.name.c_str(), v);
+        r.write_csv(sanitize(name));
+      }
+    });
+    for (auto& row : rows) rows_.push_back(std::move(row));
   }
+
+  /// Run the jobs of run() on `n` threads (0: the machine's cores; the
+  /// default 1 runs them in the calling thread). The controllers' make()
+  /// and the plant factory are then called from several threads at once.
+  void set_threads(unsigned n) noexcept { threads_ = n; }
 
   /// Every result row so far.
   const std::vector<ResultRow>& rows() const { return rows_; }
@@ -316,6 +335,7 @@ class Comparison {
 
   std::string out_;
   bool traces_;
+  unsigned threads_{1};
   std::vector<std::string> order_;
   std::vector<ResultRow> rows_;
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> reference_;

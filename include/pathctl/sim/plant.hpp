@@ -129,6 +129,128 @@ struct Measurement {
   WheelObservation<S> wheels{};  ///< wheel/tread encoder speeds (skid-steer, unicycle)
 };
 
+/// The controller's Observation of a measurement `m` with control period
+/// `dt` [s] (every plant hands its sensors to a controller this way).
+template <class S>
+Observation<S> observation_of(const Measurement<S>& m, S dt) noexcept {
+  Observation<S> o;
+  o.pose = m.pose;
+  o.twist = m.twist;
+  o.steering = m.steering;
+  o.dt = dt;
+  o.wheels = m.wheels;
+  return o;
+}
+
+namespace plant_detail {
+
+/// The drive of a plant, shared by sim::Plant and the physics plant
+/// (sim/mujoco_plant.hpp): steps 1-3 of the list at the top of this file,
+/// the command delay (a FIFO of control periods), saturation per channel at
+/// the true model's limits (a non-finite channel becomes 0), and per
+/// substep the first-order lag with the rate limit.
+template <class Model>
+class DriveChain {
+ public:
+  /// Scalar type (float or double).
+  using S = typename Model::Scalar;
+  /// The model's native command.
+  using Command = typename Model::Command;
+  /// Number of command channels.
+  static constexpr int N = Command::channels;
+
+  /// Start at rest in `initial`: the applied values and the delay queue
+  /// hold the model's stop command.
+  void reset(const PlantParams<Model>& p, const typename Model::State& initial) {
+    applied_ = p.truth.stop(initial).to_array();
+    queue_.clear();
+    for (int i = 0; i < p.delay_periods; ++i) queue_.push_back(p.truth.stop(initial));
+  }
+
+  /// The target of one control period for the controller's `cmd`: delayed,
+  /// saturated [channel units].
+  std::array<S, N> target(const PlantParams<Model>& p, const Command& cmd) {
+    Command c = cmd;
+    if (p.delay_periods > 0) {
+      queue_.push_back(cmd);
+      c = queue_.front();
+      queue_.pop_front();
+    }
+    std::array<S, N> t = c.to_array();
+    const std::array<S, N> lim = p.truth.channel_limits();
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = is_finite(t[i]) ? clamp(t[i], -lim[i], lim[i]) : S(0);
+    return t;
+  }
+
+  /// One substep of `h` [s] towards `target`: lag, then rate limit.
+  void substep(const PlantParams<Model>& p, const std::array<S, N>& target, S h) {
+    const std::array<S, N> rate = p.truth.rate_limits();
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      const S tau = p.tau[i];
+      const S a = tau > S(0) ? S(1) - std::exp(-h / tau) : S(1);
+      S du = (target[i] - applied_[i]) * a;
+      const S max_du = rate[i] * h;
+      du = clamp(du, -max_du, max_du);
+      applied_[i] += du;
+    }
+  }
+
+  /// The values applied now, per channel.
+  const std::array<S, N>& applied() const noexcept { return applied_; }
+
+ private:
+  std::array<S, N> applied_{};
+  std::deque<Command> queue_;
+};
+
+/// The sensors of a plant, shared by sim::Plant and the physics plant: step
+/// 6 of the list at the top of this file (pose jumps, then seeded Gaussian
+/// noise on the pose, the body twist and the wheel encoders).
+template <class S>
+class Sensors {
+ public:
+  /// Seed the noise.
+  void seed(std::uint64_t s) { rng_.seed(s); }
+
+  /// The measurement of a true `pose`, `twist`, `steering` angle and wheel
+  /// speeds at `time` [s] (noise on the wheels only when they are valid).
+  template <class Model>
+  Measurement<S> measure(const PlantParams<Model>& p, S time, const Pose2<S>& pose, const Twist2<S>& twist,
+                         S steering, const WheelObservation<S>& wheels) {
+    Pose2<S> m = pose;
+    for (const auto& j : p.jumps) {
+      if (time >= j.start && time < j.start + j.duration) {
+        m.x += j.offset.x;
+        m.y += j.offset.y;
+        m.theta += j.offset.theta;
+      }
+    }
+    m.x += gauss(p.pose_sigma_xy);
+    m.y += gauss(p.pose_sigma_xy);
+    m.theta = wrap_angle(m.theta + gauss(p.pose_sigma_theta));
+    Twist2<S> t = twist;
+    t.vx += gauss(p.twist_sigma_v);
+    t.vy += gauss(p.twist_sigma_v);
+    t.omega += gauss(p.twist_sigma_omega);
+    WheelObservation<S> wh = wheels;
+    if (wh.valid) {
+      wh.left += gauss(p.twist_sigma_v);
+      wh.right += gauss(p.twist_sigma_v);
+    }
+    return {m, t, steering, wh};
+  }
+
+ private:
+  S gauss(S sigma) {
+    if (!(sigma > S(0))) return S(0);
+    std::normal_distribution<double> d(0.0, static_cast<double>(sigma));
+    return static_cast<S>(d(rng_));
+  }
+  std::mt19937_64 rng_{};
+};
+
+}  // namespace plant_detail
+
 /// A simulated robot: model with true parameters, actuators, sensors.
 template <class Model>
 class Plant {
@@ -157,9 +279,8 @@ class Plant {
     p.params_ = std::move(params);
     p.dt_ = dt;
     p.x_ = initial;
-    p.rng_.seed(p.params_.seed);
-    p.applied_ = p.params_.truth.stop(initial).to_array();
-    for (int i = 0; i < p.params_.delay_periods; ++i) p.queue_.push_back(p.params_.truth.stop(initial));
+    p.sensors_.seed(p.params_.seed);
+    p.drive_.reset(p.params_, initial);
     p.measure();
     return p;
   }
@@ -168,34 +289,13 @@ class Plant {
 
   /// Advance one control period with `cmd` (the controller's output).
   void step(const Command& cmd) {
-    // 1. delay
-    Command c = cmd;
-    if (params_.delay_periods > 0) {
-      queue_.push_back(cmd);
-      c = queue_.front();
-      queue_.pop_front();
-    }
-    // 2. saturation per channel
-    std::array<S, N> target = c.to_array();
-    const std::array<S, N> lim = params_.truth.channel_limits();
-    const std::array<S, N> rate = params_.truth.rate_limits();
-    for (std::size_t i = 0; i < target.size(); ++i) {
-      target[i] = is_finite(target[i]) ? clamp(target[i], -lim[i], lim[i]) : S(0);
-    }
+    const std::array<S, N> target = drive_.target(params_, cmd);  // 1. delay, 2. saturation
     const S h = dt_ / to_scalar<S>(params_.substeps);
     for (int k = 0; k < params_.substeps; ++k) {
-      // 3. lag and rate limit
-      for (std::size_t i = 0; i < target.size(); ++i) {
-        const S tau = params_.tau[i];
-        const S a = tau > S(0) ? S(1) - std::exp(-h / tau) : S(1);
-        S du = (target[i] - applied_[i]) * a;
-        const S max_du = rate[i] * h;
-        du = clamp(du, -max_du, max_du);
-        applied_[i] += du;
-      }
+      drive_.substep(params_, target, h);  // 3. lag and rate limit
       // 4./5. integrate the true model (with slip for SkidSteer)
       const Model m = effective_model();
-      const Command u = Command::from_array(applied_);
+      const Command u = Command::from_array(drive_.applied());
       last_twist_ = m.body_twist(x_, u);
       x_ = m.integrate(x_, u, h);
     }
@@ -211,7 +311,7 @@ class Plant {
   /// What the sensors report.
   const Measurement<S>& measured() const noexcept { return meas_; }
   /// The actuator values applied in the last substep (after delay, lag, limits).
-  Command applied() const noexcept { return Command::from_array(applied_); }
+  Command applied() const noexcept { return Command::from_array(drive_.applied()); }
   /// Simulated time [s].
   S time() const noexcept { return time_; }
   /// Control period [s].
@@ -222,15 +322,7 @@ class Plant {
   const Model& truth() const { return current_truth(); }
 
   /// An observation for a controller from the current measurement.
-  Observation<S> observe() const noexcept {
-    Observation<S> o;
-    o.pose = meas_.pose;
-    o.twist = meas_.twist;
-    o.steering = meas_.steering;
-    o.dt = dt_;
-    o.wheels = meas_.wheels;
-    return o;
-  }
+  Observation<S> observe() const noexcept { return observation_of(meas_, dt_); }
 
  private:
   const Model& current_truth() const {
@@ -256,49 +348,28 @@ class Plant {
     return truth;
   }
 
-  S gauss(S sigma) {
-    if (!(sigma > S(0))) return S(0);
-    std::normal_distribution<double> d(0.0, static_cast<double>(sigma));
-    return static_cast<S>(d(rng_));
-  }
-
   void measure() {
-    Pose2<S> p = x_.pose;
-    for (const auto& j : params_.jumps) {
-      if (time_ >= j.start && time_ < j.start + j.duration) {
-        p.x += j.offset.x;
-        p.y += j.offset.y;
-        p.theta += j.offset.theta;
-      }
-    }
-    p.x += gauss(params_.pose_sigma_xy);
-    p.y += gauss(params_.pose_sigma_xy);
-    p.theta = wrap_angle(p.theta + gauss(params_.pose_sigma_theta));
-    Twist2<S> t = last_twist_;
-    t.vx += gauss(params_.twist_sigma_v);
-    t.vy += gauss(params_.twist_sigma_v);
-    t.omega += gauss(params_.twist_sigma_omega);
-    WheelObservation<S> wh{};
     // Wheel / tread encoders report the actuator state (with velocity noise).
+    WheelObservation<S> wh{};
+    const auto& a = drive_.applied();
     if constexpr (std::is_same<Command, TreadSpeeds<S>>::value) {
-      wh = {true, applied_[0] + gauss(params_.twist_sigma_v), applied_[1] + gauss(params_.twist_sigma_v)};
+      wh = {true, a[0], a[1]};
     } else if constexpr (std::is_same<Model, Unicycle<S>>::value) {
-      const auto w = params_.truth.to_wheels(Command::from_array(applied_));
-      wh = {true, w.left + gauss(params_.twist_sigma_v), w.right + gauss(params_.twist_sigma_v)};
+      const auto w = params_.truth.to_wheels(Command::from_array(a));
+      wh = {true, w.left, w.right};
     }
-    meas_ = {p, t, steering_of(x_), wh};
+    meas_ = sensors_.measure(params_, time_, x_.pose, last_twist_, steering_of(x_), wh);
   }
 
   PlantParams<Model> params_{};
   S dt_{S(0.02)};
   State x_{};
-  std::array<S, N> applied_{};
-  std::deque<Command> queue_;
+  plant_detail::DriveChain<Model> drive_;
   Twist2<S> last_twist_{};
   Measurement<S> meas_{};
   S time_{0};
   long steps_{0};
-  std::mt19937_64 rng_{};
+  plant_detail::Sensors<S> sensors_;
 };
 
 }  // namespace sim

@@ -166,14 +166,16 @@ struct RunConfig {
 
 /// Drive `controller` on `plant` along the sub-paths of `route` until the
 /// goal of the last one, a timeout, a stall, a failed step or a non-finite
-/// command (reported, never continued).
-template <class Controller, class Model>
-RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
-                                      const std::vector<Polyline<typename Model::Scalar>>& route,
-                                      const RunConfig<typename Model::Scalar>& cfg) {
-  using S = typename Model::Scalar;
+/// command (reported, never continued). `PlantT` is sim::Plant or any type
+/// with its interface (S, Command, observe(), true_state(), true_twist(),
+/// step(), time(), dt()): the physics plant of sim/mujoco_plant.hpp.
+template <class Controller, class PlantT>
+RunResult<typename PlantT::S> run(const Controller& controller, PlantT& plant,
+                                  const std::vector<Polyline<typename PlantT::S>>& route,
+                                  const RunConfig<typename PlantT::S>& cfg) {
+  using S = typename PlantT::S;
   /// The model's native command.
-  using Command = typename Model::Command;
+  using Command = typename PlantT::Command;
   RunResult<S> res;
   for (const char* n : Command::names()) res.channel_names.push_back(n);
   Metrics<S>& m = res.metrics;
@@ -342,11 +344,10 @@ RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>
 }
 
 /// Convenience overload for a single path.
-template <class Controller, class Model>
-RunResult<typename Model::Scalar> run(const Controller& controller, Plant<Model>& plant,
-                                      const Polyline<typename Model::Scalar>& path,
-                                      const RunConfig<typename Model::Scalar>& cfg) {
-  return run(controller, plant, std::vector<Polyline<typename Model::Scalar>>{path}, cfg);
+template <class Controller, class PlantT>
+RunResult<typename PlantT::S> run(const Controller& controller, PlantT& plant, const Polyline<typename PlantT::S>& path,
+                                  const RunConfig<typename PlantT::S>& cfg) {
+  return run(controller, plant, std::vector<Polyline<typename PlantT::S>>{path}, cfg);
 }
 
 }  // namespace sim

@@ -8,6 +8,7 @@
 #include "pathctl/sim/any_controller.hpp"
 #include "pathctl/sim/calibration.hpp"
 #include "pathctl/sim/comparison.hpp"
+#include "pathctl/sim/parallel.hpp"
 #include "pathctl/sim/plant.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/scenarios.hpp"

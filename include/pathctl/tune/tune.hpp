@@ -49,6 +49,7 @@
 #include <utility>
 #include <vector>
 
+#include "pathctl/sim/parallel.hpp"
 #include "pathctl/sim/runner.hpp"
 #include "pathctl/sim/scenarios.hpp"
 #include "pathctl/tune/law.hpp"
@@ -153,33 +154,6 @@ RunFigures run_case(const Law<Model>& law, const std::vector<double>& x, const C
   return f;
 }
 
-namespace detail {
-
-inline unsigned thread_count(unsigned wanted, std::size_t jobs) {
-  unsigned n = wanted != 0 ? wanted : std::max(1u, std::thread::hardware_concurrency());
-  return unsigned(std::max<std::size_t>(1, std::min<std::size_t>(n, jobs)));
-}
-
-// Runs job(i) for i in [0, n) on `threads` threads (static interleaved split:
-// the results do not depend on the thread count).
-template <class Job>
-void parallel_for(std::size_t n, unsigned threads, Job&& job) {
-  const unsigned t = thread_count(threads, n);
-  if (t <= 1) {
-    for (std::size_t i = 0; i < n; ++i) job(i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(t);
-  for (unsigned k = 0; k < t; ++k) {
-    pool.emplace_back([&job, k, t, n] {
-      for (std::size_t i = k; i < n; i += t) job(i);
-    });
-  }
-  for (auto& th : pool) th.join();
-}
-
-}  // namespace detail
 
 /// `law` with gains `x` through every case (in parallel), scored by `obj`.
 template <class Model>
@@ -187,7 +161,7 @@ Evaluation evaluate(const Law<Model>& law, const std::vector<double>& x, const s
                     const Objective& obj, unsigned threads = 0) {
   Evaluation e;
   e.detail.resize(cases.size());
-  detail::parallel_for(cases.size(), threads, [&](std::size_t i) { e.detail[i] = run_case(law, x, cases[i], obj); });
+  sim::parallel_for(cases.size(), threads, [&](std::size_t i) { e.detail[i] = run_case(law, x, cases[i], obj); });
   e.runs = int(cases.size());
   double worst = 0;
   for (const auto& f : e.detail) {
