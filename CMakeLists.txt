@@ -60,6 +60,27 @@ else()
                   "pathctl_tune are skipped; install the Debian package libnlopt-cxx-dev")
 endif()
 
+# The physics plant (include/pathctl/sim/mujoco_plant.hpp, issue 16): a
+# component of its own, pathctl::mujoco, because it needs MuJoCo (Debian
+# libmujoco-dev); the vehicle files of share/mujoco/ are found through
+# PATHCTL_MUJOCO_VEHICLE_DIR (the source tree here, share/pathctl/mujoco
+# once installed). Skipped, with a message, when MuJoCo is not installed.
+find_package(mujoco CONFIG QUIET)
+if(mujoco_FOUND)
+  include(cmake/mujoco_fixup.cmake)
+  add_library(pathctl_mujoco INTERFACE)
+  add_library(pathctl::mujoco ALIAS pathctl_mujoco)
+  set_target_properties(pathctl_mujoco PROPERTIES EXPORT_NAME mujoco)
+  target_link_libraries(pathctl_mujoco INTERFACE pathctl mujoco::mujoco)
+  target_compile_definitions(pathctl_mujoco INTERFACE
+    "PATHCTL_MUJOCO_VEHICLE_DIR=\"$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/share/mujoco>$<INSTALL_INTERFACE:$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/pathctl/mujoco>\"")
+  set(PATHCTL_HAVE_MUJOCO ON)
+else()
+  set(PATHCTL_HAVE_MUJOCO OFF)
+  message(WARNING "pathctl: MuJoCo not found: the physics plant (pathctl::mujoco), its tests, benchmark and "
+                  "pathctl_physics are skipped; install the Debian package libmujoco-dev")
+endif()
+
 # Installation (PATHCTL_INSTALL): headers, the exported target
 # and the package configuration. Header-only, so the package is architecture
 # independent and lives under share/.
@@ -71,6 +92,12 @@ if(PATHCTL_INSTALL)
   if(PATHCTL_HAVE_TUNE)
     install(TARGETS pathctl_tuner EXPORT pathctlTuneTargets)
     install(EXPORT pathctlTuneTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
+  endif()
+  if(PATHCTL_HAVE_MUJOCO)
+    install(TARGETS pathctl_mujoco EXPORT pathctlMujocoTargets)
+    install(EXPORT pathctlMujocoTargets NAMESPACE pathctl:: DESTINATION ${PATHCTL_CMAKE_DIR})
+    install(FILES cmake/mujoco_fixup.cmake DESTINATION ${PATHCTL_CMAKE_DIR})
+    install(DIRECTORY share/mujoco/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pathctl/mujoco FILES_MATCHING PATTERN "*.xml")
   endif()
   configure_package_config_file(cmake/pathctlConfig.cmake.in
     ${PROJECT_BINARY_DIR}/pathctlConfig.cmake

@@ -15,3 +15,8 @@ pathctl_add_bench(pathctl_bench_car bench_car.cpp)
 pathctl_add_bench(pathctl_bench_generic bench_generic.cpp)
 pathctl_add_bench(pathctl_bench_plan bench_plan.cpp)
 pathctl_add_bench(pathctl_bench_estimate bench_estimate.cpp)
+# The physics plant (needs MuJoCo): simulated seconds per wall second.
+if(PATHCTL_HAVE_MUJOCO)
+  pathctl_add_bench(pathctl_bench_mujoco bench_mujoco.cpp)
+  target_link_libraries(pathctl_bench_mujoco PRIVATE pathctl::mujoco)
+endif()

@@ -8,6 +8,8 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev doxygen)
 # The tuner component (pathctl::tune): NLopt.
 packages+=(libnlopt-cxx-dev)
+# The physics plant component (pathctl::mujoco): MuJoCo.
+packages+=(libmujoco-dev)
 # The Python bindings: pybind11 and Debian's python3 with numpy; pytest and
 # matplotlib for their tests and examples.
 packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)

@@ -23,6 +23,12 @@ if(PATHCTL_HAVE_TUNE)
   target_link_libraries(pathctl_tune PRIVATE pathctl::tune)
 endif()
 
+# The thesis's experiments on the physics plant (needs MuJoCo).
+if(PATHCTL_HAVE_MUJOCO)
+  pathctl_add_example(pathctl_physics physics.cpp)
+  target_link_libraries(pathctl_physics PRIVATE pathctl::mujoco)
+endif()
+
 pathctl_add_example(pathctl_chapter3 chapter3.cpp)
 pathctl_add_example(pathctl_person_follow person_follow.cpp)
 pathctl_add_example(pathctl_chapter5 chapter5.cpp)

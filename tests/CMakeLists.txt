@@ -31,6 +31,9 @@ file(GLOB_RECURSE PATHCTL_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
 if(NOT PATHCTL_HAVE_TUNE)
   list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/tune/tune.hpp$")  # needs NLopt (warned above)
 endif()
+if(NOT PATHCTL_HAVE_MUJOCO)
+  list(FILTER PATHCTL_PUBLIC_HEADERS EXCLUDE REGEX "^pathctl/sim/mujoco_plant.hpp$")  # needs MuJoCo (warned above)
+endif()
 # PATHCTL_HEADER_CHECK_EACH=OFF keeps instantiate.cpp (every template for
 # float and double) and drops the one-TU-per-header check: the clang pass
 # of tests/run_all.sh sets it, because clang uses the same libstdc++ here,
@@ -48,7 +51,7 @@ foreach(h IN LISTS PATHCTL_PUBLIC_HEADERS)
 endforeach()
 add_library(pathctl_header_check OBJECT ${_header_tus} instantiate.cpp)
 target_link_libraries(pathctl_header_check PRIVATE pathctl::pathctl pathctl_warnings
-  $<$<BOOL:${PATHCTL_HAVE_TUNE}>:pathctl::tune>)
+  $<$<BOOL:${PATHCTL_HAVE_TUNE}>:pathctl::tune> $<$<BOOL:${PATHCTL_HAVE_MUJOCO}>:pathctl::mujoco>)
 # A compile check only (nothing runs): -O0 saves most of its compile time.
 target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti -O0)
 
@@ -138,6 +141,12 @@ if(PATHCTL_HAVE_TUNE)
   pathctl_add_test(test_tune tune/test_tune.cpp)
   target_link_libraries(test_tune PRIVATE pathctl::tune)
   set_tests_properties(test_tune PROPERTIES COST 100)  # a long run under the sanitizers: start it early
+endif()
+# The physics plant (issue 16): only with MuJoCo (the top-level
+# CMakeLists.txt warns when it is missing).
+if(PATHCTL_HAVE_MUJOCO)
+  pathctl_add_test(test_mujoco sim/test_mujoco.cpp)
+  target_link_libraries(test_mujoco PRIVATE pathctl::mujoco)
 endif()
 # The longest runs start first (ctest -j: a fresh build tree has no timings).
 set_tests_properties(test_battery test_conformance test_icr_fit PROPERTIES COST 100)

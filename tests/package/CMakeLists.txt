@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(pathctl_consumer LANGUAGES CXX)
 
-find_package(pathctl 0.1 CONFIG REQUIRED OPTIONAL_COMPONENTS tune)
+find_package(pathctl 0.1 CONFIG REQUIRED OPTIONAL_COMPONENTS tune mujoco)
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE pathctl::pathctl)
@@ -18,4 +18,14 @@ if(pathctl_tune_FOUND)
 else()
   message(WARNING "pathctl consumer: the tune component was not found (NLopt, Debian libnlopt-cxx-dev): "
                   "consumer_tune is skipped")
+endif()
+
+# The physics plant component, when the package has it (MuJoCo installed).
+if(pathctl_mujoco_FOUND)
+  add_executable(consumer_mujoco mujoco_main.cpp)
+  target_link_libraries(consumer_mujoco PRIVATE pathctl::mujoco)
+  target_compile_options(consumer_mujoco PRIVATE -Wall -Wextra -Werror)
+else()
+  message(WARNING "pathctl consumer: the mujoco component was not found (MuJoCo, Debian libmujoco-dev): "
+                  "consumer_mujoco is skipped")
 endif()

@@ -20,6 +20,9 @@ run(${WORK_DIR}/build/consumer)
 if(EXISTS ${WORK_DIR}/build/consumer_tune)
   run(${WORK_DIR}/build/consumer_tune)
 endif()
+if(EXISTS ${WORK_DIR}/build/consumer_mujoco)
+  run(${WORK_DIR}/build/consumer_mujoco)
+endif()
 # The Python package, when it was built: installed under the prefix in the
 # interpreter's site-packages layout, imported from there (not from the
 # build tree) and driven through one closed-loop run.

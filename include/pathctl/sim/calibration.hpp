@@ -63,11 +63,50 @@ std::vector<ManoeuvreStep<S>> straight_manoeuvre(S v_max, S minutes = S(2)) {
   return {{minutes * S(30), S(0.5) * v_max, S(0)}, {minutes * S(30), v_max, S(0)}};
 }
 
+/// A drive for testing a fitted model on data it was not fitted to: seven
+/// pieces of 6-8 s at 40-120 % of `v_max` [m/s] on curvatures (0.1 to 1.2
+/// 1/m, both ways, and a straight) that the calibration manoeuvre does not
+/// use; 52 s in all.
+template <class S>
+std::vector<ManoeuvreStep<S>> held_out_manoeuvre(S v_max) {
+  const S k = v_max / S(1.5);
+  return {{S(8), S(0.8) * k, S(0.3)},  {S(8), S(0.53) * k, S(-0.7)}, {S(6), S(1.2) * k, S(0.1)},
+          {S(8), S(0.67) * k, S(-0.25)}, {S(8), S(0.4) * k, S(1.2)},  {S(6), S(0.93) * k, S(0)},
+          {S(8), S(0.73) * k, S(0.5)}};
+}
+
+/// How well `model` predicts a log it was not fitted to: the mean distance
+/// [m] between the logged pose and the pose re-integrated from the logged
+/// tread speeds over `window` [s], for windows started every window / 2.
+/// 0 when the log is shorter than one window.
+template <class S>
+S reintegration_drift(const SkidSteer<S>& model, const std::vector<IcrLogSample<S>>& log, S window = S(10)) {
+  double sum = 0;
+  int n = 0;
+  std::size_t i0 = 0;
+  while (i0 < log.size()) {
+    std::size_t i1 = i0;
+    while (i1 + 1 < log.size() && log[i1].t - log[i0].t < window) ++i1;
+    if (log[i1].t - log[i0].t < window) break;
+    typename SkidSteer<S>::State x{log[i0].pose};
+    for (std::size_t i = i0; i < i1; ++i) {
+      x = model.integrate(x, TreadSpeeds<S>{log[i].v_left, log[i].v_right}, log[i + 1].t - log[i].t);
+    }
+    sum += std::hypot(double(x.pose.x - log[i1].pose.x), double(x.pose.y - log[i1].pose.y));
+    ++n;
+    std::size_t next = i0;
+    while (next < log.size() && log[next].t - log[i0].t < window / S(2)) ++next;
+    i0 = next;
+  }
+  return n > 0 ? static_cast<S>(sum / n) : S(0);
+}
+
 /// Drive `program` on `plant` with tread speeds from the nominal model
 /// `commander` (what the robot believes) and record the log: measured tread
-/// speeds and measured pose at every control period.
-template <class S>
-std::vector<IcrLogSample<S>> record_calibration_log(Plant<SkidSteer<S>>& plant, const SkidSteer<S>& commander,
+/// speeds and measured pose at every control period. `PlantT`: a
+/// skid-steer sim::Plant or physics plant (sim/mujoco_plant.hpp).
+template <class PlantT, class S = typename PlantT::S>
+std::vector<IcrLogSample<S>> record_calibration_log(PlantT& plant, const SkidSteer<S>& commander,
                                                    const std::vector<ManoeuvreStep<S>>& program) {
   std::vector<IcrLogSample<S>> log;
   const S dt = plant.dt();
