@@ -126,6 +126,18 @@ endif()
 if(PATHCTL_BUILD_TESTS OR PATHCTL_BUILD_BENCHMARKS OR PATHCTL_BUILD_EXAMPLES)
   include(cmake/pathctl_warnings.cmake)
 endif()
+# The optimisation flag of the benchmarks and of the tools that no test runs
+# (pathctl_tune, pathctl_tune_skid, pathctl_adversarial, pathctl_physics):
+# empty, the build type's (Release: -O3). The test command only compiles
+# them and sets -O1 (tests/run_all.sh), which halves their compile time.
+set(PATHCTL_TOOLS_OPTIMIZE "" CACHE STRING "Optimisation flag of the benchmarks and untested tools (empty: the build type's)")
+function(pathctl_tool_optimize target)
+  if(PATHCTL_TOOLS_OPTIMIZE)
+    target_compile_options(${target} PRIVATE ${PATHCTL_TOOLS_OPTIMIZE})
+    # The programs say so when they run (bench/build_note.hpp, examples/build_note.hpp).
+    target_compile_definitions(${target} PRIVATE "PATHCTL_TOOLS_OPTIMIZE_FLAG=\"${PATHCTL_TOOLS_OPTIMIZE}\"")
+  endif()
+endfunction()
 # The Python bindings (issue 21): pybind11 (Debian pybind11-dev) for the
 # interpreter PATHCTL_PYTHON, Debian's python3 by default (its numpy,
 # pytest and matplotlib are Debian packages too). Skipped, with a message,

@@ -6,6 +6,7 @@ find_package(benchmark REQUIRED)
 function(pathctl_add_bench name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE pathctl::pathctl pathctl_warnings benchmark::benchmark_main)
+  pathctl_tool_optimize(${name})
 endfunction()
 
 pathctl_add_bench(pathctl_bench bench_core.cpp)

@@ -4,6 +4,8 @@
 // nominal model.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include "baseline.hpp"
 #include "pathctl/pathctl.hpp"
 

@@ -3,6 +3,8 @@
 // size, one pure pursuit step per model.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include <cmath>
 
 #include "baseline.hpp"

@@ -5,6 +5,8 @@
 // IRLS, Eigen's LM), and the online IcrEkf over the same log.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include "baseline.hpp"
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"

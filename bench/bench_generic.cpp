@@ -4,6 +4,8 @@
 // samples, 4 m rollouts every 0.1 m) among 2000 obstacle points.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include <cmath>
 
 #include "baseline.hpp"

@@ -7,6 +7,8 @@
 //   build/<dir>/bench/pathctl_bench_mujoco
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/mujoco_plant.hpp"
 #include "pathctl/sim/sim.hpp"

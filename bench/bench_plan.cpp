@@ -5,6 +5,8 @@
 // step; kinematic A* on a 30 m grid and its clearance map.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include <cmath>
 
 #include "baseline.hpp"

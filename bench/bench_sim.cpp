@@ -4,6 +4,8 @@
 // full closed-loop control period (controller + plant).
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
 

@@ -4,6 +4,8 @@
 // reference lemniscate on the nominal model, and IcrEkf predict + update.
 #include <benchmark/benchmark.h>
 
+#include "build_note.hpp"
+
 #include "baseline.hpp"
 #include "pathctl/pathctl.hpp"
 

@@ -17,22 +17,26 @@ endif()
 pathctl_add_example(pathctl_compare compare.cpp)
 
 pathctl_add_example(pathctl_tune_skid tune_skid.cpp)
+pathctl_tool_optimize(pathctl_tune_skid)
 # The tuner applied the same way to every skid-steer law (needs NLopt).
 if(PATHCTL_HAVE_TUNE)
   pathctl_add_example(pathctl_tune tune.cpp)
   target_link_libraries(pathctl_tune PRIVATE pathctl::tune)
+  pathctl_tool_optimize(pathctl_tune)
 endif()
 
 # The thesis's experiments on the physics plant (needs MuJoCo).
 if(PATHCTL_HAVE_MUJOCO)
   pathctl_add_example(pathctl_physics physics.cpp)
   target_link_libraries(pathctl_physics PRIVATE pathctl::mujoco)
+  pathctl_tool_optimize(pathctl_physics)
 endif()
 
 pathctl_add_example(pathctl_chapter3 chapter3.cpp)
 pathctl_add_example(pathctl_person_follow person_follow.cpp)
 pathctl_add_example(pathctl_chapter5 chapter5.cpp)
 pathctl_add_example(pathctl_adversarial adversarial.cpp)
+pathctl_tool_optimize(pathctl_adversarial)
 
 pathctl_add_example(pathctl_icr_calibrate icr_calibrate.cpp)
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "build_note.hpp"
 #include "controllers.hpp"
 #include "pathctl/sim/adversarial.hpp"
 
@@ -64,6 +65,7 @@ void table(const char* title, const Model& robot, const Footprint<double>& fp,
 }  // namespace
 
 int main(int argc, char** argv) {
+  pathctl_examples::print_build_note();
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

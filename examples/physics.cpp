@@ -9,8 +9,9 @@
 //   2. the chapter 4 comparison (the skid-steer registry: HBZ, HBZ as
 //      printed, SLPINL, PBR, PurePursuit) on the Summit XL class on grass
 //      and gravel and the RMP 440 class (up to the "commanded faster than
-//      feasible" 6 m/s), each law told (a) the preset ICR parameters and (b)
-//      those identified on that terrain;
+//      feasible" 6 m/s and its 8 m/s limit), each law told (a) the preset
+//      ICR parameters and (b) those identified on that terrain; and a run
+//      whose route crosses from grass to ice and back on every lap;
 //   3. the chapter 6 U-curve on the physics car and the chapter 5 obstacle
 //      oval on the physics Summit XL.
 //
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "build_note.hpp"
 #include "comparison_cli.hpp"
 #include "controllers.hpp"
 #include "pathctl/sim/calibration.hpp"
@@ -118,6 +120,7 @@ std::vector<sim::ControllerEntry<SkidSteer<S>>> obstacle_controllers() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pathctl_examples::print_build_note();
   Options opt;
   opt.out = "physics";
   if (const int rc = parse_comparison_options(argc, argv, opt); rc >= 0) return rc;
@@ -186,11 +189,19 @@ int main(int argc, char** argv) {
       skid_steer_controllers(), summit, summit_q, "summit_xl", ground_of(sim::Terrain::gravel()));
   add(cmp, opt, ident_label(1, "physics_reference_gravel_identified"), told(sc::reference<S>(), fitted(1, I::gravel())),
       skid_steer_controllers(), summit, summit_q, "summit_xl", ground_of(sim::Terrain::gravel()));
-  const std::vector<double> rmp = {1.0, 2.0, 3.0, 3.5, 6.0}, rmp_q = {2.0, 6.0};
+  const std::vector<double> rmp = {1.0, 2.0, 3.0, 3.5, 6.0, 8.0}, rmp_q = {2.0, 6.0};
   add(cmp, opt, "physics_rmp440_oval_preset", sc::rmp440<S>(false), skid_steer_controllers(), rmp, rmp_q, "rmp440",
       ground_of(sim::Terrain::grass()));
   add(cmp, opt, ident_label(4, "physics_rmp440_oval_identified"), told(sc::rmp440<S>(false), fitted(4, I::rmp440())),
       skid_steer_controllers(), rmp, rmp_q, "rmp440", ground_of(sim::Terrain::grass()));
+
+  // A terrain change along the route in one run: the reference lemniscate
+  // with its right lobe (x > 0) on ice, each lap grass -> ice -> grass; the
+  // laws told the grass preset.
+  sim::Ground to_ice = ground_of(sim::Terrain::grass());
+  to_ice.strips.push_back({0.0, sim::Terrain::ice()});
+  add(cmp, opt, "physics_grass_to_ice", sc::reference<S>(), skid_steer_controllers(), {0.5, 1.0, 1.5}, {1.0},
+      "summit_xl", to_ice);
 
   // 3. The chapter 6 U-curve on the physics car (vinyl: the lab floor) and
   // the chapter 5 obstacle oval on the physics Summit XL on grass.

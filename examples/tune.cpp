@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "build_note.hpp"
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
 #include "pathctl/tune/laws.hpp"
@@ -183,6 +184,7 @@ bool tune_robot(const Robot<Model>& rb, const std::vector<tune::Law<Model>>& law
 }  // namespace
 
 int main(int argc, char** argv) {
+  pathctl_examples::print_build_note();
   tune::Options opt;
   opt.max_evaluations = 150;
   std::string which = "all";

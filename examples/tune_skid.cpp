@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "build_note.hpp"
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
 #include "pathctl/tune/law.hpp"
@@ -49,6 +50,7 @@ struct Best {
 }  // namespace
 
 int main() {
+  pathctl_examples::print_build_note();
   const auto sc = scenario();
   const std::vector<double> speeds = {0.5, 1.0, 1.5, 2.0, 2.5};
   const std::vector<double> grid = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};

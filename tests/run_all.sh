@@ -24,8 +24,11 @@ root="${PATHCTL_BUILD_ROOT:-build}"
 jobs="$(nproc)"
 
 echo "== g++ Release =="
-# The Python module at -O1: half its -O3 compile time (python/CMakeLists.txt).
-cmake -S . -B "$root/gcc-release" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DPATHCTL_PYTHON_OPTIMIZE=-O1
+# The Python module, the benchmarks and the tools that no test runs at -O1:
+# half their -O3 compile time (python/CMakeLists.txt, CMakeLists.txt; the
+# benchmarks and tools say so when run: rebuild them for figures).
+cmake -S . -B "$root/gcc-release" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ -DPATHCTL_PYTHON_OPTIMIZE=-O1 \
+  -DPATHCTL_TOOLS_OPTIMIZE=-O1
 cmake --build "$root/gcc-release" -j "$jobs"
 ctest --test-dir "$root/gcc-release" --output-on-failure -j "$jobs"
 

@@ -102,6 +102,35 @@ TEST_CASE("Every vehicle loads, stands still at rest and drives straight", "[muj
   SECTION("car") { check(make(presets::gloin<Bicycle<S>>(), "car"), SteerCommand<S>{0.8, 0.0}, 0.8); }
 }
 
+TEST_CASE("A payload adds mass to the base", "[mujoco]") {
+  // 30 kg on the Summit XL class (50 kg): the model's total mass is 80 kg,
+  // it still reaches its commanded speed and holds braked on a 0.2 rad
+  // grass slope (the servos' 25 N m per wheel hold 4 times the load).
+  auto total_mass = [](const mjModel* m) {
+    double sum = 0;
+    for (int b = 1; b < m->nbody; ++b) sum += m->body_mass[b];
+    return sum;
+  };
+  sim::MujocoParams<SkidSteer<S>> mp;
+  mp.drive.truth = presets::summit_xl(IcrParams<S>::grass());
+  mp.vehicle = sim::vehicle_file("summit_xl");
+  auto bare = sim::MujocoPlant<SkidSteer<S>>::create(mp, {}, 0.02);
+  REQUIRE(bare.ok());
+  mp.payload = 30;
+  auto loaded = sim::MujocoPlant<SkidSteer<S>>::create(mp, {}, 0.02);
+  REQUIRE(loaded.ok());
+  CHECK(total_mass(bare->mj_model()) == Approx(50.0));
+  CHECK(total_mass(loaded->mj_model()) == Approx(80.0));
+  for (int k = 0; k < 200; ++k) loaded->step(TreadSpeeds<S>{1.5, 1.5});
+  CHECK(loaded->true_twist().vx == Approx(1.5).epsilon(0.03));
+  mp.ground.slope = 0.2;
+  auto slope = sim::MujocoPlant<SkidSteer<S>>::create(mp, {}, 0.02);
+  REQUIRE(slope.ok());
+  const double x0 = slope->true_state().pose.x;
+  for (int k = 0; k < 150; ++k) slope->step(TreadSpeeds<S>{});
+  CHECK(std::abs(slope->true_state().pose.x - x0) < 0.01);
+}
+
 TEST_CASE("The physics plant in float", "[mujoco][float]") {
   sim::MujocoParams<SkidSteer<float>> mp;
   mp.drive.truth = presets::summit_xl(IcrParams<float>::grass());
