@@ -5,7 +5,7 @@
 # examples/run_demo.sh; safe to run repeatedly.
 set -euo pipefail
 
-packages=(cmake g++ make libeigen3-dev catch2 libbenchmark-dev doxygen)
+packages=(cmake g++ make ninja-build libeigen3-dev catch2 libbenchmark-dev doxygen)
 # The tuner component (pathctl::tune): NLopt.
 packages+=(libnlopt-cxx-dev)
 # The physics plant component (pathctl::mujoco): MuJoCo.
