@@ -23,6 +23,15 @@ if(PATHCTL_HAVE_TUNE)
   pathctl_add_example(pathctl_tune tune.cpp)
   target_link_libraries(pathctl_tune PRIVATE pathctl::tune)
   pathctl_tool_optimize(pathctl_tune)
+  if(PATHCTL_BUILD_TESTS)
+    # The tuned gains that the comparison tables use (examples/controllers.hpp,
+    # tuned_gains) are what the tool finds: every law of the small robots,
+    # and two laws of each skid-steered robot (the whole skid-steer tuning
+    # takes minutes; `pathctl_tune --check` checks all of it).
+    add_test(NAME tune_gains_pinned COMMAND pathctl_tune --robot gloin,bisteer,omni,unicycle --check)
+    add_test(NAME tune_gains_pinned_skid COMMAND pathctl_tune --robot skid --laws pure_pursuit,slpinl --check)
+    set_tests_properties(tune_gains_pinned tune_gains_pinned_skid PROPERTIES COST 50)
+  endif()
 endif()
 
 # The thesis's experiments on the physics plant (needs MuJoCo).

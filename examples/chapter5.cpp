@@ -6,7 +6,9 @@
 //   - the proposed system: LocalPlanner (5 Hz) + Hbz (PlannedFollower),
 //   - the dynamic window approach (Dwa) with its defaults and with a tuning
 //     that passes the boxes,
-//   - the potential field (PotentialField).
+//   - the potential field (PotentialField),
+//   - each of the three with the gains pathctl_tune found for it on other
+//     courses (pathctl_tune --robot obstacles; docs/planning.md).
 // Prints laps completed, collisions, stops (steps the controller reported
 // blocked), mean speed, minimum clearance and why the run ended, and a
 // table of the local planner's search orders on the oval without boxes;
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers.hpp"
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/sim.hpp"
 
@@ -80,6 +83,12 @@ int main(int argc, char** argv) {
     pp.footprint = sc.footprint;
     pp.speed = 2.5;
     lines.push_back(drive("PotentialField", PotentialField<SkidSteer<S>>(sc.nominal, pp), sc));
+  }
+  // The same three systems with the gains the tuner found for them on two
+  // other courses with boxes (examples/controllers.hpp, tuned_gains).
+  for (const auto& k : pathctl_examples::obstacle_laws()) {
+    const std::vector<double> x = pathctl_examples::tuned_gains("obstacles", k.key);
+    if (x.size() == k.law.gains.size()) lines.push_back(drive(k.display + ", tuned", k.law.make(sc, 2.5, x), sc));
   }
 
   std::printf("pathctl chapter 5: oval %.2f m (3 laps), three 0.5 m boxes, desired speed 2.5 m/s, Summit XL plant\n\n",

@@ -7,6 +7,7 @@
 //
 // --quick runs fewer speeds; --only keeps experiments whose name contains
 // the substring (repeatable). Without options the full default comparison runs.
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ void add(sim::Comparison& cmp, const Options& opt, sim::Scenario<Model> sc,
 int main(int argc, char** argv) {
   Options opt;
   if (const int rc = parse_comparison_options(argc, argv, opt); rc >= 0) return rc;
+  const auto t0 = std::chrono::steady_clock::now();
   namespace sc = sim::scenarios;
   namespace rb = sim::robots;
   using I = IcrParams<double>;
@@ -98,12 +100,29 @@ int main(int argc, char** argv) {
   add(cmp, opt, sc::u_curve(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::lemniscate(bis, rb::gloin_footprint<double>(false), 1), bi_steer_controllers(), car, car_q);
   add(cmp, opt, sc::sine(bis, rb::gloin_footprint<double>(false)), bi_steer_controllers(), car, car_q);
+  // The bi-steer laws with the gains the tuner found for the bi-steer Gloin.
+  add(cmp, opt, sc::u_curve(bis, rb::gloin_footprint<double>(false)), bi_steer_tuned_controllers(), car, car_q,
+      "u_curve_bisteer_tuned");
+  add(cmp, opt, sc::lemniscate(bis, rb::gloin_footprint<double>(false), 1), bi_steer_tuned_controllers(), car, car_q,
+      "lemniscate_bisteer_tuned");
+  add(cmp, opt, sc::sine(bis, rb::gloin_footprint<double>(false)), bi_steer_tuned_controllers(), car, car_q,
+      "sine_bisteer_tuned");
   add(cmp, opt, sc::u_curve(rb::arnie<double>(), rb::arnie_footprint<double>()), omni_controllers(), {0.8, 1.3},
       {1.3});
-  add(cmp, opt, sc::lemniscate(presets::lab<Unicycle<double>>(), Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5},
-      {1.0});
+  add(cmp, opt, sc::u_curve(rb::arnie<double>(), rb::arnie_footprint<double>()), omni_tuned_controllers(), {0.8, 1.3},
+      {1.3}, "u_curve_omni_tuned");
+  const auto lab = presets::lab<Unicycle<double>>();
+  add(cmp, opt, sc::lemniscate(lab, Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5}, {1.0});
+  add(cmp, opt, sc::lemniscate(lab, Footprint<double>{}), unicycle_tuned_controllers(), {0.5, 1.0, 1.5}, {1.0},
+      "lemniscate_unicycle_tuned");
+  add(cmp, opt, sc::sine(lab, Footprint<double>{}), unicycle_controllers(), {0.5, 1.0, 1.5}, {1.0});
+  add(cmp, opt, sc::sine(lab, Footprint<double>{}), unicycle_tuned_controllers(), {0.5, 1.0, 1.5}, {1.0},
+      "sine_unicycle_tuned");
   cmp.print_tables(stdout);
   const auto files = cmp.write_pictures();
   std::printf("\n%zu pictures written to %s\n", files.size(), opt.out.c_str());
+  // On stderr: the wall time differs from run to run, the tables do not.
+  std::fprintf(stderr, "pathctl_compare: wall time %.1f s\n",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

@@ -112,55 +112,6 @@ inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_controlle
           pure_pursuit_entry<SkidSteer<double>>()};
 }
 
-/// Gains found by the tuner for the skid-steered robots (pathctl_tune,
-/// examples/tune.cpp: budget 150, seed 1, tuning paths disjoint from the
-/// comparison's; docs/tuning.md), as it prints them (three significant
-/// digits), in the order of the tune::laws gains: for the RMP 440 or the
-/// Summit XL on grass.
-struct TunedSkidGains {
-  std::vector<double> hbz;           ///< gamma, zeta, sigma, k_psi
-  std::vector<double> hbz_printed;   ///< the same, without the crab-angle compensation
-  std::vector<double> slpinl;        ///< k1, k2, gamma
-  std::vector<double> pbr;           ///< k1, k2
-  std::vector<double> pbr_ff;        ///< k1, k2 with the curvature feed-forward
-  std::vector<double> pure_pursuit;  ///< lookahead_gain, lookahead_min
-};
-inline TunedSkidGains tuned_skid_gains(bool rmp440) {
-  if (rmp440) {
-    return {{0.0707, 12.1, 1.22, 1.12}, {0.05, 72.2, 0.0493, 1.67}, {0.00382, 36.8, 0.715},
-            {0.424, 1.44},              {0.111, 0.443},             {0.446, 0.99}};
-  }
-  return {{0.05, 1.04, 0.0312, 3.48}, {0.05, 0.998, 0.0121, 3.48}, {0.002, 6.66, 2.42},
-          {0.711, 1.39},              {0.0752, 0.53},              {0.642, 0.395}};
-}
-
-/// Every skid-steer law of skid_steer_controllers() (PBR also with the
-/// curvature feed-forward, at its defaults and tuned), built by tune::laws
-/// with the gains the tuner found for the scenario's robot: the RMP 440's
-/// when the scenario's name starts with "rmp440", else the Summit XL's.
-inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_tuned_controllers() {
-  using Skid = SkidSteer<double>;
-  using Gains = std::vector<double> TunedSkidGains::*;
-  auto entry = [](tune::Law<Skid> law, const char* name, Gains member) {
-    return sim::ControllerEntry<Skid>{
-        name,
-        [law, member](const sim::Scenario<Skid>& sc, double v) {
-          std::vector<double> x;  // the tuned gains, or without `member` the defaults
-          if (member) x = tuned_skid_gains(sc.name.rfind("rmp440", 0) == 0).*member;
-          for (std::size_t i = x.size(); i < law.gains.size(); ++i) x.push_back(law.gains[i].initial);
-          return law.make(sc, v, x);
-        },
-        member ? "gains tuned by pathctl_tune for this robot" : "the default gains"};
-  };
-  return {entry(tune::laws::hbz(true), "HBZ, tuned", &TunedSkidGains::hbz),
-          entry(tune::laws::hbz(false), "HBZ as printed, tuned", &TunedSkidGains::hbz_printed),
-          entry(tune::laws::slpinl<Skid>(), "SLPINL, tuned", &TunedSkidGains::slpinl),
-          entry(tune::laws::pbr(false), "PBR, tuned", &TunedSkidGains::pbr),
-          entry(tune::laws::pbr(true), "PBR + feed-forward", nullptr),
-          entry(tune::laws::pbr(true), "PBR + feed-forward, tuned", &TunedSkidGains::pbr_ff),
-          entry(tune::laws::pure_pursuit<Skid>(), "PurePursuit, tuned", &TunedSkidGains::pure_pursuit)};
-}
-
 template <class Model>
 sim::ControllerEntry<Model> stanley_entry() {
   return {"Stanley", [](const sim::Scenario<Model>& sc, double v) {
@@ -216,34 +167,6 @@ inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_controllers() 
           orth_exp_entry<Bicycle<double>>(false), orth_exp_entry<Bicycle<double>>(true)};
 }
 
-/// Gains found by the tuner for the Ackermann Gloin (pathctl_tune --robot
-/// gloin: budget 150, seed 1; docs/tuning.md), as it prints them, in the
-/// order of the tune::laws gains.
-struct TunedCarGains {
-  std::vector<double> pure_pursuit{0.6, 0.1};                   ///< lookahead_gain, lookahead_min
-  std::vector<double> stanley{12.9, 3.48, 0.455};               ///< k, k_soft, k_heading
-  std::vector<double> input_scaling{1.63};                      ///< k
-  std::vector<double> ackermann_pid{0.173, 4.31, 0.00196, 0.418};  ///< kp, ki, kd, dead_time
-  std::vector<double> orth_exp{2.46, 1.29, 0.197};              ///< k, kp, kd
-};
-
-/// The Ackermann laws of bicycle_controllers() (OrthExp at constant speed)
-/// with the gains the tuner found for the Gloin, built by tune::laws.
-inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_tuned_controllers() {
-  using Car = Bicycle<double>;
-  const TunedCarGains t;
-  auto entry = [](tune::Law<Car> law, const char* name, std::vector<double> x) {
-    return sim::ControllerEntry<Car>{
-        name, [law, x](const sim::Scenario<Car>& sc, double v) { return law.make(sc, v, x); },
-        "gains tuned by pathctl_tune for the Gloin"};
-  };
-  return {entry(tune::laws::pure_pursuit<Car>(), "PurePursuit, tuned", t.pure_pursuit),
-          entry(tune::laws::stanley<Car>(), "Stanley, tuned", t.stanley),
-          entry(tune::laws::input_scaling<Car>(), "InputScaling, tuned", t.input_scaling),
-          entry(tune::laws::ackermann_pid<Car>(), "AckermannPid, tuned", t.ackermann_pid),
-          entry(tune::laws::orth_exp<Car>(), "OrthExp, constant v, tuned", t.orth_exp)};
-}
-
 /// Every controller for a bi-steerable robot.
 inline std::vector<sim::ControllerEntry<BiSteer<double>>> bi_steer_controllers() {
   return {pure_pursuit_entry<BiSteer<double>>(), stanley_entry<BiSteer<double>>(),
@@ -261,6 +184,190 @@ inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_controllers(
   return {slpinl_entry<Unicycle<double>>(), input_scaling_entry<Unicycle<double>>(),
           orth_exp_entry<Unicycle<double>>(false), orth_exp_entry<Unicycle<double>>(true),
           pure_pursuit_entry<Unicycle<double>>()};
+}
+
+/// Gains found by pathctl_tune (examples/tune.cpp: budget 150, seed 1,
+/// tuning paths disjoint from the comparison's; docs/tuning.md) as it prints
+/// them (three significant digits), in the order of the tune::laws gains,
+/// for a robot of pathctl_tune (summit, rmp440, gloin, bisteer, omni,
+/// unicycle, summit_gravel, summit_vinyl, summit_macadam, summit_robust,
+/// obstacles) and a law key of tunable_laws() or obstacle_laws(). Empty
+/// when that law was not tuned for that robot. `pathctl_tune --check` (the
+/// tune_gains_pinned tests) fails when the tool finds other gains.
+inline std::vector<double> tuned_gains(const std::string& robot, const std::string& law) {
+  struct Row {
+    const char* robot;
+    const char* law;
+    std::vector<double> x;
+  };
+  static const std::vector<Row> rows = {
+      {"summit", "hbz", {0.05, 1.04, 0.0312, 3.48}},
+      {"summit", "hbz_printed", {0.05, 0.998, 0.0121, 3.48}},
+      {"summit", "slpinl", {0.002, 6.66, 2.42}},
+      {"summit", "pbr", {0.711, 1.39}},
+      {"summit", "pbr_ff", {0.0752, 0.53}},
+      {"summit", "pure_pursuit", {0.642, 0.395}},
+      {"rmp440", "hbz", {0.0707, 12.1, 1.22, 1.12}},
+      {"rmp440", "hbz_printed", {0.05, 72.2, 0.0493, 1.67}},
+      {"rmp440", "slpinl", {0.00382, 36.8, 0.715}},
+      {"rmp440", "pbr", {0.424, 1.44}},
+      {"rmp440", "pbr_ff", {0.111, 0.443}},
+      {"rmp440", "pure_pursuit", {0.446, 0.99}},
+      {"gloin", "pure_pursuit", {0.6, 0.1}},
+      {"gloin", "stanley", {12.9, 3.48, 0.455}},
+      {"gloin", "input_scaling", {1.63}},
+      {"gloin", "ackermann_pid", {0.173, 4.31, 0.00196, 0.418}},
+      {"gloin", "orth_exp", {2.46, 1.29, 0.197}},
+      {"bisteer", "pure_pursuit", {0.577, 0.129}},
+      {"bisteer", "stanley", {0.892, 0.05, 0.901}},
+      {"bisteer", "input_scaling", {1.99}},
+      {"bisteer", "ackermann_pid", {0.0574, 0.712, 0.00101, 0.76}},
+      {"bisteer", "orth_exp", {3.85, 19.5, 0.0578}},
+      {"omni", "orth_exp", {20, 0.2, 0.005}},
+      {"omni", "pure_pursuit", {0.437, 0.15}},
+      {"unicycle", "slpinl", {6.37, 19.5, 0.0324}},
+      {"unicycle", "input_scaling", {0.861}},
+      {"unicycle", "orth_exp", {12, 1.08, 0.789}},
+      {"unicycle", "pure_pursuit", {0.352, 0.183}},
+      {"summit_gravel", "hbz", {0.0501, 1.25, 0.00877, 4.46}},
+      {"summit_gravel", "hbz_printed", {0.0512, 0.92, 0.005, 3.91}},
+      {"summit_gravel", "slpinl", {0.002, 4.75, 2.22}},
+      {"summit_gravel", "pbr", {0.729, 1.34}},
+      {"summit_gravel", "pbr_ff", {0.179, 0.463}},
+      {"summit_gravel", "pure_pursuit", {0.646, 0.115}},
+      {"summit_vinyl", "hbz", {0.05, 0.966, 0.0356, 3.78}},
+      {"summit_vinyl", "hbz_printed", {0.0715, 1.36, 0.0325, 3.58}},
+      {"summit_vinyl", "slpinl", {0.002, 5.54, 2.4}},
+      {"summit_vinyl", "pbr", {1.09, 2.59}},
+      {"summit_vinyl", "pbr_ff", {0.313, 0.247}},
+      {"summit_vinyl", "pure_pursuit", {0.607, 0.417}},
+      {"summit_macadam", "hbz", {0.05, 0.511, 0.00502, 4.5}},
+      {"summit_macadam", "hbz_printed", {0.0508, 0.511, 0.0131, 4.48}},
+      {"summit_macadam", "slpinl", {0.002, 5.34, 2.54}},
+      {"summit_macadam", "pbr", {0.736, 1.48}},
+      {"summit_macadam", "pbr_ff", {0.203, 0.462}},
+      {"summit_macadam", "pure_pursuit", {0.643, 0.102}},
+      {"summit_robust", "hbz", {1.79, 39.8, 0.00504, 0.939}},
+      {"summit_robust", "hbz_printed", {0.389, 1.72, 0.00739, 2.98}},
+      {"summit_robust", "slpinl", {0.0649, 2.39, 0.0203}},
+      {"summit_robust", "pbr", {0.607, 0.876}},
+      {"summit_robust", "pbr_ff", {0.124, 0.497}},
+      {"summit_robust", "pure_pursuit", {0.1, 1.63}},
+      {"obstacles", "planned_hbz", {10.8, 0.369, 5.82, 23.8, 24.7}},
+      {"obstacles", "dwa", {0.0584, 2.95, 0.0815, 1.54, 5.91}},
+      {"obstacles", "potential_field", {0.331, 0.261, 1.85, 4.09, 0.474}},
+  };
+  for (const Row& r : rows) {
+    if (robot == r.robot && law == r.law) return r.x;
+  }
+  return {};
+}
+
+/// A tunable law with its key (for tuned_gains and pathctl_tune --laws)
+/// and the name of its rows in the comparison tables.
+template <class Model>
+struct KeyedLaw {
+  std::string key;      ///< e.g. "hbz_printed"
+  std::string display;  ///< e.g. "HBZ as printed"
+  tune::Law<Model> law;  ///< gains and factory (tune::laws)
+};
+
+/// The laws pathctl_tune tunes for a model, in the order of its tables.
+template <class Model>
+std::vector<KeyedLaw<Model>> tunable_laws() {
+  namespace L = tune::laws;
+  if constexpr (std::is_same<Model, SkidSteer<double>>::value) {
+    return {{"hbz", "HBZ", L::hbz(true)},
+            {"hbz_printed", "HBZ as printed", L::hbz(false)},
+            {"slpinl", "SLPINL", L::slpinl<Model>()},
+            {"pbr", "PBR", L::pbr(false)},
+            {"pbr_ff", "PBR + feed-forward", L::pbr(true)},
+            {"pure_pursuit", "PurePursuit", L::pure_pursuit<Model>()}};
+  } else if constexpr (std::is_same<Model, Omni<double>>::value) {
+    return {{"orth_exp", "OrthExp, constant v", L::orth_exp<Model>()},
+            {"pure_pursuit", "PurePursuit", L::pure_pursuit<Model>()}};
+  } else if constexpr (std::is_same<Model, Unicycle<double>>::value) {
+    return {{"slpinl", "SLPINL", L::slpinl<Model>()},
+            {"input_scaling", "InputScaling", L::input_scaling<Model>()},
+            {"orth_exp", "OrthExp, constant v", L::orth_exp<Model>()},
+            {"pure_pursuit", "PurePursuit", L::pure_pursuit<Model>()}};
+  } else {  // Bicycle, BiSteer
+    return {{"pure_pursuit", "PurePursuit", L::pure_pursuit<Model>()},
+            {"stanley", "Stanley", L::stanley<Model>()},
+            {"input_scaling", "InputScaling", L::input_scaling<Model>()},
+            {"ackermann_pid", "AckermannPid", L::ackermann_pid<Model>()},
+            {"orth_exp", "OrthExp, constant v", L::orth_exp<Model>()}};
+  }
+}
+
+/// The obstacle-aware systems of the chapter 5 comparison (docs/planning.md),
+/// tuned by pathctl_tune --robot obstacles.
+inline std::vector<KeyedLaw<SkidSteer<double>>> obstacle_laws() {
+  namespace L = tune::laws;
+  return {{"planned_hbz", "LocalPlanner + Hbz", L::planned_hbz()},
+          {"dwa", "Dwa", L::dwa()},
+          {"potential_field", "PotentialField", L::potential_field()}};
+}
+
+/// The laws of tunable_laws() with the gains pathctl_tune found for the
+/// scenario's robot (robot_of(scenario) names it, see tuned_gains), rows
+/// "<law>, tuned"; with `defaults_too`, the PBR feed-forward variant also
+/// at its defaults (the skid-steer tables show it both ways).
+template <class Model, class RobotOf>
+std::vector<sim::ControllerEntry<Model>> tuned_controllers(RobotOf robot_of, bool defaults_too = false) {
+  std::vector<sim::ControllerEntry<Model>> out;
+  for (const KeyedLaw<Model>& k : tunable_laws<Model>()) {
+    auto entry = [&k, robot_of](bool tuned) {
+      const std::string name = tuned ? k.display + ", tuned" : k.display;
+      return sim::ControllerEntry<Model>{
+          name,
+          [law = k.law, key = k.key, robot_of, tuned](const sim::Scenario<Model>& sc, double v) {
+            std::vector<double> x;  // the tuned gains, or the defaults
+            if (tuned) x = tuned_gains(robot_of(sc), key);
+            for (std::size_t i = x.size(); i < law.gains.size(); ++i) x.push_back(law.gains[i].initial);
+            return law.make(sc, v, x);
+          },
+          tuned ? "gains tuned by pathctl_tune for this robot" : "the default gains"};
+    };
+    if (defaults_too && k.key == "pbr_ff") out.push_back(entry(false));
+    out.push_back(entry(true));
+  }
+  return out;
+}
+
+/// Every skid-steer law of skid_steer_controllers() (PBR also with the
+/// curvature feed-forward, at its defaults and tuned) with the gains the
+/// tuner found for the scenario's robot: the RMP 440's when the scenario's
+/// name starts with "rmp440", else the Summit XL's on grass.
+inline std::vector<sim::ControllerEntry<SkidSteer<double>>> skid_steer_tuned_controllers() {
+  return tuned_controllers<SkidSteer<double>>(
+      [](const sim::Scenario<SkidSteer<double>>& sc) {
+        return std::string(sc.name.rfind("rmp440", 0) == 0 ? "rmp440" : "summit");
+      },
+      true);
+}
+
+/// The Ackermann laws of bicycle_controllers() (OrthExp at constant speed)
+/// with the gains the tuner found for the Gloin.
+inline std::vector<sim::ControllerEntry<Bicycle<double>>> bicycle_tuned_controllers() {
+  return tuned_controllers<Bicycle<double>>([](const sim::Scenario<Bicycle<double>>&) { return std::string("gloin"); });
+}
+
+/// The bi-steer laws with the gains the tuner found for the bi-steer Gloin.
+inline std::vector<sim::ControllerEntry<BiSteer<double>>> bi_steer_tuned_controllers() {
+  return tuned_controllers<BiSteer<double>>([](const sim::Scenario<BiSteer<double>>&) { return std::string("bisteer"); });
+}
+
+/// The omni laws with the gains the tuner found for Arnie.
+inline std::vector<sim::ControllerEntry<Omni<double>>> omni_tuned_controllers() {
+  return tuned_controllers<Omni<double>>([](const sim::Scenario<Omni<double>>&) { return std::string("omni"); });
+}
+
+/// The differential-drive laws with the gains the tuner found for the lab
+/// robot.
+inline std::vector<sim::ControllerEntry<Unicycle<double>>> unicycle_tuned_controllers() {
+  return tuned_controllers<Unicycle<double>>(
+      [](const sim::Scenario<Unicycle<double>>&) { return std::string("unicycle"); });
 }
 
 /// Beyond the comparison registry: the obstacle-aware laws (Dwa,

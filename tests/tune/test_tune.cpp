@@ -170,3 +170,38 @@ TEST_CASE("the smoothness limits apply to every law", "[tune][closed-loop]") {
   CHECK_FALSE(cut.completed);
   CHECK(cut.cost > obj.penalty);
 }
+
+TEST_CASE("the speed term charges a law that drives slower than commanded", "[tune][closed-loop]") {
+  // HBZ slows down in curves (eq. 4.33): on the small oval at 1.5 m/s its
+  // mean speed is below the command. With w_v = 0 the cost is the error
+  // alone; with w_v > 0 it grows by exactly w_v (1 - v / v_cmd).
+  const auto c = small_case(1.5);
+  tune::Objective plain, fast;
+  fast.speed_weight = 0.5;
+  const auto law = tune::laws::hbz();
+  const std::vector<double> x = {8, 40, 1, 1};
+  const tune::RunFigures a = tune::run_case(law, x, c, plain);
+  const tune::RunFigures b = tune::run_case(law, x, c, fast);
+  INFO("mean speed " << a.mean_speed << " ratio " << a.speed_ratio);
+  REQUIRE(a.completed);
+  CHECK(a.speed_ratio == Approx(a.mean_speed / 1.5));
+  CHECK(a.speed_ratio < 0.95);
+  // (This run breaks the yaw-step limit: both costs carry the same penalty.)
+  CHECK(b.cost - a.cost == Approx(0.5 * (1.0 - a.speed_ratio)).epsilon(1e-9));
+  // Aggregated: the evaluation's speed ratio is the mean of the runs'.
+  const tune::Evaluation e = tune::evaluate(law, x, std::vector<tune::Case<SkidSteer<double>>>{c, small_case(0.5)}, plain);
+  CHECK(e.speed_ratio == Approx((e.detail[0].speed_ratio + e.detail[1].speed_ratio) / 2));
+}
+
+TEST_CASE("OrthExp's tunable heading gains are the ones the model uses", "[tune]") {
+  // An omnidirectional robot's heading law uses k1, k2; the others a PD
+  // with kp, kd: the tuner must move the gains that act.
+  const auto omni = tune::laws::orth_exp<Omni<double>>();
+  const auto uni = tune::laws::orth_exp<Unicycle<double>>();
+  REQUIRE(omni.gains.size() == 3);
+  REQUIRE(uni.gains.size() == 3);
+  CHECK(omni.gains[1].name == "k1");
+  CHECK(omni.gains[2].name == "k2");
+  CHECK(uni.gains[1].name == "kp");
+  CHECK(uni.gains[2].name == "kd");
+}

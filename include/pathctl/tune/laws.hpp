@@ -15,18 +15,24 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "pathctl/compose/planned_follower.hpp"
 #include "pathctl/control/ackermann_pid.hpp"
+#include "pathctl/control/dwa.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/control/input_scaling.hpp"
 #include "pathctl/control/orth_exp.hpp"
 #include "pathctl/control/pbr.hpp"
+#include "pathctl/control/potential_field.hpp"
 #include "pathctl/control/pure_pursuit.hpp"
 #include "pathctl/control/slpinl.hpp"
 #include "pathctl/control/stanley.hpp"
+#include "pathctl/model/omni.hpp"
 #include "pathctl/model/skid_steer.hpp"
+#include "pathctl/plan/local_planner.hpp"
 #include "pathctl/tune/law.hpp"
 
 namespace pathctl {
@@ -175,22 +181,122 @@ Law<Model> ackermann_pid() {
 }
 
 /// OrthExp (eqs. 3.1-3.4): the exponential's convergence k [1/m] and the
-/// heading PID's kp [1/s], kd [-]; omni robots look at the scenario's
-/// look-at point.
+/// heading controller's two gains: on an omnidirectional robot k1 [1/s]
+/// and k2 [s] of the heading law (it looks at the scenario's look-at
+/// point); on every other robot the heading PID's kp [1/s] and kd [-].
 template <class Model>
 Law<Model> orth_exp() {
   using L = OrthExp<Model>;
   const typename L::Params d{};
+  constexpr bool omni = std::is_same<Model, Omni<typename Model::Scalar>>::value;
+  std::vector<Gain> gains = {{"k", 0.2, 20, true, d.k}};
+  if (omni) {
+    gains.push_back({"k1", 0.2, 20, true, d.k1});
+    gains.push_back({"k2", 0.005, 1, true, d.k2});
+  } else {
+    gains.push_back({"kp", 0.2, 20, true, d.kp});
+    gains.push_back({"kd", 0.005, 1, true, d.kd});
+  }
   return make_law<L, Model>(
-      "OrthExp", {{"k", 0.2, 20, true, d.k}, {"kp", 0.2, 20, true, d.kp}, {"kd", 0.005, 1, true, d.kd}},
+      "OrthExp", std::move(gains),
       [](typename L::Params& p, const sim::Scenario<Model>& sc, double v, const std::vector<double>& x) {
         p.cruise.speed = v;
         p.heading_mode = HeadingMode::look_at;
         p.look_at = sc.look_at;
         p.k = x[0];
-        p.kp = x[1];
-        p.kd = x[2];
+        if (omni) {
+          p.k1 = x[1];
+          p.k2 = x[2];
+        } else {
+          p.kp = x[1];
+          p.kd = x[2];
+        }
       });
+}
+
+/// The dynamic window approach (eqs. 5.7-5.14) on a skid-steered robot:
+/// the weights alpha (heading), beta (clearance), gamma (velocity), the
+/// heading term's prediction time [s] and the aim distance [m]. The
+/// scenario's footprint and yaw-rate limit; v_max the commanded speed.
+inline Law<SkidSteer<double>> dwa() {
+  using L = Dwa<SkidSteer<double>>;
+  const typename L::Params d{};
+  return make_law<L, SkidSteer<double>>(
+      "Dwa",
+      {{"alpha", 0.02, 3, true, d.alpha},
+       {"beta", 0.02, 3, true, d.beta},
+       {"gamma", 0.02, 3, true, d.gamma},
+       {"heading_time", 0.2, 5, true, d.heading_time},
+       {"aim_distance", 0.5, 8, true, d.aim_distance}},
+      [](typename L::Params& p, const sim::Scenario<SkidSteer<double>>& sc, double v, const std::vector<double>& x) {
+        p.footprint = sc.footprint;
+        p.v_max = v;
+        p.omega_max = sc.max_omega;
+        p.alpha = x[0];
+        p.beta = x[1];
+        p.gamma = x[2];
+        p.heading_time = x[3];
+        p.aim_distance = x[4];
+      });
+}
+
+/// The potential field (eqs. 5.5-5.6) on a skid-steered robot: k_att
+/// [1/s], k_rep [m^3/s], the influence distance rho_0 [m], the goal
+/// point's distance [m] and the heading gain [1/s]. The scenario's
+/// footprint and yaw-rate limit; v_ref the commanded speed.
+inline Law<SkidSteer<double>> potential_field() {
+  using L = PotentialField<SkidSteer<double>>;
+  const typename L::Params d{};
+  return make_law<L, SkidSteer<double>>(
+      "PotentialField",
+      {{"k_att", 0.1, 10, true, d.k_att},
+       {"k_rep", 0.01, 10, true, d.k_rep},
+       {"rho0", 0.3, 5, true, d.rho0},
+       {"goal_distance", 0.3, 6, true, d.goal_distance},
+       {"k_heading", 0.2, 10, true, d.k_heading}},
+      [](typename L::Params& p, const sim::Scenario<SkidSteer<double>>& sc, double v, const std::vector<double>& x) {
+        p.footprint = sc.footprint;
+        p.speed = v;
+        p.max_omega = sc.max_omega;
+        p.k_att = x[0];
+        p.k_rep = x[1];
+        p.rho0 = x[2];
+        p.goal_distance = x[3];
+        p.k_heading = x[4];
+      });
+}
+
+/// The proposed system of chapter 5 on a skid-steered robot: the local
+/// planner (section 5.3, 5 Hz) and HBZ with its defaults (PlannedFollower);
+/// tuned: the planner's cost weights of distance, distance change,
+/// curvature, curvature change and obstacles (eq. 5.1). The scenario's
+/// footprint and yaw-rate limit; HBZ's v_max the commanded speed.
+inline Law<SkidSteer<double>> planned_hbz() {
+  using Model = SkidSteer<double>;
+  using Planner = LocalPlanner<Model>;
+  using L = PlannedFollower<Planner, Hbz<Model>>;
+  const PlannerWeights<double> d{};
+  Law<Model> law;
+  law.name = "LocalPlanner + Hbz";
+  law.gains = {{"weights.distance", 0.35, 35, true, d.distance},
+               {"weights.distance_change", 0.15, 15, true, d.distance_change},
+               {"weights.curvature", 0.4, 40, true, d.curvature},
+               {"weights.curvature_change", 0.3, 30, true, d.curvature_change},
+               {"weights.obstacle", 0.5, 50, true, d.obstacle}};
+  law.make = [name = law.name](const sim::Scenario<Model>& sc, double v, const std::vector<double>& x) {
+    typename Planner::Params lp;
+    lp.footprint = sc.footprint;
+    lp.weights.distance = x[0];
+    lp.weights.distance_change = x[1];
+    lp.weights.curvature = x[2];
+    lp.weights.curvature_change = x[3];
+    lp.weights.obstacle = x[4];
+    typename Hbz<Model>::Params hp;
+    hp.v_max = v;
+    hp.max_omega = sc.max_omega;
+    return sim::AnyController<Model>(name, L(Planner(lp, sc.nominal), Hbz<Model>(sc.nominal, hp)));
+  };
+  return law;
 }
 
 }  // namespace laws

@@ -11,10 +11,15 @@
 // delay and noise, and the paths). Every candidate gain set is run through
 // every case in closed loop (sim::run) and scored by tune::Objective:
 //
-//   J_run = mean|e| + w max|e|                         [m]
+//   J_run = mean|e| + w max|e| + w_v max(0, 1 - v_mean / v_cmd)   [m]
 //   J     = mean of J_run over the cases (or the worst, for robustness)
 //
-// with hard constraints applied to every law alike: the run completes, and
+// (w_v = 0 by default: the error alone; a positive w_v charges a law whose
+// speed rule slows it below the commanded speed, in metres of error per
+// unit of speed shortfall)
+//
+// with hard constraints applied to every law alike: the run completes
+// without touching an obstacle, and
 // the commanded yaw rate is smooth (mean |w_k - w_{k-1}| at most
 // `max_mean_yaw_step` per period, at most `max_saturated` of the periods
 // at 0.99 of the scenario's yaw-rate limit). A run that breaks a constraint
@@ -66,7 +71,8 @@ struct Case {
 
 /// How runs are scored; the same for every law.
 struct Objective {
-  double max_error_weight{0.25};  ///< w in J_run = mean|e| + w max|e| [-]
+  double max_error_weight{0.25};  ///< w in J_run = mean|e| + w max|e| + w_v max(0, 1 - v_mean / v_cmd) [-]
+  double speed_weight{0};         ///< w_v: cost of driving slower than commanded [m per unit shortfall]; 0: error only
   double max_mean_yaw_step{0.1};  ///< smoothness: mean |w_k - w_{k-1}| of the commanded yaw rate [rad/s per period]
   double max_saturated{0.05};     ///< smoothness: most periods with |w| >= 0.99 max_omega [fraction]
   bool worst_case{false};         ///< aggregate over the cases: false the mean, true the worst (min-max robustness)
@@ -79,9 +85,11 @@ struct RunFigures {
   double mean_abs_error{0};  ///< mean |e| [m]
   double max_abs_error{0};   ///< max |e| [m]
   double mean_speed{0};      ///< mean true speed [m/s]
+  double speed_ratio{0};     ///< mean true speed / commanded speed [-]
   double mean_yaw_step{0};   ///< mean |w_k - w_{k-1}| [rad/s per period]
   double saturated{0};       ///< fraction of periods at the yaw-rate limit [-]
   bool completed{false};     ///< the run reached the goal
+  int collisions{0};         ///< times the footprint touched an obstacle (a constraint: none allowed)
   bool smooth{false};        ///< both smoothness limits held
   std::string stop_reason;   ///< the runner's stop reason
 };
@@ -92,13 +100,17 @@ struct Evaluation {
   double mean_abs_error{0};  ///< mean over the runs of mean |e| [m]
   double max_abs_error{0};   ///< largest max |e| of the runs [m]
   double mean_speed{0};      ///< mean over the runs of the mean speed [m/s]
+  double speed_ratio{0};     ///< mean over the runs of mean speed / commanded speed [-]
   int runs{0};               ///< cases run
   int completed{0};          ///< runs that completed
+  int collision_free{0};     ///< runs without a collision
   int smooth{0};             ///< runs within the smoothness limits
   std::vector<RunFigures> detail;  ///< per case, in the order of the cases
 
   /// Every run completed within the smoothness limits.
-  bool feasible() const noexcept { return runs > 0 && completed == runs && smooth == runs; }
+  bool feasible() const noexcept {
+    return runs > 0 && completed == runs && smooth == runs && collision_free == runs;
+  }
 };
 
 /// Settings of the search.
@@ -138,14 +150,18 @@ RunFigures run_case(const Law<Model>& law, const std::vector<double>& x, const C
   f.mean_abs_error = double(m.mean_abs_error);
   f.max_abs_error = double(m.max_abs_error);
   f.mean_speed = double(m.mean_speed);
+  f.speed_ratio = c.speed > 0 ? f.mean_speed / c.speed : 0.0;
   f.completed = m.completed;
+  f.collisions = m.collisions;
   f.stop_reason = m.stop_reason;
   const auto sm = yaw_smoothness(r.trace, double(c.scenario.max_omega));
   f.mean_yaw_step = sm.first;
   f.saturated = sm.second;
   f.smooth = f.mean_yaw_step <= obj.max_mean_yaw_step && f.saturated <= obj.max_saturated;
-  double cost = f.mean_abs_error + obj.max_error_weight * f.max_abs_error;
+  double cost = f.mean_abs_error + obj.max_error_weight * f.max_abs_error +
+                obj.speed_weight * std::max(0.0, 1.0 - f.speed_ratio);
   if (!f.completed) cost = obj.penalty + (1.0 - std::min(1.0, double(m.progress))) * obj.penalty;
+  if (f.collisions > 0) cost += obj.penalty + double(f.collisions);
   if (!f.smooth) {
     cost += obj.penalty + std::max(0.0, f.mean_yaw_step / obj.max_mean_yaw_step - 1.0) +
             std::max(0.0, f.saturated - obj.max_saturated) / std::max(obj.max_saturated, 1e-9);
@@ -170,13 +186,16 @@ Evaluation evaluate(const Law<Model>& law, const std::vector<double>& x, const s
     e.mean_abs_error += f.mean_abs_error;
     e.max_abs_error = std::max(e.max_abs_error, f.max_abs_error);
     e.mean_speed += f.mean_speed;
+    e.speed_ratio += f.speed_ratio;
     e.completed += f.completed ? 1 : 0;
+    e.collision_free += f.collisions == 0 ? 1 : 0;
     e.smooth += f.smooth ? 1 : 0;
   }
   if (e.runs > 0) {
     e.cost = obj.worst_case ? worst : e.cost / e.runs;
     e.mean_abs_error /= e.runs;
     e.mean_speed /= e.runs;
+    e.speed_ratio /= e.runs;
   }
   return e;
 }
