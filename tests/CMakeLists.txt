@@ -57,6 +57,17 @@ target_compile_options(pathctl_header_check PRIVATE -fno-exceptions -fno-rtti -O
 
 # The folders of include/pathctl/ form a stack (docs/concepts.md): no header
 # includes one from a folder above its own.
+# The committed field lists are what python/gen_fields.py writes now.
+find_program(PATHCTL_GEN_PYTHON NAMES python3)
+if(PATHCTL_GEN_PYTHON)
+  add_test(NAME fields_header_current
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${PATHCTL_GEN_PYTHON} -DSRC=${PROJECT_SOURCE_DIR}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fields_check.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fields_header.cmake)
+else()
+  message(WARNING "pathctl: python3 not found: the test fields_header_current "
+                  "(include/pathctl/tune/fields.hpp is current) is skipped")
+endif()
+
 add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DPATHCTL_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
@@ -130,6 +141,8 @@ pathctl_add_test(test_hardening test_hardening.cpp)
 pathctl_add_test(test_battery test_battery.cpp)
 # Every controller of the comparison registry (examples/controllers.hpp) x
 # model x adversarial scenario (issue 13.4).
+# The JSON reader and writer of Params (NLopt-free, issue 17.3).
+pathctl_add_test(test_params_json tune/test_params_json.cpp)
 pathctl_add_test(test_conformance sim/test_conformance.cpp)
 target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_compile_options(test_conformance PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)

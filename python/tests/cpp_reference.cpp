@@ -11,6 +11,10 @@
 //   pathctl_py_reference fit       fit_icr on the simulated calibration log (Summit XL, grass, 3 min, seed 1)
 //   pathctl_py_reference project   windowed projection of 500 points along a spiral onto a 2-lap lemniscate
 //   pathctl_py_reference tune      the tuner: Stanley on the Gloin's U-curve at 0.6 m/s, 6 evaluations, seed 3
+//   pathctl_py_reference params <file.json>
+//       reads a law's Params exported by pathctl.tune_robot with the C++
+//       reader (pathctl/tune/params_json.hpp) and prints them back as JSON
+//       (params_to_json); a bad file: the reader's message, exit status 2
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +25,7 @@
 #include "pathctl/pathctl.hpp"
 #include "pathctl/sim/calibration.hpp"
 #include "pathctl/sim/sim.hpp"
+#include "pathctl/tune/params_json.hpp"
 #ifdef PATHCTL_HAVE_TUNE
 #include "pathctl/tune/laws.hpp"
 #include "pathctl/tune/tune.hpp"
@@ -141,11 +146,59 @@ int tune_case() {
 
 }  // namespace
 
+// One law for one model: read `path`, print it back.
+template <class Law>
+int echo_params(const std::string& path) {
+  typename Law::Params p;
+  const tune::ParamsRead r = tune::load_params<Law>(path, p);
+  if (!r.ok()) {
+    std::fprintf(stderr, "%s\n", r.message.c_str());
+    return 2;
+  }
+  std::fputs(tune::params_to_json<Law>(p).c_str(), stdout);
+  return 0;
+}
+
+// The family and model named in the file pick the C++ type to read it as.
+int params(const std::string& path) {
+  tune::JsonValue doc;
+  std::string error;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  std::string text;
+  if (f != nullptr) {
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    std::fclose(f);
+  }
+  const tune::JsonValue* fam = tune::parse_json(text, doc, error) ? doc.find("family") : nullptr;
+  const tune::JsonValue* mod = fam ? doc.find("model") : nullptr;
+  const std::string k = fam && mod ? fam->string + "/" + mod->string : "";
+  using Uni = Unicycle<double>;
+  using Car = Bicycle<double>;
+  if (k == "Hbz/skid_steer") return echo_params<Hbz<Skid>>(path);
+  if (k == "Slpinl/skid_steer") return echo_params<Slpinl<Skid>>(path);
+  if (k == "Pbr/skid_steer") return echo_params<Pbr<Skid>>(path);
+  if (k == "PurePursuit/skid_steer") return echo_params<PurePursuit<Skid>>(path);
+  if (k == "Slpinl/unicycle") return echo_params<Slpinl<Uni>>(path);
+  if (k == "InputScaling/unicycle") return echo_params<InputScaling<Uni>>(path);
+  if (k == "OrthExp/unicycle") return echo_params<OrthExp<Uni>>(path);
+  if (k == "PurePursuit/unicycle") return echo_params<PurePursuit<Uni>>(path);
+  if (k == "PurePursuit/bicycle") return echo_params<PurePursuit<Car>>(path);
+  if (k == "Stanley/bicycle") return echo_params<Stanley<Car>>(path);
+  if (k == "InputScaling/bicycle") return echo_params<InputScaling<Car>>(path);
+  if (k == "AckermannPid/bicycle") return echo_params<AckermannPid<Car>>(path);
+  if (k == "OrthExp/bicycle") return echo_params<OrthExp<Car>>(path);
+  std::fprintf(stderr, "%s: no family/model pair this program reads (%s)\n", path.c_str(), k.c_str());
+  return 2;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "params") == 0) return params(argv[2]);
   if (argc >= 3 && std::strcmp(argv[1], "run") == 0) return run(argc, argv);
   if (argc == 2 && std::strcmp(argv[1], "fit") == 0) return fit();
   if (argc == 2 && std::strcmp(argv[1], "project") == 0) return project();
   if (argc == 2 && std::strcmp(argv[1], "tune") == 0) return tune_case();
-  std::fprintf(stderr, "usage: pathctl_py_reference run <trace.csv> [--time N] | fit | project | tune\n");
+  std::fprintf(stderr, "usage: pathctl_py_reference run <trace.csv> [--time N] | fit | project | tune | params <file.json>\n");
   return 1;
 }

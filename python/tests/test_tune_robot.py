@@ -120,3 +120,34 @@ def test_tiny_run_ranks_exports_and_reads_back(tmp_path, capsys):
         subprocess.run([cxx, "-std=c++17", "-O0", "-I", inc, "-I", "/usr/include/eigen3", str(src), "-o", str(exe)],
                        check=True)
         assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_exported_params_read_back_in_cpp(tmp_path):
+    """Every law tune_robot exports for a skid-steered, a differential-drive and a car-like robot: the C++
+    reader (pathctl/tune/params_json.hpp) reads the file, and what it holds is what Python wrote, field
+    for field; a bad file gives the C++ reader's message naming the file, the line and the field."""
+    exe = os.environ.get("PATHCTL_CPP_REFERENCE")
+    if not exe:
+        pytest.skip("PATHCTL_CPP_REFERENCE is not set (run through ctest)")
+    cases = [("skid_steer", pc.presets.summit_xl(pc.IcrParams.grass()), ["Hbz", "Slpinl", "Pbr", "PurePursuit"]),
+             ("unicycle", pc.presets.lab("unicycle"), ["Slpinl", "InputScaling", "OrthExp", "PurePursuit"]),
+             ("bicycle", pc.presets.gloin(), ["PurePursuit", "Stanley", "InputScaling", "AckermannPid", "OrthExp"])]
+    for kind, model, families in cases:
+        for family in families:
+            p = pc.params_of(family, model)
+            fields = p.field_names
+            first = next(f for f in fields if isinstance(getattr(p, f), float))
+            setattr(p, first, getattr(p, first) * 1.25 + 0.1)  # one changed field, not a round value
+            path = tmp_path / ("%s_%s.json" % (family, kind))
+            tr.save_params(str(path), family, kind, p)
+            written = json.loads(path.read_text())
+            out = subprocess.run([exe, "params", str(path)], capture_output=True, text=True)
+            assert out.returncode == 0, out.stderr
+            back = json.loads(out.stdout)
+            assert (back["family"], back["model"]) == (family, kind)
+            assert back["params"] == written["params"], (family, kind)
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"family": "Stanley", "model": "bicycle",\n "params": {"cruise": {"speeed": 1}}}\n')
+    out = subprocess.run([exe, "params", str(bad)], capture_output=True, text=True)
+    assert out.returncode == 2
+    assert "bad.json:2: params.cruise.speeed: not a field of params.cruise" in out.stderr
