@@ -16,6 +16,8 @@ pathctl_add_bench(pathctl_bench_car bench_car.cpp)
 pathctl_add_bench(pathctl_bench_generic bench_generic.cpp)
 pathctl_add_bench(pathctl_bench_plan bench_plan.cpp)
 pathctl_add_bench(pathctl_bench_estimate bench_estimate.cpp)
+# pathctl against hand-written pure pursuit and Stanley (issue 18).
+pathctl_add_bench(pathctl_bench_reference bench_reference.cpp)
 # The physics plant (needs MuJoCo): simulated seconds per wall second.
 if(PATHCTL_HAVE_MUJOCO)
   pathctl_add_bench(pathctl_bench_mujoco bench_mujoco.cpp)

@@ -1,0 +1,295 @@
+// SPDX-License-Identifier: MIT
+// pathctl against what a careful user writes instead (issue 18): hand-written
+// pure pursuit and Stanley with a windowed nearest-segment search from the
+// last index (Nav2 style: forward while the distance falls, 24 segments at
+// most, 2 back), one sincos per step and no diagnostics, against
+// pathctl::PurePursuit and pathctl::Stanley, on the same loop: the same
+// 5 cm lemniscate (20,000 vertices), the same model integrated by the same
+// call, the same start, the same reset at the end of the path, double and
+// float. The figure of merit is the ratio pathctl / reference in one run
+// (docs/benchmarks.md); each benchmark reports the mean |e| of its own
+// closed loop (counter "mean_e_mm": of the reference point; the reference
+// Stanley's "front_axle_e_mm": of the front axle, the only point it
+// projects), so that the two are seen to drive alike.
+#include <benchmark/benchmark.h>
+
+#include "build_note.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "baseline.hpp"
+#include "pathctl/pathctl.hpp"
+
+using namespace pathctl;
+
+BENCHMARK(BM_BaselineKernel);
+
+namespace {
+
+template <class S>
+Polyline<S> lemniscate_path() {
+  shapes::ShapeOptions<S> o;
+  o.spacing = S(0.05);
+  const S lap = S(22.15);
+  const int laps = static_cast<int>(std::ceil(20000.0 * 0.05 / 22.15));
+  return shapes::lemniscate<S>(lap, laps, o).value();
+}
+
+// The path as a careful user keeps it: vertices and cumulative arc length.
+template <class S>
+struct RefPath {
+  std::vector<S> x, y, s;
+  explicit RefPath(const Polyline<S>& p) {
+    for (Index i = 0; i < p.size(); ++i) {
+      const PathPoint<S> v = p.vertex(i);
+      x.push_back(v.x);
+      y.push_back(v.y);
+      s.push_back(v.s);
+    }
+  }
+  std::size_t segments() const { return x.size() - 1; }
+  S length() const { return s.back(); }
+};
+
+// Nearest point on the segments around `idx`: forward while the distance
+// falls (at most 24 segments), and 2 back. Returns the arc length and
+// updates idx; `e` is the signed lateral offset (left of the path > 0).
+template <class S>
+S nearest(const RefPath<S>& P, std::size_t& idx, S px, S py, S& e) {
+  auto d2_on = [&](std::size_t i, S& t) {
+    const S ax = P.x[i], ay = P.y[i], dx = P.x[i + 1] - ax, dy = P.y[i + 1] - ay;
+    const S l2 = dx * dx + dy * dy;
+    t = std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, S(0), S(1));
+    const S qx = ax + t * dx - px, qy = ay + t * dy - py;
+    return qx * qx + qy * qy;
+  };
+  const std::size_t n = P.segments();
+  std::size_t lo = idx > 2 ? idx - 2 : 0;
+  S best_t = 0, t = 0;
+  S best = d2_on(lo, best_t);
+  std::size_t best_i = lo;
+  for (std::size_t i = lo + 1; i < n && i <= idx + 24; ++i) {
+    const S d = d2_on(i, t);
+    if (d < best) {
+      best = d;
+      best_i = i;
+      best_t = t;
+    } else if (i > idx + 1) {
+      break;  // the distance rises again
+    }
+  }
+  idx = best_i;
+  const S dx = P.x[best_i + 1] - P.x[best_i], dy = P.y[best_i + 1] - P.y[best_i];
+  const S cross = dx * (py - P.y[best_i]) - dy * (px - P.x[best_i]);
+  e = std::copysign(std::sqrt(best), cross);
+  return P.s[best_i] + best_t * (P.s[best_i + 1] - P.s[best_i]);
+}
+
+// The point at arc length s, walking forward from segment j (updated).
+template <class S>
+void point_at(const RefPath<S>& P, std::size_t& j, S s, S& x, S& y) {
+  const std::size_t n = P.segments();
+  while (j + 1 < n && P.s[j + 1] < s) ++j;
+  const S t = std::clamp((s - P.s[j]) / (P.s[j + 1] - P.s[j]), S(0), S(1));
+  x = P.x[j] + t * (P.x[j + 1] - P.x[j]);
+  y = P.y[j] + t * (P.y[j + 1] - P.y[j]);
+}
+
+// Hand-written pure pursuit (eqs. 6.18-6.19): look-ahead k_l |v| in
+// [l_min, l_max], curvature 2 y_b / l^2, the model's from_curvature.
+template <class Model>
+struct RefPurePursuit {
+  using S = typename Model::Scalar;
+  const RefPath<S>& P;
+  Model m;
+  S v{1}, k_l{S(0.8)}, l_min{S(0.4)}, l_max{6};
+  std::size_t idx{0}, target{0};
+  S e{0};
+
+  typename Model::Command step(const Pose2<S>& pose, S speed) {
+    const S s = nearest(P, idx, pose.x, pose.y, e);
+    const S l = std::clamp(k_l * std::abs(speed), l_min, l_max);
+    if (target < idx) target = idx;
+    S tx = 0, ty = 0;
+    point_at(P, target, std::min(s + l, P.length()), tx, ty);
+    const S c = std::cos(pose.theta), sn = std::sin(pose.theta);
+    const S dx = tx - pose.x, dy = ty - pose.y;
+    const S bx = c * dx + sn * dy, by = -sn * dx + c * dy;
+    const S kappa = S(2) * by / std::max(bx * bx + by * by, l_min * l_min / S(4));
+    return m.from_curvature(v, kappa, m.make_state(pose));
+  }
+  bool at_end(const Pose2<S>& pose) const {
+    return P.s[idx] > P.length() - S(0.3) || std::hypot(pose.x - P.x.back(), pose.y - P.y.back()) < S(0.05);
+  }
+};
+
+// Hand-written Stanley (eq. 6.21) on an Ackermann robot: the front axle's
+// nearest point, heading error plus atan(k e / (k_soft + v)).
+template <class S>
+struct RefStanley {
+  const RefPath<S>& P;
+  Bicycle<S> m;
+  S v{1}, k{2}, k_soft{S(0.5)};
+  std::size_t idx{0};
+  S e{0};
+
+  SteerCommand<S> step(const Pose2<S>& pose, S speed) {
+    const S c = std::cos(pose.theta), sn = std::sin(pose.theta);
+    const S L = m.params().wheelbase;
+    const S fx = pose.x + L * c, fy = pose.y + L * sn;
+    S ef = 0;
+    nearest(P, idx, fx, fy, ef);
+    const std::size_t i = idx;
+    const S dx = P.x[i + 1] - P.x[i], dy = P.y[i + 1] - P.y[i];
+    // Heading error from the segment direction (cos/sin of the path heading
+    // from dx, dy: no second trigonometric call for the difference).
+    const S inv = S(1) / std::sqrt(dx * dx + dy * dy);
+    const S pc = dx * inv, ps = dy * inv;
+    const S heading_err = std::atan2(ps * c - pc * sn, pc * c + ps * sn);
+    // e > 0: the axle is left of the path, steer right.
+    const S steer = heading_err - std::atan(k * ef / (k_soft + std::abs(speed)));
+    const S lim = m.limits().max_steer;
+    e = ef;
+    return {v, std::clamp(steer, -lim, lim)};
+  }
+  bool at_end(const Pose2<S>&) const { return P.s[idx] > P.length() - S(0.5); }
+};
+
+template <class Model>
+typename Model::State start_state(const Model& m) {
+  using S = typename Model::Scalar;
+  return m.make_state({S(0.1), S(-0.1), S(-0.7)});
+}
+
+}  // namespace
+
+// The reference pure pursuit driving the lemniscate (plant included).
+template <class Model>
+static void BM_RefPurePursuit(benchmark::State& state) {
+  using S = typename Model::Scalar;
+  static const Polyline<S> path = lemniscate_path<S>();
+  static const RefPath<S> P(path);
+  const Model m = presets::lab<Model>();
+  RefPurePursuit<Model> pp{P, m};
+  auto x = start_state(m);
+  const S dt = S(0.02);
+  double err = 0;
+  long n = 0;
+  for (auto _ : state) {
+    const auto cmd = pp.step(x.pose, S(1));
+    benchmark::DoNotOptimize(cmd);
+    x = m.integrate(x, cmd, dt);
+    err += std::abs(double(pp.e));
+    ++n;
+    if (pp.at_end(x.pose)) {
+      pp.idx = pp.target = 0;
+      x = start_state(m);
+    }
+  }
+  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+}
+
+// pathctl::PurePursuit on the same loop (projection, goal and speed rules,
+// validation and diagnostics included).
+template <class Model>
+static void BM_PathctlPurePursuit(benchmark::State& state) {
+  using S = typename Model::Scalar;
+  static const Polyline<S> path = lemniscate_path<S>();
+  const Model m = presets::lab<Model>();
+  typename PurePursuit<Model>::Params p;
+  p.cruise.speed = S(1);
+  const PurePursuit<Model> pp(m, p);
+  typename PurePursuit<Model>::State st;
+  auto x = start_state(m);
+  const S dt = S(0.02);
+  double err = 0;
+  long n = 0;
+  for (auto _ : state) {
+    Observation<S> o;
+    o.dt = dt;
+    o.pose = x.pose;
+    o.twist.vx = S(1);  // the commanded 1 m/s, as the reference assumes
+    o.steering = steering_of(x);
+    const auto out = pp(o, path, st);
+    benchmark::DoNotOptimize(out);
+    x = m.integrate(x, out.command, dt);
+    err += std::abs(double(out.diag.y_e));
+    ++n;
+    if (out.status != Status::ok) {
+      st = {};
+      x = start_state(m);
+    }
+  }
+  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+}
+
+// The reference Stanley on an Ackermann robot.
+template <class S>
+static void BM_RefStanley(benchmark::State& state) {
+  static const Polyline<S> path = lemniscate_path<S>();
+  static const RefPath<S> P(path);
+  const Bicycle<S> m = presets::lab<Bicycle<S>>();
+  RefStanley<S> law{P, m};
+  auto x = start_state(m);
+  const S dt = S(0.02);
+  double err = 0;
+  long n = 0;
+  for (auto _ : state) {
+    const auto cmd = law.step(x.pose, S(1));
+    benchmark::DoNotOptimize(cmd);
+    x = m.integrate(x, cmd, dt);
+    err += std::abs(double(law.e));
+    ++n;
+    if (law.at_end(x.pose)) {
+      law.idx = 0;
+      x = start_state(m);
+    }
+  }
+  state.counters["front_axle_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+}
+
+// pathctl::Stanley on the same loop.
+template <class S>
+static void BM_PathctlStanley(benchmark::State& state) {
+  static const Polyline<S> path = lemniscate_path<S>();
+  const Bicycle<S> m = presets::lab<Bicycle<S>>();
+  typename Stanley<Bicycle<S>>::Params p;
+  p.cruise.speed = S(1);
+  const Stanley<Bicycle<S>> law(m, p);
+  typename Stanley<Bicycle<S>>::State st;
+  auto x = start_state(m);
+  const S dt = S(0.02);
+  double err = 0;
+  long n = 0;
+  for (auto _ : state) {
+    Observation<S> o;
+    o.dt = dt;
+    o.pose = x.pose;
+    o.twist.vx = S(1);  // the commanded 1 m/s, as the reference assumes
+    o.steering = steering_of(x);
+    const auto out = law(o, path, st);
+    benchmark::DoNotOptimize(out);
+    x = m.integrate(x, out.command, dt);
+    err += std::abs(double(out.diag.y_e));
+    ++n;
+    if (out.status != Status::ok) {
+      st = {};
+      x = start_state(m);
+    }
+  }
+  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+}
+
+BENCHMARK_TEMPLATE(BM_RefPurePursuit, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<float>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<float>);
+BENCHMARK_TEMPLATE(BM_RefStanley, double);
+BENCHMARK_TEMPLATE(BM_PathctlStanley, double);
+BENCHMARK_TEMPLATE(BM_RefStanley, float);
+BENCHMARK_TEMPLATE(BM_PathctlStanley, float);
