@@ -96,6 +96,69 @@ BENCHMARK(BM_PotentialFieldStep);
 static void BM_DwaStep_9x21(benchmark::State& s) { run<Dwa<Unicycle<double>>, Unicycle<double>>(s, Dwa<Unicycle<double>>(presets::lab<Unicycle<double>>()), true); }
 BENCHMARK(BM_DwaStep_9x21);
 
+namespace {
+// A field the robot drives through: a 120 m sine (amplitude 1.5 m,
+// wavelength 20 m) with 40 posts of 50 points (radius 0.3 m) placed every
+// 3 m along it, alternately 1.3 m left and right of the path: passed, not
+// blocking (2000 points in all).
+const Polyline<double>& field_path() {
+  static const Polyline<double> p = shapes::sine<double>(1.5, 20.0, 120.0).value();
+  return p;
+}
+const ObstacleSet<double>& field_posts() {
+  static const ObstacleSet<double> set = [] {
+    ObstacleSet<double> s;
+    s.reserve(2000);
+    for (int c = 0; c < 40; ++c) {
+      const auto q = field_path().at(3.0 + 3.0 * c);
+      const double off = c % 2 == 0 ? 1.3 : -1.3;
+      const Vec2<double> ctr{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off};
+      for (int k = 0; k < 50; ++k) {
+        const double a = 6.283185307179586 * k / 50;
+        s.add({ctr.x + 0.3 * std::cos(a), ctr.y + 0.3 * std::sin(a)});
+      }
+    }
+    s.build();
+    return s;
+  }();
+  return set;
+}
+}  // namespace
+
+// DWA (defaults: 9 x 21 samples, 4 m horizon every 0.1 m) driving the field
+// at up to 1.5 m/s (the lab robot's limit), the posts passed one after the
+// other; restarted at the end. Counters: the mean commanded speed and the
+// share of blocked steps, so that a blocked robot (every rollout stopping
+// at its first sample) cannot pass for a fast one.
+static void BM_DwaDriving_9x21(benchmark::State& state) {
+  const Unicycle<double> m = presets::lab<Unicycle<double>>();
+  const Dwa<Unicycle<double>> dwa(m);
+  Dwa<Unicycle<double>>::State st;
+  const auto q0 = field_path().front();
+  auto x = m.make_state({q0.x, q0.y, q0.theta});
+  double v_sum = 0;
+  long steps = 0, blocked = 0;
+  for (auto _ : state) {
+    Observation<double> o;
+    o.dt = 0.02;  // [s]
+    o.pose = x.pose;
+    o.obstacles = &field_posts();
+    const auto out = dwa(o, field_path(), st);
+    benchmark::DoNotOptimize(out);
+    x = m.integrate(x, out.command, o.dt);
+    v_sum += out.diag.v;
+    ++steps;
+    blocked += out.status == Status::blocked ? 1 : 0;
+    if (out.status == Status::goal_reached || steps % 20000 == 0) {
+      st = {};
+      x = m.make_state({q0.x, q0.y, q0.theta});
+    }
+  }
+  state.counters["mean_v"] = v_sum / double(std::max<long>(steps, 1));
+  state.counters["blocked"] = double(blocked) / double(std::max<long>(steps, 1));
+}
+BENCHMARK(BM_DwaDriving_9x21);
+
 static void BM_ObstacleSetRebuild2000(benchmark::State& state) {
   ObstacleSet<double> s;
   s.reserve(4000);

@@ -145,3 +145,55 @@ TEMPLATE_TEST_CASE("ObstacleSet survives points spread over the whole scalar ran
   REQUIRE(set.collides(f, Pose2<S>{}, S(0)));
   REQUIRE_FALSE(set.collides(f, Pose2<S>{S(5), S(5), S(0)}, S(0)));
 }
+
+TEMPLATE_TEST_CASE("free_distance_on_arc skips only samples that cannot touch: the sample-by-sample result",
+                   "[obstacles][property]", float, double) {
+  // The clearance along an arc skips the samples nearer to the start than
+  // (distance - r) (a chord is no longer than its arc); here the same
+  // computation without the skip, every sample queried, must give exactly
+  // the same free distance, over random fields, poses and arcs.
+  using S = TestType;
+  Rng rng(141);
+  ObstacleSet<S> set;
+  set.reserve(2000, 1024, S(0.25));
+  auto every_sample = [&](const Pose2<S>& pose, S v, S w, S radius, S horizon, S step) {
+    const S here = set.distance(pose.position());
+    const S speed = std::abs(v);
+    if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
+    const S r = here < radius ? here - S(1e-3) : radius;
+    if (!(r > S(0))) return S(0);
+    if (here > horizon + r) return horizon;
+    const S kappa = w / speed, dir = v >= S(0) ? S(1) : S(-1);
+    const long n = static_cast<long>(std::floor(double(horizon) / double(step) + 1e-9));
+    S travelled = 0;
+    for (long k = 1; k <= n; ++k) {
+      const S d = S(k) * step;
+      const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
+      if (set.any_within(p.position(), r)) return travelled;
+      travelled = d;
+    }
+    return horizon;
+  };
+  long compared = 0, partial = 0;
+  for (int c = 0; c < pathctl_test::count(30); ++c) {
+    set.clear();
+    const int n = rng.integer(1, 1500);
+    const S spread = rng.uniform<S>(S(2), S(15));
+    for (int i = 0; i < n; ++i) set.add({rng.uniform<S>(-spread, spread), rng.uniform<S>(-spread, spread)});
+    set.build();
+    for (int k = 0; k < 60; ++k) {
+      const Pose2<S> pose{rng.uniform<S>(-spread, spread), rng.uniform<S>(-spread, spread),
+                          rng.uniform<S>(-S(3.1), S(3.1))};
+      const S v = rng.uniform<S>(-S(2), S(2)), w = rng.uniform<S>(-S(2), S(2));
+      const S radius = rng.uniform<S>(S(0.05), S(0.8)), horizon = rng.uniform<S>(S(0.5), S(6));
+      const S step = rng.uniform<S>(S(0.02), S(0.3));
+      const S fast = detail::free_distance_on_arc(&set, pose, v, w, radius, horizon, step);
+      const S slow = every_sample(pose, v, w, radius, horizon, step);
+      INFO("case " << c << "." << k);
+      REQUIRE(fast == slow);
+      ++compared;
+      partial += slow > S(0) && slow < horizon ? 1 : 0;
+    }
+  }
+  CHECK(partial > compared / 10);  // the arcs do meet points: the comparison is not all-free
+}

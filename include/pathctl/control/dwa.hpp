@@ -185,12 +185,15 @@ class Dwa {
     const S w_lo = clamp(wc - p_.accel_w * T, -w_lim, w_lim), w_hi = clamp(wc + p_.accel_w * T, -w_lim, w_lim);
     const S radius = p_.footprint.bounding_radius() + p_.safety_margin;
     const S k_max = max_curvature();
+    // The obstacles' distance from the robot, once for every rollout.
+    const S here = obs.obstacles != nullptr && !obs.obstacles->empty() ? obs.obstacles->distance(obs.pose.position())
+                                                                       : std::numeric_limits<S>::max();
 
     // One sample: eqs. 5.7-5.11 and the heading term.
     auto roll_out = [&](S v, S w) {
       Rollout r;
       if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) return r;
-      r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, v, w, radius, p_.horizon, p_.rollout_step);
+      r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, here, v, w, radius, p_.horizon, p_.rollout_step);
       // Eq. 5.11: the robot can stop before the obstacle.
       if (v > std::sqrt(S(2) * r.dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * r.dist * p_.brake_w)) return r;
       const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);

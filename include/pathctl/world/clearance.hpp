@@ -23,11 +23,15 @@ namespace detail {
 /// clearance (so standing still never scores as "free"). A disc that already
 /// touches (after grazing between samples) may move along arcs that do not
 /// bring it closer than it is: the threshold drops to its current distance.
+/// `here` is the obstacles' distance from `pose` [m] (obstacles->distance),
+/// which a caller rolling out many arcs from one pose computes once.
+/// Samples closer to the start than `here - r` (along the arc, so also in a
+/// straight line) cannot touch a point and are not queried: the result is
+/// the same as querying every sample, at a fraction of the cost.
 template <class S>
-inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& pose, S v, S w, S radius, S horizon,
-                              S step) noexcept {
+inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& pose, S here, S v, S w, S radius,
+                              S horizon, S step) noexcept {
   if (obstacles == nullptr || obstacles->empty()) return horizon;
-  const S here = obstacles->distance(pose.position());
   const S speed = std::abs(v);
   if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
   const S r = here < radius ? here - S(1e-3) : radius;
@@ -37,14 +41,26 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   if (here > horizon + r) return horizon;
   const S kappa = w / speed;
   const S dir = v >= S(0) ? S(1) : S(-1);
-  S travelled = S(0);
   // The sample count is fixed in integers before the loop (at most
   // kMaxArcSamples; callers validate horizon / step far below that).
   constexpr long kMaxArcSamples = 100000;
   if (!(step > S(0)) || !(horizon > S(0))) return S(0);
   const double wanted = std::floor(static_cast<double>(horizon) / static_cast<double>(step) + 1e-9);
   const long n = wanted >= double(kMaxArcSamples) ? kMaxArcSamples : static_cast<long>(wanted);
-  for (long k = 1; k <= n; ++k) {
+  // Every sample within arc length (here - r) of the start is at least r
+  // from every point (a chord is no longer than its arc): the first sample
+  // that can touch is the first one beyond that, with a margin of a
+  // micrometre (and a relative one) for the rounding of the sampled poses.
+  const S safe = here - r - S(1e-6) - S(64) * std::numeric_limits<S>::epsilon() * (std::abs(pose.x) + std::abs(pose.y) + horizon);
+  long k = 1;
+  if (safe > step) {
+    const double clear = std::floor(static_cast<double>(safe) / static_cast<double>(step));
+    k = clear >= double(n) ? n + 1 : static_cast<long>(clear) + 1;
+    if (S(k - 1) * step >= safe) --k;  // keep every skipped sample strictly inside the safe arc
+    if (k < 1) k = 1;
+  }
+  S travelled = k > 1 ? S(k - 1) * step : S(0);
+  for (; k <= n; ++k) {
     const S d = S(k) * step;
     // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
     const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
@@ -52,6 +68,14 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
     travelled = d;
   }
   return horizon;
+}
+
+/// As above, the distance from `pose` to the obstacles computed here.
+template <class S>
+inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& pose, S v, S w, S radius, S horizon,
+                              S step) noexcept {
+  if (obstacles == nullptr || obstacles->empty()) return horizon;
+  return free_distance_on_arc(obstacles, pose, obstacles->distance(pose.position()), v, w, radius, horizon, step);
 }
 
 }  // namespace detail
