@@ -20,6 +20,13 @@ const Polyline<double>& path30() {
   static const Polyline<double> p = shapes::lemniscate<double>(30.0, 40).value();
   return p;
 }
+// A post: 50 points on a circle of radius 0.3 m around ctr.
+void add_post(ObstacleSet<double>& s, const Vec2<double>& ctr) {
+  for (int k = 0; k < 50; ++k) {
+    const double a = 6.283185307179586 * k / 50;
+    s.add({ctr.x + 0.3 * std::cos(a), ctr.y + 0.3 * std::sin(a)});
+  }
+}
 // 2000 points on 40 circles scattered 2-6 m off the lemniscate.
 const ObstacleSet<double>& obstacles() {
   static const ObstacleSet<double> set = [] {
@@ -28,11 +35,7 @@ const ObstacleSet<double>& obstacles() {
     for (int c = 0; c < 40; ++c) {
       const auto q = path30().at(0.7 * c);
       const double off = 2.0 + 4.0 * std::fmod(0.37 * c, 1.0);
-      const Vec2<double> ctr{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off};
-      for (int k = 0; k < 50; ++k) {
-        const double a = 6.283185307179586 * k / 50;
-        s.add({ctr.x + 0.3 * std::cos(a), ctr.y + 0.3 * std::sin(a)});
-      }
+      add_post(s, {q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off});
     }
     s.build();
     return s;
@@ -112,11 +115,7 @@ const ObstacleSet<double>& field_posts() {
     for (int c = 0; c < 40; ++c) {
       const auto q = field_path().at(3.0 + 3.0 * c);
       const double off = c % 2 == 0 ? 1.3 : -1.3;
-      const Vec2<double> ctr{q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off};
-      for (int k = 0; k < 50; ++k) {
-        const double a = 6.283185307179586 * k / 50;
-        s.add({ctr.x + 0.3 * std::cos(a), ctr.y + 0.3 * std::sin(a)});
-      }
+      add_post(s, {q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off});
     }
     s.build();
     return s;

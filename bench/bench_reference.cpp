@@ -124,6 +124,7 @@ struct RefPurePursuit {
   bool at_end(const Pose2<S>& pose) const {
     return P.s[idx] > P.length() - S(0.3) || std::hypot(pose.x - P.x.back(), pose.y - P.y.back()) < S(0.05);
   }
+  void restart() { idx = target = 0; }
 };
 
 // Hand-written Stanley (eq. 6.21) on an Ackermann robot: the front axle's
@@ -156,12 +157,79 @@ struct RefStanley {
     return {v, std::clamp(steer, -lim, lim)};
   }
   bool at_end(const Pose2<S>&) const { return P.s[idx] > P.length() - S(0.5); }
+  void restart() { idx = 0; }
 };
 
 template <class Model>
 typename Model::State start_state(const Model& m) {
   using S = typename Model::Scalar;
   return m.make_state({S(0.1), S(-0.1), S(-0.7)});
+}
+
+}  // namespace
+
+namespace {
+
+// One closed loop of `steps` per benchmark iteration: step(pose) returns
+// the command and its loop's |e|; done(status-or-pose) restarts the run.
+template <class Model, class Step, class Restart>
+void drive(benchmark::State& state, const Model& m, Step step, Restart restart, const char* counter) {
+  using S = typename Model::Scalar;
+  auto x = start_state(m);
+  const S dt = S(0.02);
+  double err = 0;
+  long n = 0;
+  for (auto _ : state) {
+    bool again = false;
+    const auto cmd = step(x, dt, err, again);
+    benchmark::DoNotOptimize(cmd);
+    x = m.integrate(x, cmd, dt);
+    ++n;
+    if (again || restart(x)) x = start_state(m);
+  }
+  state.counters[counter] = 1000.0 * err / double(std::max<long>(n, 1));
+}
+
+// A pathctl law on the loop (projection, goal and speed rules, validation
+// and diagnostics included); restarted when it reports anything but ok.
+template <class Law, class Model, class Path>
+void drive_pathctl(benchmark::State& state, const Model& m, const Law& law, const Path& path) {
+  using S = typename Model::Scalar;
+  typename Law::State st;
+  drive(
+      state, m,
+      [&](const typename Model::State& x, S dt, double& err, bool& again) {
+        Observation<S> o;
+        o.dt = dt;
+        o.pose = x.pose;
+        o.twist.vx = S(1);  // the commanded 1 m/s, as the reference assumes
+        o.steering = steering_of(x);
+        const auto out = law(o, path, st);
+        err += std::abs(double(out.diag.y_e));
+        again = out.status != Status::ok;
+        if (again) st = {};
+        return out.command;
+      },
+      [](const typename Model::State&) { return false; }, "mean_e_mm");
+}
+
+// A reference law on the loop; restarted at the end of the path.
+template <class Ref, class Model>
+void drive_reference(benchmark::State& state, const Model& m, Ref& ref, const char* counter) {
+  using S = typename Model::Scalar;
+  drive(
+      state, m,
+      [&](const typename Model::State& x, S, double& err, bool&) {
+        const auto cmd = ref.step(x.pose, S(1));
+        err += std::abs(double(ref.e));
+        return cmd;
+      },
+      [&](const typename Model::State& x) {
+        if (!ref.at_end(x.pose)) return false;
+        ref.restart();
+        return true;
+      },
+      counter);
 }
 
 }  // namespace
@@ -174,26 +242,10 @@ static void BM_RefPurePursuit(benchmark::State& state) {
   static const RefPath<S> P(path);
   const Model m = presets::lab<Model>();
   RefPurePursuit<Model> pp{P, m};
-  auto x = start_state(m);
-  const S dt = S(0.02);
-  double err = 0;
-  long n = 0;
-  for (auto _ : state) {
-    const auto cmd = pp.step(x.pose, S(1));
-    benchmark::DoNotOptimize(cmd);
-    x = m.integrate(x, cmd, dt);
-    err += std::abs(double(pp.e));
-    ++n;
-    if (pp.at_end(x.pose)) {
-      pp.idx = pp.target = 0;
-      x = start_state(m);
-    }
-  }
-  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+  drive_reference(state, m, pp, "mean_e_mm");
 }
 
-// pathctl::PurePursuit on the same loop (projection, goal and speed rules,
-// validation and diagnostics included).
+// pathctl::PurePursuit on the same loop.
 template <class Model>
 static void BM_PathctlPurePursuit(benchmark::State& state) {
   using S = typename Model::Scalar;
@@ -201,29 +253,7 @@ static void BM_PathctlPurePursuit(benchmark::State& state) {
   const Model m = presets::lab<Model>();
   typename PurePursuit<Model>::Params p;
   p.cruise.speed = S(1);
-  const PurePursuit<Model> pp(m, p);
-  typename PurePursuit<Model>::State st;
-  auto x = start_state(m);
-  const S dt = S(0.02);
-  double err = 0;
-  long n = 0;
-  for (auto _ : state) {
-    Observation<S> o;
-    o.dt = dt;
-    o.pose = x.pose;
-    o.twist.vx = S(1);  // the commanded 1 m/s, as the reference assumes
-    o.steering = steering_of(x);
-    const auto out = pp(o, path, st);
-    benchmark::DoNotOptimize(out);
-    x = m.integrate(x, out.command, dt);
-    err += std::abs(double(out.diag.y_e));
-    ++n;
-    if (out.status != Status::ok) {
-      st = {};
-      x = start_state(m);
-    }
-  }
-  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+  drive_pathctl(state, m, PurePursuit<Model>(m, p), path);
 }
 
 // The reference Stanley on an Ackermann robot.
@@ -233,22 +263,7 @@ static void BM_RefStanley(benchmark::State& state) {
   static const RefPath<S> P(path);
   const Bicycle<S> m = presets::lab<Bicycle<S>>();
   RefStanley<S> law{P, m};
-  auto x = start_state(m);
-  const S dt = S(0.02);
-  double err = 0;
-  long n = 0;
-  for (auto _ : state) {
-    const auto cmd = law.step(x.pose, S(1));
-    benchmark::DoNotOptimize(cmd);
-    x = m.integrate(x, cmd, dt);
-    err += std::abs(double(law.e));
-    ++n;
-    if (law.at_end(x.pose)) {
-      law.idx = 0;
-      x = start_state(m);
-    }
-  }
-  state.counters["front_axle_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+  drive_reference(state, m, law, "front_axle_e_mm");
 }
 
 // pathctl::Stanley on the same loop.
@@ -258,29 +273,7 @@ static void BM_PathctlStanley(benchmark::State& state) {
   const Bicycle<S> m = presets::lab<Bicycle<S>>();
   typename Stanley<Bicycle<S>>::Params p;
   p.cruise.speed = S(1);
-  const Stanley<Bicycle<S>> law(m, p);
-  typename Stanley<Bicycle<S>>::State st;
-  auto x = start_state(m);
-  const S dt = S(0.02);
-  double err = 0;
-  long n = 0;
-  for (auto _ : state) {
-    Observation<S> o;
-    o.dt = dt;
-    o.pose = x.pose;
-    o.twist.vx = S(1);  // the commanded 1 m/s, as the reference assumes
-    o.steering = steering_of(x);
-    const auto out = law(o, path, st);
-    benchmark::DoNotOptimize(out);
-    x = m.integrate(x, out.command, dt);
-    err += std::abs(double(out.diag.y_e));
-    ++n;
-    if (out.status != Status::ok) {
-      st = {};
-      x = start_state(m);
-    }
-  }
-  state.counters["mean_e_mm"] = 1000.0 * err / double(std::max<long>(n, 1));
+  drive_pathctl(state, m, Stanley<Bicycle<S>>(m, p), path);
 }
 
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Unicycle<double>);
