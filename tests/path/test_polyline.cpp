@@ -256,10 +256,11 @@ namespace {
 // the nearest of them (ties: the lower index). Returns the arc length.
 template <class S>
 double window_oracle(const Polyline<S>& path, Vec2<S> p, const ProjectionHint<S>& h, const ProjectionParams<S>& pp,
-                     double* dist) {
+                     double* dist, double slack = 0.0) {
+  // slack widens (> 0) or narrows (< 0) the window at both ends [m]
   const double moved = std::hypot(double(p.x - h.position.x), double(p.y - h.position.y));
-  const double lo = double(h.s) - double(pp.window_back);
-  const double hi = double(h.s) + double(pp.window_ahead) + double(pp.motion_gain) * moved;
+  const double lo = double(h.s) - double(pp.window_back) - slack;
+  const double hi = double(h.s) + double(pp.window_ahead) + double(pp.motion_gain) * moved + slack;
   double best = 1e300, best_s = 0;
   for (Index i = 0; i + 1 < path.size(); ++i) {
     const bool in = double(path.vertex(i + 1).s) > lo && (i <= h.segment + 1 || double(path.vertex(i - 1).s) <= hi);
@@ -358,4 +359,103 @@ TEST_CASE("Regression: on a dense path the window covers its arc length, not 204
   const Projection<double> pr = path.project({1.5, 0.1}, hint);
   REQUIRE(pr.s == Approx(1.5).margin(1e-6));
   REQUIRE(pr.distance == Approx(0.1).margin(1e-9));
+}
+
+namespace {
+
+// Courses for the certified local search: dense smooth curves (where the
+// local search answers), and courses where its proof must fail and the
+// window search take over (tight circles with the robot near the centre,
+// 90-degree zig-zags, a hairpin whose return pass is 0.5 m away, noisy
+// waypoints, uneven spacing from 1 mm to 5 cm).
+template <class S>
+std::vector<std::vector<Vec2<S>>> local_search_courses(Rng& rng) {
+  std::vector<std::vector<Vec2<S>>> out;
+  auto curve = [&](double length, double spacing_lo, double spacing_hi, double noise, auto heading) {
+    std::vector<Vec2<S>> pts;
+    double x = 0, y = 0;
+    for (double s = 0; s < length;) {
+      pts.push_back({S(x + rng.uniform(-noise, noise)), S(y + rng.uniform(-noise, noise))});
+      const double ds = spacing_lo == spacing_hi ? spacing_lo : rng.uniform(spacing_lo, spacing_hi);
+      const int sub = 8;
+      for (int k = 0; k < sub; ++k) {
+        const double th = heading(s + (k + 0.5) * ds / sub);
+        x += std::cos(th) * ds / sub;
+        y += std::sin(th) * ds / sub;
+      }
+      s += ds;
+    }
+    return pts;
+  };
+  constexpr double pi = 3.14159265358979;
+  // A sine of amplitude 1 m and wavelength 22 m at 1.1 mm spacing.
+  out.push_back(curve(40.0, 0.0011, 0.0011, 0.0, [](double s) { return 0.28 * std::sin(2 * pi * s / 22.0); }));
+  // Circles of radius 1 m and 0.3 m, 1 mm spacing, three laps.
+  out.push_back(curve(3 * 2 * pi * 1.0, 0.001, 0.001, 0.0, [](double s) { return s / 1.0; }));
+  out.push_back(curve(3 * 2 * pi * 0.3, 0.001, 0.001, 0.0, [](double s) { return s / 0.3; }));
+  // A clothoid (curvature 0 to 4 1/m) sampled unevenly, 1 mm to 5 cm.
+  out.push_back(curve(12.0, 0.001, 0.05, 0.0, [](double s) { return 0.5 * (4.0 / 12.0) * s * s; }));
+  // A zig-zag of 0.5 m legs with 90-degree corners, 5 mm spacing.
+  out.push_back(curve(10.0, 0.005, 0.005, 0.0, [](double s) { return (int(s / 0.5) % 2 ? 1 : -1) * pi / 4; }));
+  // A hairpin: 5 m out, a half circle of radius 0.25 m, 5 m back.
+  out.push_back(curve(10.0 + pi * 0.25, 0.002, 0.002, 0.0, [](double s) {
+    return s < 5.0 ? 0.0 : (s < 5.0 + pi * 0.25 ? (s - 5.0) / 0.25 : pi);
+  }));
+  // Noisy waypoints: 1 cm apart with 3 mm of noise.
+  out.push_back(curve(20.0, 0.01, 0.01, 0.003, [](double s) { return 0.2 * std::sin(s / 3.0); }));
+  return out;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("Warm projection equals the window's nearest point on dense, tight, cornered and noisy courses",
+                   "[path]", float, double) {
+  // A warm step searches a few segments around the predicted projection
+  // and proves that no other segment of the window is nearer (or falls back
+  // to the window search); either way the result must be the window's
+  // nearest point, as the brute-force window oracle computes it.
+  using S = TestType;
+  Rng rng(77);
+  const auto courses = local_search_courses<S>(rng);
+  int checked = 0;
+  for (const auto& pts : courses) {
+    const Polyline<S> path = Polyline<S>::create(pts).value();
+    ProjectionHint<S> hint;
+    ProjectionParams<S> pp;
+    double s = 0.0;
+    for (int step = 0; step < 1500; ++step) {
+      const double r = rng.uniform(0.0, 1.0);
+      // Small moves forward, sometimes back, sometimes a jump.
+      s += r < 0.05 ? rng.uniform(-2.0, 2.0) : (r < 0.15 ? rng.uniform(-0.05, 0.0) : rng.uniform(0.0, 0.05));
+      s = std::min(double(path.length()), std::max(0.0, s));
+      const PathPoint<S> q = path.at(S(s));
+      // Offsets up to 0.8 m, and now and then near a tight circle's centre.
+      const double off = rng.uniform(0.0, 1.0) < 0.1 ? rng.uniform(0.25, 1.05) : rng.uniform(-0.8, 0.8);
+      const Vec2<S> p{S(double(q.x) - std::sin(double(q.theta)) * off), S(double(q.y) + std::cos(double(q.theta)) * off)};
+      if (hint.valid) {
+        double d_win = 0, d_wide = 0, d_narrow = 0;
+        const double s_win = window_oracle(path, p, hint, pp, &d_win);
+        ProjectionHint<S> h = hint;
+        const Projection<S> pr = path.project(p, h, pp);
+        if (!pr.reacquired) {
+          ++checked;
+          if (std::is_same<S, double>::value) {
+            REQUIRE(double(pr.distance) == Approx(d_win).margin(1e-12));
+            // equal distances at two places (a circle's centre) make s ambiguous
+            if (std::abs(off) < 0.2) REQUIRE(double(pr.s) == Approx(s_win).margin(1e-9));
+          } else {
+            // float: the window's ends carry rounding of about 1e-5 m, so
+            // the result lies between the nearest points of a window 1e-4 m
+            // wider and one 1e-4 m narrower (the oracle computes in double)
+            window_oracle(path, p, hint, pp, &d_wide, 1e-4);
+            window_oracle(path, p, hint, pp, &d_narrow, -1e-4);
+            REQUIRE(double(pr.distance) >= d_wide - 1e-5);
+            REQUIRE(double(pr.distance) <= d_narrow + 1e-5);
+          }
+        }
+      }
+      path.project(p, hint, pp);
+    }
+  }
+  REQUIRE(checked > 9000);
 }

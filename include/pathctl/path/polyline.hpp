@@ -189,6 +189,13 @@ constexpr Index kIndexChunk = 16;
 /// Children of an inner node of the projection index.
 constexpr Index kIndexFan = 8;
 
+/// Arc length of a block of the turning bounds that certify the local
+/// projection search [m]: at least this, and at least length / segments.
+constexpr double kTurnBlock = 0.5;
+/// Most blocks a certified local search reads; a longer window is searched
+/// through the index.
+constexpr Index kMaxTurnBlocks = 24;
+
 /// Nodes of all levels of the projection index for n vertices: at most
 /// ceil(segments / kIndexChunk) leaves, each level above at most
 /// ceil(previous / kIndexFan).
@@ -378,6 +385,7 @@ class BasicPolyline {
     v_.reserve(n);
     seg_.reserve(n);
     nodes_.reserve(detail::index_nodes(n));
+    blocks_.reserve(n + 1);
   }
 
   /// Number of vertices (0 for an empty path).
@@ -528,6 +536,15 @@ class BasicPolyline {
     Index seg{0};
     S t{0};  // fraction along the segment
   };
+  // Turning bounds over the arc-length block [b L, (b + 1) L) of the path
+  // (L = block_len_), for the certified local search (see local_search):
+  // the vertices whose arc length falls in the block, and the segments
+  // that overlap it.
+  struct Block {
+    S k{0};     // max over its vertices of |turn| / (shorter adjacent segment) [1/m]
+    S phi{0};   // max |turn| at one of its vertices [rad]
+    S lmax{0};  // longest segment overlapping the block [m]
+  };
   // The projection index: a hierarchy of bounding capsules over runs of
   // consecutive segments. A node of level 0 holds kChunk segments (both
   // end vertices included); a node of level k + 1 holds kFan nodes of level
@@ -546,6 +563,9 @@ class BasicPolyline {
   // Longest window each way (segments) that the windowed search scans
   // linearly instead of through the index.
   static constexpr Index kLinearWindow = 24;
+  // Fewest segments in the window (estimated) for the certified local
+  // search: below it a scan is cheaper than the search and its proof.
+  static constexpr Index kLocalMin = 12;
 
   // The failure result for st (the path is emptied), or success.
   BuildStatus fail(Status st, const char* message = nullptr, Index index = npos) noexcept {
@@ -640,6 +660,8 @@ class BasicPolyline {
     v_.clear();
     seg_.clear();
     nodes_.clear();
+    blocks_.clear();
+    block_len_ = inv_block_len_ = S(0);
     levels_ = 0;
     id_ = 0;
   }
@@ -781,6 +803,59 @@ class BasicPolyline {
       level_size_[levels_] = nodes_.size() - level_begin_[levels_];
       ++levels_;
     }
+    build_blocks();
+  }
+
+  // The turning bounds of the certified local search (see local_search),
+  // block by block of arc length block_len_ (at most segments + 1 blocks,
+  // O(segments + blocks)): first each block's own, then in place the
+  // maximum over blocks [b - 2, b + 5] stored at b, so that a window of up
+  // to three blocks reads one entry.
+  void build_blocks() noexcept(capacity != 0) {
+    const Index nseg = seg_.size();
+    const S len = length();
+    block_len_ = std::max(S(detail::kTurnBlock), len / S(nseg));
+    inv_block_len_ = S(1) / block_len_;
+    const S count = std::floor(len / block_len_) + S(1);
+    blocks_.resize(static_cast<Index>(std::min(count, S(nseg + 1))));
+    const Index nb = blocks_.size();
+    for (Index b = 0; b < nb; ++b) blocks_[b] = Block{};
+    for (Index i = 0; i < nseg; ++i) {
+      for (Index b = block_of(v_[i].s), e = block_of(v_[i + 1].s); b <= e; ++b) {
+        blocks_[b].lmax = std::max(blocks_[b].lmax, seg_[i].len);
+      }
+    }
+    for (Index k = 1; k < nseg; ++k) {
+      const Segment& g0 = seg_[k - 1];
+      const Segment& g1 = seg_[k];
+      // An upper bound of the turn without trigonometry: tan(phi) >= phi.
+      const S dot = g0.ux * g1.ux + g0.uy * g1.uy;
+      const S cross = std::abs(g0.ux * g1.uy - g0.uy * g1.ux);
+      const S half_pi = S(1.5707963267948966);
+      const S phi = dot > S(0) ? std::min(cross / dot, half_pi) : S(2) * half_pi;
+      Block& b = blocks_[block_of(v_[k].s)];
+      b.phi = std::max(b.phi, phi);
+      b.k = std::max(b.k, phi / std::min(g0.len, g1.len));
+    }
+    auto merge = [](Block& into, const Block& o) {
+      into.k = std::max(into.k, o.k);
+      into.phi = std::max(into.phi, o.phi);
+      into.lmax = std::max(into.lmax, o.lmax);
+    };
+    // Ascending: b takes [b, b + 7] (entries above b are still their own).
+    for (Index b = 0; b < nb; ++b) {
+      for (Index c = b + 1; c < std::min(nb, b + 8); ++c) merge(blocks_[b], blocks_[c]);
+    }
+    // Descending: b takes what b - 2 holds, [b - 2, b + 5].
+    for (Index b = nb; b-- > 2;) blocks_[b] = blocks_[b - 2];
+  }
+
+  // Block holding arc length s (clamped to the path's blocks).
+  Index block_of(S s) const noexcept {
+    const S q = s * inv_block_len_;
+    if (!(q > S(0))) return 0;
+    const std::int64_t last = static_cast<std::int64_t>(blocks_.size()) - 1;
+    return static_cast<Index>(q >= S(last) ? last : static_cast<std::int64_t>(q));
   }
 
   // Segments held by a node of `level`.
@@ -907,7 +982,7 @@ class BasicPolyline {
   }
 
   // Closest point on segment i to p.
-  Candidate on_segment(const Vec2<S>& p, Index i) const noexcept {
+  PATHCTL_ALWAYS_INLINE Candidate on_segment(const Vec2<S>& p, Index i) const noexcept {
     const Vertex& a = v_[i];
     const Segment& g = seg_[i];
     const S dx = p.x - a.x, dy = p.y - a.y;
@@ -919,6 +994,175 @@ class BasicPolyline {
     c.seg = i;
     c.t = t;
     return c;
+  }
+
+  // The certified local search (heap storage): the nearest point of the
+  // window [s_lo, s_hi] (segment i when v_{i+1}.s > s_lo and v_{i-1}.s <=
+  // s_hi) from a few segments around the predicted projection, with a
+  // proof that no other segment of the window is as near, so that a warm
+  // step costs the same at any vertex density. Returns false when the proof
+  // does not go through (sharp corners, a robot far off a curved path, a
+  // long window); the caller then searches the whole window.
+  //
+  // The proof. Let f be the nearest point of the scanned segments [a, b]
+  // (segment j, fraction t), d = |p - f|, and y a point of the window at
+  // arc length D from f beyond [a, b]. Let u be the path's direction
+  // leaving f towards y and T the total |turn| of the vertices strictly
+  // between f and y. Every tangent between f and y is within T of u, so
+  // for T < pi / 2 (y - f).u >= D cos T and (p - f).(y - f) <= D (e + d sin T)
+  // with e = max(0, (p - f).u) (0 when f is a local minimum). Hence
+  //   |p - y|^2 - d^2 >= D (D cos^2 T - 2 e - 2 d sin T) >= D h(D),
+  //   h(D) = D (1 - T^2) - 2 e - 2 d T.
+  // Over the window, T <= phi + K D with phi the largest turn at one vertex
+  // and K the largest turn per adjacent segment length (each turn after the
+  // first has its preceding, or going back its following, segment between
+  // f and y), so h is concave in D: positive on [D1, D_end] when positive at
+  // both ends (D1: the arc length to the first unscanned segment, D_end: to
+  // the window's end; h > 0 implies T < 1). The ends are checked with e and
+  // d widened by the rounding of the coordinates and D1 shortened by that
+  // of the arc lengths, and the gap D1 h must exceed the rounding of two
+  // computed squared distances: the result is the one a scan of the whole
+  // window returns, ties included (the earliest segment).
+  bool local_search(const Vec2<S>& p, const ProjectionHint<S>& hint, Index start, S s_lo, S s_hi,
+                    Candidate& out) const noexcept {
+    const Index nseg = seg_.size();
+    if (blocks_.empty()) return false;
+    // Turning bounds over blocks [block(s_lo) - 2, block(s_hi) + 3], which
+    // hold every vertex of the window's segments when no segment there is
+    // longer than a block (checked); entry c covers [c - 2, c + 5].
+    const Index blk_lo = block_of(s_lo), blk_hi = block_of(s_hi);
+    if (blk_hi - blk_lo >= detail::kMaxTurnBlocks) return false;
+    Block w = blocks_[blk_lo];
+    for (Index c = blk_lo + 8; c < blocks_.size() && c <= blk_hi + 5; c += 8) {
+      w.k = std::max(w.k, blocks_[c].k);
+      w.phi = std::max(w.phi, blocks_[c].phi);
+      w.lmax = std::max(w.lmax, blocks_[c].lmax);
+    }
+    if (!(w.lmax <= block_len_) || !(w.phi < S(1))) return false;
+    auto in_window = [&](Index k) PATHCTL_LAMBDA_INLINE { return v_[k + 1].s > s_lo && (k == 0 || v_[k - 1].s <= s_hi); };
+    // The predicted projection: the hint's arc length moved by the motion
+    // along the hint's segment, scaled by 1 + kappa n to first order for a
+    // point n to the left of a path curving by kappa (its projection moves
+    // by m / (1 - kappa n)), located from an estimate of uniform spacing.
+    const Segment& g = seg_[start];
+    const S n_lat = (hint.position.y - v_[start].y) * g.ux - (hint.position.x - v_[start].x) * g.uy;
+    const S stretch = clamp(S(1) + v_[start].kappa * n_lat, S(0.5), S(2));
+    S s_pred = hint.s + stretch * ((p.x - hint.position.x) * g.ux + (p.y - hint.position.y) * g.uy);
+    s_pred = clamp(clamp(s_pred, s_lo, s_hi), S(0), length());
+    if (!is_finite(s_pred)) return false;
+    Index i = start;
+    if (s_pred > v_[i + 1].s || s_pred < v_[i].s) {
+      // In signed integers (cheaper conversions than the unsigned Index);
+      // the jump is clamped first so that it always fits.
+      const S n = S(static_cast<std::int64_t>(nseg));
+      const S jump = clamp((s_pred - v_[i].s) * g.inv_len, -n, n);
+      const std::int64_t to = static_cast<std::int64_t>(i) + static_cast<std::int64_t>(jump);
+      i = static_cast<Index>(std::min<std::int64_t>(std::max<std::int64_t>(to, 0), static_cast<std::int64_t>(nseg) - 1));
+      for (int k = 0; k < 8 && !(v_[i].s <= s_pred && s_pred <= v_[i + 1].s); ++k) {
+        if (s_pred < v_[i].s) {
+          if (i == 0) break;
+          --i;
+        } else {
+          if (i + 1 >= nseg) break;
+          ++i;
+        }
+      }
+      if (!(v_[i].s <= s_pred && s_pred <= v_[i + 1].s)) i = locate(s_pred, npos);
+    }
+    if (!in_window(i)) return false;
+    // Its segment and both neighbours, then down the distance while the
+    // best is at an end of the scanned run (ties: the lower index).
+    Candidate best = on_segment(p, i);
+    Index a = i, b = i;
+    bool down = a > 0 && in_window(a - 1), up = b + 1 < nseg && in_window(b + 1);
+    if (down) {
+      const Candidate c = on_segment(p, --a);
+      if (c.d2 <= best.d2) best = c;
+      down = a > 0 && in_window(a - 1);
+    }
+    if (up) {
+      const Candidate c = on_segment(p, ++b);
+      if (c.d2 < best.d2) best = c;
+      up = b + 1 < nseg && in_window(b + 1);
+    }
+    for (int steps = 0; down && best.seg == a && steps < 64; ++steps) {
+      const Candidate c = on_segment(p, --a);
+      if (c.d2 <= best.d2) best = c;
+      down = a > 0 && in_window(a - 1);
+    }
+    for (int steps = 0; up && best.seg == b && steps < 64; ++steps) {
+      const Candidate c = on_segment(p, ++b);
+      if (c.d2 < best.d2) best = c;
+      up = b + 1 < nseg && in_window(b + 1);
+    }
+    const S eps = std::numeric_limits<S>::epsilon();
+    const S ds = S(8) * eps * (length() + S(1));  // rounding of the arc lengths [m]
+    for (int round = 0; round < 3; ++round) {
+      if ((down && best.seg == a) || (up && best.seg == b)) return false;
+      const Index j = best.seg;
+      const Segment& gj = seg_[j];
+      const S sf = v_[j].s + best.t * gj.len;
+      const S d = std::sqrt(best.d2);
+      // Rounding of the coordinates [m] (it also bounds (p - f).u for a
+      // foot inside its segment, taken as 0) and of two squared distances.
+      const S tol_d = S(64) * eps * (std::abs(p.x) + std::abs(p.y) + S(2) * d + gj.len);
+      const S tol2 = S(4) * d * tol_d + S(2) * tol_d * tol_d;
+      const S dw2 = S(2) * (d + tol_d);
+      // (p - f).u for a foot at a vertex: u is the next segment's direction
+      // going up from the end of segment j, the previous one's going down
+      // from its start.
+      S e_up = S(0), e_down = S(0);
+      if (!(best.t < S(1)) || !(best.t > S(0))) {
+        const S fx = v_[j].x + best.t * gj.len * gj.ux, fy = v_[j].y + best.t * gj.len * gj.uy;
+        const Segment& uu = best.t < S(1) || j + 1 >= nseg ? gj : seg_[j + 1];
+        const Segment& ud = best.t > S(0) || j == 0 ? gj : seg_[j - 1];
+        e_up = std::max(S(0), (p.x - fx) * uu.ux + (p.y - fy) * uu.uy);
+        e_down = std::max(S(0), -((p.x - fx) * ud.ux + (p.y - fy) * ud.uy));
+      }
+      e_up = S(2) * (e_up + tol_d);
+      e_down = S(2) * (e_down + tol_d);
+      // h at the first unscanned arc length D1 and at the window's end on
+      // each side; a side holds when D1 h > tol2 at both.
+      const S d1u = v_[b + 1].s - sf - ds;
+      const S deu = std::max(std::min(s_hi + S(2) * w.lmax, length()) - sf + ds, d1u);
+      const S d1d = sf - v_[a].s - ds;
+      const S ded = std::max(sf - std::max(s_lo - w.lmax, S(0)) + ds, d1d);
+      const S t1u = w.phi + w.k * d1u, t2u = w.phi + w.k * deu;
+      const S t1d = w.phi + w.k * d1d, t2d = w.phi + w.k * ded;
+      const S h1u = d1u * (S(1) - t1u * t1u) - e_up - dw2 * t1u;
+      const S h2u = deu * (S(1) - t2u * t2u) - e_up - dw2 * t2u;
+      const S h1d = d1d * (S(1) - t1d * t1d) - e_down - dw2 * t1d;
+      const S h2d = ded * (S(1) - t2d * t2d) - e_down - dw2 * t2d;
+      // The far end cannot be helped by scanning more.
+      if ((up && !(h2u > S(0))) || (down && !(h2d > S(0)))) return false;
+      const bool up_ok = !up || (d1u > S(0) && h1u > S(0) && d1u * std::min(h1u, h2u) > tol2);
+      const bool down_ok = !down || (d1d > S(0) && h1d > S(0) && d1d * std::min(h1d, h2d) > tol2);
+      if (up_ok && down_ok) {
+        out = best;
+        // The next step will likely read the segments as far ahead again.
+        const Index ahead = std::min(j + (j > start ? j - start : 0), nseg - 2);
+        const Index before = ahead > 0 ? ahead - 1 : 0;
+        prefetch(&v_[before]);
+        prefetch(&v_[ahead + 2]);
+        prefetch(&seg_[before]);
+        prefetch(&seg_[ahead + 1]);
+        return true;
+      }
+      // The near end failed: scan eight more segments on that side.
+      for (int k = 0; k < 8; ++k) {
+        if (!up_ok && up) {
+          const Candidate c = on_segment(p, ++b);
+          if (c.d2 < best.d2) best = c;
+          up = b + 1 < nseg && in_window(b + 1);
+        }
+        if (!down_ok && down) {
+          const Candidate c = on_segment(p, --a);
+          if (c.d2 <= best.d2) best = c;
+          down = a > 0 && in_window(a - 1);
+        }
+      }
+    }
+    return false;
   }
 
   Candidate window_search(const Vec2<S>& p, const ProjectionHint<S>& hint,
@@ -933,6 +1177,16 @@ class BasicPolyline {
     const S moved = distance(p, hint.position);
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
+    if constexpr (capacity == 0) {
+      // A window of more than kLocalMin segments (estimated from the hint's
+      // segment) is worth the certified local search; a shorter one is
+      // scanned at once.
+      Candidate local;
+      if ((s_hi - s_lo) * seg_[start].inv_len > S(kLocalMin) &&
+          local_search(p, hint, start, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), local)) {
+        return local;
+      }
+    }
     // The window's segments: from the last one starting at or before s_lo
     // (or the first) to the first one after the hint's that starts beyond
     // s_hi (or the last); the hint's segment is always in it. A window of
@@ -1061,6 +1315,9 @@ class BasicPolyline {
   typename Storage::template array<Vertex, kVertexCap> v_;
   typename Storage::template array<Segment, kVertexCap> seg_;
   typename Storage::template array<Node, kNodeCap> nodes_;
+  typename Storage::template array<Block, kNodeCap> blocks_;
+  S block_len_{0};      // arc length of a block of blocks_ [m]
+  S inv_block_len_{0};  // 1 / block_len_ [1/m]
   Index level_begin_[kMaxLevels]{};
   Index level_size_[kMaxLevels]{};
   unsigned levels_{0};
