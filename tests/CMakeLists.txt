@@ -80,6 +80,16 @@ add_test(NAME misuse_errors
     -DEIGEN_DIR=${_eigen_inc} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/misuse
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_misuse_errors.cmake)
 
+# GCC 12 at -O3 -march=native -Wall -Wextra: pathctl.hpp, with the IcrEkf
+# instantiated, draws no warning, Eigen's AVX-512 code included (issue 18;
+# README, "Compiler warnings"). A compile only, about 25 s.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME native_eigen_warnings
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O3 -march=native -Wall -Wextra -Werror
+      -I${PROJECT_SOURCE_DIR}/include -isystem ${_eigen_inc}
+      -c ${CMAKE_CURRENT_SOURCE_DIR}/warnings/native_eigen.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/native_eigen.o)
+endif()
+
 # CHANGELOG.md's newest release is the version in version.hpp.
 add_test(NAME changelog_version
   COMMAND ${CMAKE_COMMAND} -DCHANGELOG=${PROJECT_SOURCE_DIR}/CHANGELOG.md -DVERSION=${PROJECT_VERSION}

@@ -140,7 +140,12 @@ class IcrEkf {
     const S k = dt / S(0.02);
     Vec6 q;
     q << sq(p_.q_xy), sq(p_.q_xy), sq(p_.q_theta), sq(p_.q_icr), sq(p_.q_icr), sq(p_.q_icr);
-    st.P = F * st.P * F.transpose();
+    // Coefficient-based products (lazyProduct): what Eigen picks at run
+    // time for these sizes anyway, without instantiating its blocked GEMM,
+    // whose AVX-512 code draws -Wmaybe-uninitialized from GCC 12 at -O3
+    // -march=native in every file that includes this header.
+    const Mat6 FP = F.lazyProduct(st.P);
+    st.P = FP.lazyProduct(F.transpose());
     st.P.diagonal() += q * k;
     symmetrize(st.P);
     return Status::ok;
@@ -158,14 +163,20 @@ class IcrEkf {
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return Status::numerical_error;
     // K = P H^T S^-1 with H = [I 0]: P H^T is the first three columns of P.
     const Eigen::Matrix<S, 6, 3> PHt = st.P.template leftCols<3>();
-    const Eigen::Matrix<S, 6, 3> K = ldlt.solve(PHt.transpose()).transpose();
+    // S^-1 one column at a time (a matrix right-hand side would instantiate
+    // Eigen's blocked triangular solve, see predict()), then K = P H^T S^-1.
+    Mat3 Sinv;
+    for (int c = 0; c < 3; ++c) Sinv.col(c) = ldlt.solve(Vec3::Unit(c));
+    const Eigen::Matrix<S, 6, 3> K = PHt.lazyProduct(Sinv);
     if (!K.allFinite()) return Status::numerical_error;
     st.x += K * innov;
     st.x(2) = wrap_angle(st.x(2));
     // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
     Mat6 IKH = Mat6::Identity();
     IKH.template leftCols<3>() -= K;
-    st.P = IKH * st.P * IKH.transpose() + K * R * K.transpose();
+    const Mat6 IKHP = IKH.lazyProduct(st.P);
+    const Eigen::Matrix<S, 6, 3> KR = K.lazyProduct(R);
+    st.P = IKHP.lazyProduct(IKH.transpose()) + KR.lazyProduct(K.transpose());
     symmetrize(st.P);
     enforce_bounds(st);
     return Status::ok;
