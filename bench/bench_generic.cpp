@@ -124,15 +124,15 @@ const ObstacleSet<double>& field_posts() {
 }
 }  // namespace
 
-// DWA (defaults: 9 x 21 samples, 4 m horizon every 0.1 m) driving the field
-// at up to 1.5 m/s (the lab robot's limit), the posts passed one after the
-// other; restarted at the end. Counters: the mean commanded speed and the
-// share of blocked steps, so that a blocked robot (every rollout stopping
-// at its first sample) cannot pass for a fast one.
-static void BM_DwaDriving_9x21(benchmark::State& state) {
+// A law driving the field at up to 1.5 m/s (the lab robot's limit), the
+// posts passed one after the other; restarted at the end. Counters: the
+// mean commanded speed and the share of blocked steps, so that a blocked
+// robot (every rollout stopping at its first sample) cannot pass for a
+// fast one.
+template <class Controller>
+static void drive_field(benchmark::State& state, const Controller& law) {
   const Unicycle<double> m = presets::lab<Unicycle<double>>();
-  const Dwa<Unicycle<double>> dwa(m);
-  Dwa<Unicycle<double>>::State st;
+  typename Controller::State st;
   const auto q0 = field_path().front();
   auto x = m.make_state({q0.x, q0.y, q0.theta});
   double v_sum = 0;
@@ -142,7 +142,7 @@ static void BM_DwaDriving_9x21(benchmark::State& state) {
     o.dt = 0.02;  // [s]
     o.pose = x.pose;
     o.obstacles = &field_posts();
-    const auto out = dwa(o, field_path(), st);
+    const auto out = law(o, field_path(), st);
     benchmark::DoNotOptimize(out);
     x = m.integrate(x, out.command, o.dt);
     v_sum += out.diag.v;
@@ -156,7 +156,19 @@ static void BM_DwaDriving_9x21(benchmark::State& state) {
   state.counters["mean_v"] = v_sum / double(std::max<long>(steps, 1));
   state.counters["blocked"] = double(blocked) / double(std::max<long>(steps, 1));
 }
+
+// DWA (defaults: 9 x 21 samples, 4 m horizon every 0.1 m) driving the field.
+static void BM_DwaDriving_9x21(benchmark::State& state) {
+  drive_field(state, Dwa<Unicycle<double>>(presets::lab<Unicycle<double>>()));
+}
 BENCHMARK(BM_DwaDriving_9x21);
+
+// PotentialField (defaults) driving the same field (issue 18: <= 2 us with
+// 2000 points while the posts are passed).
+static void BM_PotentialFieldDriving(benchmark::State& state) {
+  drive_field(state, PotentialField<Unicycle<double>>(presets::lab<Unicycle<double>>()));
+}
+BENCHMARK(BM_PotentialFieldDriving);
 
 static void BM_ObstacleSetRebuild2000(benchmark::State& state) {
   ObstacleSet<double> s;

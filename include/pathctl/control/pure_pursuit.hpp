@@ -124,12 +124,13 @@ class PurePursuit {
     const Vec2<S> b = to_body(drive, target.position());
     // Distance guarded below by l_min / 2 so the curvature stays bounded when
     // the point is the path end and the robot is almost there.
-    const S l_ah = std::max(b.norm(), p_.lookahead_min / S(2));
+    const S b_norm = b.norm();
+    const S l_ah = std::max(b_norm, p_.lookahead_min / S(2));
     // A look-ahead point behind the robot (|alpha| > 90 degrees, a robot
     // facing against the path) is steered to as if it were abeam: the
     // tightest look-ahead circle towards it. Eq. 6.18 as written gives
     // kappa -> 0 as alpha -> 180 degrees and the robot drives away from it.
-    const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b.norm() > tiny<S>() ? b.y / b.norm() : S(0));
+    const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
     const S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
     v = std::min(v, p_.cruise(model_.max_speed(), to_stop, kappa));
     // Reverse: the real robot moves with -v; its curvature is -kappa.

@@ -51,7 +51,8 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   // from every point (a chord is no longer than its arc): the first sample
   // that can touch is the first one beyond that, with a margin of a
   // micrometre (and a relative one) for the rounding of the sampled poses.
-  const S safe = here - r - S(1e-6) - S(64) * std::numeric_limits<S>::epsilon() * (std::abs(pose.x) + std::abs(pose.y) + horizon);
+  const S margin = S(1e-6) + S(64) * std::numeric_limits<S>::epsilon() * (std::abs(pose.x) + std::abs(pose.y) + horizon);
+  const S safe = here - r - margin;
   long k = 1;
   if (safe > step) {
     const double clear = std::floor(static_cast<double>(safe) / static_cast<double>(step));
@@ -60,12 +61,31 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
     if (k < 1) k = 1;
   }
   S travelled = k > 1 ? S(k - 1) * step : S(0);
+  // The same argument at every sample queried: its distance to the points
+  // (looked up no farther than eight steps beyond r) frees the samples that
+  // follow within that distance less r. Each sample queried is decided by
+  // any_within, as every sample was before (it stops at the first point it
+  // finds, so a blocked arc costs no nearest-point search).
+  const S reach = r + S(8) * step;
   for (; k <= n; ++k) {
     const S d = S(k) * step;
     // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
     const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
     if (obstacles->any_within(p.position(), r)) return travelled;
     travelled = d;
+    S clear = reach;
+    if (obstacles->nearest(p.position(), reach, &clear) == ObstacleSet<S>::npos) clear = reach;  // at least reach away
+    const S free_arc = clear - r - margin;
+    if (free_arc > step) {
+      long skip = static_cast<long>(std::min(std::floor(static_cast<double>(free_arc) / static_cast<double>(step)),
+                                             static_cast<double>(n)));
+      if (S(skip) * step >= free_arc) --skip;  // every skipped sample strictly inside the free arc
+      skip = std::min(skip, n - k);
+      if (skip > 0) {
+        k += skip;
+        travelled = S(k) * step;
+      }
+    }
   }
   return horizon;
 }
