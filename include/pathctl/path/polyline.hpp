@@ -1174,7 +1174,11 @@ class BasicPolyline {
       start = locate(clamp(hint.s, S(0), length()), npos);
     }
     const S s_lo = hint.s - std::max(params.window_back, S(0));
-    const S moved = distance(p, hint.position);
+    // sqrt of the squares (hypot only when they overflow): the window's
+    // end moves by an ulp at most, and a call saves a hypot.
+    const S mx = p.x - hint.position.x, my = p.y - hint.position.y;
+    const S m2 = mx * mx + my * my;
+    const S moved = m2 < std::numeric_limits<S>::max() ? std::sqrt(m2) : std::hypot(mx, my);
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
     if constexpr (capacity == 0) {
