@@ -545,6 +545,10 @@ class BasicPolyline {
     S phi{0};   // max |turn| at one of its vertices [rad]
     S lmax{0};  // longest segment overlapping the block [m]
   };
+  // The bounds of two blocks together (the larger of each).
+  static Block merged(const Block& a, const Block& b) noexcept {
+    return {std::max(a.k, b.k), std::max(a.phi, b.phi), std::max(a.lmax, b.lmax)};
+  }
   // The projection index: a hierarchy of bounding capsules over runs of
   // consecutive segments. A node of level 0 holds kChunk segments (both
   // end vertices included); a node of level k + 1 holds kFan nodes of level
@@ -837,14 +841,9 @@ class BasicPolyline {
       b.phi = std::max(b.phi, phi);
       b.k = std::max(b.k, phi / std::min(g0.len, g1.len));
     }
-    auto merge = [](Block& into, const Block& o) {
-      into.k = std::max(into.k, o.k);
-      into.phi = std::max(into.phi, o.phi);
-      into.lmax = std::max(into.lmax, o.lmax);
-    };
     // Ascending: b takes [b, b + 7] (entries above b are still their own).
     for (Index b = 0; b < nb; ++b) {
-      for (Index c = b + 1; c < std::min(nb, b + 8); ++c) merge(blocks_[b], blocks_[c]);
+      for (Index c = b + 1; c < std::min(nb, b + 8); ++c) blocks_[b] = merged(blocks_[b], blocks_[c]);
     }
     // Descending: b takes what b - 2 holds, [b - 2, b + 5].
     for (Index b = nb; b-- > 2;) blocks_[b] = blocks_[b - 2];
@@ -1033,11 +1032,7 @@ class BasicPolyline {
     const Index blk_lo = block_of(s_lo), blk_hi = block_of(s_hi);
     if (blk_hi - blk_lo >= detail::kMaxTurnBlocks) return false;
     Block w = blocks_[blk_lo];
-    for (Index c = blk_lo + 8; c < blocks_.size() && c <= blk_hi + 5; c += 8) {
-      w.k = std::max(w.k, blocks_[c].k);
-      w.phi = std::max(w.phi, blocks_[c].phi);
-      w.lmax = std::max(w.lmax, blocks_[c].lmax);
-    }
+    for (Index c = blk_lo + 8; c < blocks_.size() && c <= blk_hi + 5; c += 8) w = merged(w, blocks_[c]);
     if (!(w.lmax <= block_len_) || !(w.phi < S(1))) return false;
     auto in_window = [&](Index k) PATHCTL_LAMBDA_INLINE { return v_[k + 1].s > s_lo && (k == 0 || v_[k - 1].s <= s_hi); };
     // The predicted projection: the hint's arc length moved by the motion
@@ -1075,26 +1070,22 @@ class BasicPolyline {
     Candidate best = on_segment(p, i);
     Index a = i, b = i;
     bool down = a > 0 && in_window(a - 1), up = b + 1 < nseg && in_window(b + 1);
-    if (down) {
+    // Scan one more segment below a (above b); `down` (`up`) says whether
+    // the window has another one there.
+    auto step_down = [&]() PATHCTL_LAMBDA_INLINE {
       const Candidate c = on_segment(p, --a);
       if (c.d2 <= best.d2) best = c;
       down = a > 0 && in_window(a - 1);
-    }
-    if (up) {
+    };
+    auto step_up = [&]() PATHCTL_LAMBDA_INLINE {
       const Candidate c = on_segment(p, ++b);
       if (c.d2 < best.d2) best = c;
       up = b + 1 < nseg && in_window(b + 1);
-    }
-    for (int steps = 0; down && best.seg == a && steps < 64; ++steps) {
-      const Candidate c = on_segment(p, --a);
-      if (c.d2 <= best.d2) best = c;
-      down = a > 0 && in_window(a - 1);
-    }
-    for (int steps = 0; up && best.seg == b && steps < 64; ++steps) {
-      const Candidate c = on_segment(p, ++b);
-      if (c.d2 < best.d2) best = c;
-      up = b + 1 < nseg && in_window(b + 1);
-    }
+    };
+    if (down) step_down();
+    if (up) step_up();
+    for (int steps = 0; down && best.seg == a && steps < 64; ++steps) step_down();
+    for (int steps = 0; up && best.seg == b && steps < 64; ++steps) step_up();
     const S eps = std::numeric_limits<S>::epsilon();
     const S ds = S(8) * eps * (length() + S(1));  // rounding of the arc lengths [m]
     for (int round = 0; round < 3; ++round) {
@@ -1150,16 +1141,8 @@ class BasicPolyline {
       }
       // The near end failed: scan eight more segments on that side.
       for (int k = 0; k < 8; ++k) {
-        if (!up_ok && up) {
-          const Candidate c = on_segment(p, ++b);
-          if (c.d2 < best.d2) best = c;
-          up = b + 1 < nseg && in_window(b + 1);
-        }
-        if (!down_ok && down) {
-          const Candidate c = on_segment(p, --a);
-          if (c.d2 <= best.d2) best = c;
-          down = a > 0 && in_window(a - 1);
-        }
+        if (!up_ok && up) step_up();
+        if (!down_ok && down) step_down();
       }
     }
     return false;

@@ -52,14 +52,16 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   // that can touch is the first one beyond that, with a margin of a
   // micrometre (and a relative one) for the rounding of the sampled poses.
   const S margin = S(1e-6) + S(64) * std::numeric_limits<S>::epsilon() * (std::abs(pose.x) + std::abs(pose.y) + horizon);
-  const S safe = here - r - margin;
-  long k = 1;
-  if (safe > step) {
-    const double clear = std::floor(static_cast<double>(safe) / static_cast<double>(step));
-    k = clear >= double(n) ? n + 1 : static_cast<long>(clear) + 1;
-    if (S(k - 1) * step >= safe) --k;  // keep every skipped sample strictly inside the safe arc
-    if (k < 1) k = 1;
-  }
+  // Samples j = 1, 2, ... (at most n) after a point whose arc length j step
+  // is strictly less than `free_arc`: those a skip may pass over.
+  auto inside = [&](S free_arc) {
+    if (!(free_arc > step)) return 0L;
+    long c = static_cast<long>(std::min(std::floor(static_cast<double>(free_arc) / static_cast<double>(step)),
+                                        static_cast<double>(n)));
+    if (S(c) * step >= free_arc) --c;
+    return c;
+  };
+  long k = inside(here - r - margin) + 1;
   S travelled = k > 1 ? S(k - 1) * step : S(0);
   // The same argument at every sample queried: its distance to the points
   // (looked up no farther than eight steps beyond r) frees the samples that
@@ -75,16 +77,10 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
     travelled = d;
     S clear = reach;
     if (obstacles->nearest(p.position(), reach, &clear) == ObstacleSet<S>::npos) clear = reach;  // at least reach away
-    const S free_arc = clear - r - margin;
-    if (free_arc > step) {
-      long skip = static_cast<long>(std::min(std::floor(static_cast<double>(free_arc) / static_cast<double>(step)),
-                                             static_cast<double>(n)));
-      if (S(skip) * step >= free_arc) --skip;  // every skipped sample strictly inside the free arc
-      skip = std::min(skip, n - k);
-      if (skip > 0) {
-        k += skip;
-        travelled = S(k) * step;
-      }
+    const long skip = std::min(inside(clear - r - margin), n - k);
+    if (skip > 0) {
+      k += skip;
+      travelled = S(k) * step;
     }
   }
   return horizon;
