@@ -1022,8 +1022,11 @@ class BasicPolyline {
   // of the arc lengths, and the gap D1 h must exceed the rounding of two
   // computed squared distances: the result is the one a scan of the whole
   // window returns, ties included (the earliest segment).
-  bool local_search(const Vec2<S>& p, const ProjectionHint<S>& hint, Index start, S s_lo, S s_hi,
-                    Candidate& out) const noexcept {
+  //
+  // Inlined into window_search: as a call it cost a warm step about 15 ns
+  // more (bench BM_ProjectionDensity at 1e4 vertices).
+  PATHCTL_ALWAYS_INLINE bool local_search(const Vec2<S>& p, const ProjectionHint<S>& hint, Index start,
+                                          S s_lo, S s_hi, Candidate& out) const noexcept {
     const Index nseg = seg_.size();
     if (blocks_.empty()) return false;
     // Turning bounds over blocks [block(s_lo) - 2, block(s_hi) + 3], which
@@ -1042,15 +1045,21 @@ class BasicPolyline {
     const Segment& g = seg_[start];
     const S n_lat = (hint.position.y - v_[start].y) * g.ux - (hint.position.x - v_[start].x) * g.uy;
     const S stretch = clamp(S(1) + v_[start].kappa * n_lat, S(0.5), S(2));
-    S s_pred = hint.s + stretch * ((p.x - hint.position.x) * g.ux + (p.y - hint.position.y) * g.uy);
-    s_pred = clamp(clamp(s_pred, s_lo, s_hi), S(0), length());
+    const S s_raw = hint.s + stretch * ((p.x - hint.position.x) * g.ux + (p.y - hint.position.y) * g.uy);
+    const S s_pred = clamp(clamp(s_raw, s_lo, s_hi), S(0), length());
     if (!is_finite(s_pred)) return false;
+    // The first guess of its segment comes from the unclamped prediction
+    // (four clamps fewer between the hint and the first segment read: the
+    // chain from one call's result to the next call's first load is what a
+    // warm step costs); the clamped one corrects it below. In signed
+    // integers (cheaper conversions than the unsigned Index); a jump of a
+    // path's length or more, or not a number, takes the clamped prediction,
+    // clamped again so that it always fits.
+    const S n = S(static_cast<std::int64_t>(nseg));
+    const S jump_raw = (s_raw - v_[start].s) * g.inv_len;
     Index i = start;
-    if (s_pred > v_[i + 1].s || s_pred < v_[i].s) {
-      // In signed integers (cheaper conversions than the unsigned Index);
-      // the jump is clamped first so that it always fits.
-      const S n = S(static_cast<std::int64_t>(nseg));
-      const S jump = clamp((s_pred - v_[i].s) * g.inv_len, -n, n);
+    {
+      const S jump = std::abs(jump_raw) < n ? jump_raw : clamp((s_pred - v_[start].s) * g.inv_len, -n, n);
       const std::int64_t to = static_cast<std::int64_t>(i) + static_cast<std::int64_t>(jump);
       i = static_cast<Index>(std::min<std::int64_t>(std::max<std::int64_t>(to, 0), static_cast<std::int64_t>(nseg) - 1));
       for (int k = 0; k < 8 && !(v_[i].s <= s_pred && s_pred <= v_[i + 1].s); ++k) {
