@@ -215,6 +215,37 @@ TEMPLATE_TEST_CASE("Lost robot is re-acquired by the bounded global search", "[p
   REQUIRE(pr.s == Approx(path.length() / 2).margin(S(1e-2)));
 }
 
+TEMPLATE_TEST_CASE("curvature_at and curvature_rate_at are at()'s kappa and dkappa", "[path]", float, double) {
+  // The laws' curvature previews read only kappa or dkappa; they must be
+  // the values at() interpolates, with the same segment, at any s.
+  using S = TestType;
+  const auto path = shapes::lemniscate<S>(S(12), 1).value();
+  Rng rng(15);
+  Index hk = Polyline<S>::npos, hd = Polyline<S>::npos;
+  const S L = path.length();
+  for (int i = 0; i < 3000; ++i) {
+    S s = rng.uniform<S>(S(-1), L + S(1));
+    if (i % 500 == 7) s = std::numeric_limits<S>::quiet_NaN();
+    if (i % 500 == 9) s = std::numeric_limits<S>::infinity();
+    if (i % 500 == 11) s = L;
+    const Index hint = i % 2 == 0 ? hk : Polyline<S>::npos;
+    const PathPoint<S> q = path.at(s, hint);
+    Index seg = hint;
+    const S k = path.curvature_at(s, seg);
+    INFO("s " << s);
+    REQUIRE(k == q.kappa);
+    REQUIRE(seg == q.segment);
+    hk = seg;
+    const S dk = path.curvature_rate_at(s, hd);
+    REQUIRE(dk == path.at(s).dkappa);
+  }
+  // A one-vertex path and an empty one: no read out of bounds, finite.
+  Polyline<S> empty;
+  Index seg = 5;
+  REQUIRE(empty.curvature_at(S(1), seg) == S(0));
+  REQUIRE(seg == 0);
+}
+
 TEMPLATE_TEST_CASE("dkappa/ds matches finite differences of kappa", "[path]", float, double) {
   using S = TestType;
   // A clothoid-like spiral sampled unevenly: kappa grows linearly with s.

@@ -140,7 +140,8 @@ class AckermannPid {
     const S kappa_drive = sgn * model_.curvature(clamp(obs.steering, -model_.limits().max_steer, model_.limits().max_steer));
     const Pose2<S> pred = integrate_twist(drive, Twist2<S>{v, S(0), v * kappa_drive}, p_.dead_time);
     // Leading (driving-frame front) and trailing axles of the prediction.
-    const Vec2<S> lead = leading_axle(pred, fwd), trail = trailing_axle(pred, fwd);
+    const S cp = std::cos(pred.theta), sp = std::sin(pred.theta);  // once for both axles
+    const Vec2<S> lead = axle(pred, cp, sp, leading_offset(fwd)), trail = axle(pred, cp, sp, trailing_offset(fwd));
     // Waypoint line: wp_n is the first waypoint ahead of the projected
     // trailing axle; it never moves backwards.
     const S L = path.length(), h = p_.waypoint_spacing;
@@ -175,22 +176,23 @@ class AckermannPid {
 
  private:
   // In the driving frame the leading axle is ahead: the front axle when
-  // driving forwards, the rear axle when reversing.
-  Vec2<S> leading_axle(const Pose2<S>& drive, bool fwd) const noexcept {
+  // driving forwards, the rear axle when reversing. Offsets along the
+  // driving heading from the reference point [m]: positive ahead of it for the
+  // leading axle, behind it (negative) for the trailing one.
+  S leading_offset(bool fwd) const noexcept {
     const S L = model_.wheelbase();
-    if constexpr (std::is_same<Model, BiSteer<S>>::value) {
-      return to_world(drive, Vec2<S>{L / S(2), S(0)});
-    } else {
-      return to_world(drive, Vec2<S>{fwd ? L : S(0), S(0)});
-    }
+    if constexpr (std::is_same<Model, BiSteer<S>>::value) return L / S(2);
+    return fwd ? L : S(0);
   }
-  Vec2<S> trailing_axle(const Pose2<S>& drive, bool fwd) const noexcept {
+  S trailing_offset(bool fwd) const noexcept {
     const S L = model_.wheelbase();
-    if constexpr (std::is_same<Model, BiSteer<S>>::value) {
-      return to_world(drive, Vec2<S>{-L / S(2), S(0)});
-    } else {
-      return to_world(drive, Vec2<S>{fwd ? S(0) : -L, S(0)});
-    }
+    if constexpr (std::is_same<Model, BiSteer<S>>::value) return -L / S(2);
+    return fwd ? S(0) : -L;
+  }
+  // The point `along` metres ahead of pose p on its heading, from
+  // cp = cos(p.theta) and sp = sin(p.theta) (to_world of {along, 0}).
+  static Vec2<S> axle(const Pose2<S>& p, S cp, S sp, S along) noexcept {
+    return {p.x + cp * along - sp * S(0), p.y + sp * along + cp * S(0)};
   }
 
   static typename Pid<S>::Params steering_pid(const Model& m, typename Pid<S>::Params p) noexcept {

@@ -191,19 +191,22 @@ class Hbz {
       const S step = std::max(ahead / S(8), S(0.05));
       Index h = st.target.segment;
       for (S d = step; d <= ahead + tiny<S>(); d += step) {
-        const PathPoint<S> q = path.at(st.target.s + d, h);
-        h = q.segment;
-        if (std::abs(q.kappa) > std::abs(c_speed)) c_speed = q.kappa;
+        const S k = detail::path_curvature<detail::CurvatureField::kappa>(path, st.target.s + d, h, 0);
+        if (std::abs(k) > std::abs(c_speed)) c_speed = k;
       }
     }
+    // The law's transcendental terms depend on the errors only: once per
+    // step, for the up to seven evaluations below.
+    const detail::HbzGeometries<S> geo(p_.gains, icr.x_icr, e.y_e, e.th_e, c);
     auto law_at = [&](S v) {
       return [&, v](auto w) {
         using T = decltype(w);
-        return detail::hbz_law<T, S>(p_.gains, icr.x_icr, T(e.x_e), T(e.y_e), T(e.th_e), T(c), T(dc), T(v), w);
+        return detail::hbz_terms<T, S>(p_.gains, icr.x_icr, geo.template get<T>(), T(e.x_e), T(e.y_e), T(c), T(dc),
+                                       T(v), w);
       };
     };
-    const detail::HbzTerms<S> at_prev = law_at(S(0))(st.omega_prev);
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, at_prev.u, p_.gains.sigma);
+    // V (eq. 4.13 as corrected in detail/hbz_law.hpp) depends on u, not on w.
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar.u, p_.gains.sigma);
     S v = S(0), w = S(0);
     for (int pass = 0; pass < 2; ++pass) {
       const S turn = pass == 0 ? st.omega_prev : w;
@@ -222,7 +225,7 @@ class Hbz {
     st.omega_prev = w;
     st.v_prev = v;
 
-    out.diag.lyapunov = detail::hbz_lyapunov(e.x_e, e.y_e, fin.u, p_.gains.sigma);
+    out.diag.lyapunov = lyap;
     out.diag.v = sgn * v;
     out.diag.omega = w;
     // Treads (eq. 4.2) of the real robot: speed sgn * v, same yaw rate.

@@ -164,19 +164,20 @@ class HbzFollow {
     }
     const S e_p = (s_p - st.target.s) - desired;
     const S gap = s_p - (st.target.s + e.x_e);  // robot's own arc length behind the target
+    // The law's transcendental terms depend on the errors only: once per
+    // step (sin and cos th_e for eq. 5.4 too).
+    const detail::HbzGeometries<S> geo(hp.gains, icr.x_icr, e.y_e, e.th_e, c);
     // Eq. 5.4 with the previous yaw rate and a guarded cos th_e.
     const S wp = st.omega_prev;
-    const S cos_g = std::max(std::cos(e.th_e), p_.cos_min);
-    S v_x = (obs.target.speed - icr.x_icr * wp * std::sin(e.th_e) - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
+    const S cos_g = std::max(geo.scalar.ct, p_.cos_min);
+    S v_x = (obs.target.speed - icr.x_icr * wp * geo.scalar.st - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
             cos_g;
     const S v_cap = detail::model_capped(hp.v_max, model_.max_speed(), out.diag);
     v_x = clamp(v_x, S(0), v_cap);
     if (gap < p_.min_gap) v_x = S(0);
     // V_m for eq. 4.33 such that its small-error branch returns v_x.
     const S tread_limit = model_.limits().max_tread_speed;
-    const detail::HbzTerms<S> at_prev =
-        detail::hbz_law<S, S>(hp.gains, icr.x_icr, e.x_e, e.y_e, e.th_e, c, dc, v_x, wp);
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, at_prev.u, hp.gains.sigma);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar.u, hp.gains.sigma);
     out.diag.lyapunov = lyap;
     const bool left = wp >= S(0);
     const S alpha = left ? icr.alpha_r : icr.alpha_l;
@@ -187,7 +188,8 @@ class HbzFollow {
     // Lateral law (eq. 4.15) at this speed; implicit w as in Hbz.
     auto law = [&, v](auto w) {
       using T = decltype(w);
-      return detail::hbz_law<T, S>(hp.gains, icr.x_icr, T(e.x_e), T(e.y_e), T(e.th_e), T(c), T(dc), T(v), w);
+      return detail::hbz_terms<T, S>(hp.gains, icr.x_icr, geo.template get<T>(), T(e.x_e), T(e.y_e), T(c), T(dc),
+                                     T(v), w);
     };
     S w = S(0);
     if (!detail::solve_affine_omega<S>(law, wp, w)) w = law(wp).omega;

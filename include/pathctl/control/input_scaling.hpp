@@ -301,7 +301,11 @@ class InputScaling {
       if (!(std::abs(std::cos(phi)) > S(1e-6))) return singular();
       // c'' by a central difference of c' along the path.
       const S h = S(0.05);
-      const S ddc = (path.at(pr.s + h, pr.segment).dkappa - path.at(pr.s - h, pr.segment).dkappa) / (S(2) * h);
+      Index ahead = pr.segment, behind = pr.segment;
+      constexpr auto dkappa = detail::CurvatureField::dkappa;
+      const S ddc = (detail::path_curvature<dkappa>(path, pr.s + h, ahead, 0) -
+                     detail::path_curvature<dkappa>(path, pr.s - h, behind, 0)) /
+                    (S(2) * h);
       const S x2 = detail::chained_car_x2<S, S>(d, th, phi, c, dc, L, K);
       const S x3 = g * std::tan(th), x4 = d;
       const S u2 = -k * k * k * std::abs(u1) * x4 - S(3) * k * k * u1 * x3 - S(3) * k * std::abs(u1) * x2;  // eq. 6.17

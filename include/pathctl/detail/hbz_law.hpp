@@ -40,6 +40,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
@@ -89,52 +90,123 @@ struct HbzTerms {
   bool s_clamped;  ///< s' was negative and clamped to 0
 };
 
-/// The HBZ law for errors (x_e, y_e, th_e) at the virtual target, path
-/// curvature c and its derivative dc at s, speed v and yaw rate w.
+/// The terms of the HBZ law that depend on neither the speed nor the yaw
+/// rate (eq. 4.15): a step evaluates the law at several (v, w) for the same
+/// errors, so these (every transcendental function of the law) are computed
+/// once. T is a scalar or a jet.
+template <class T>
+struct HbzGeometry {
+  T st;         ///< sin th_e [-]
+  T ct;         ///< cos th_e [-]
+  T psi;        ///< transient function psi(y_e) (+ the crab angle atan(x_icr c)) [rad]
+  T psi_gain;   ///< d psi / d y_e = -theta_a k_psi (1 - tanh^2(k_psi y_e)) [rad/m]
+  T crab_den;   ///< 1 + (x_icr c)^2, the denominator of d atan(x_icr c) / ds [-]
+  T u;          ///< th_e - psi, wrapped to [-pi, pi) [rad]
+  T factor;     ///< F(u) = factor_num / factor_den, finite (see the top of this file) [-]
+  T factor_num; ///< sin u_c (u clamped to +-u_max) [-]
+  T factor_den; ///< sqrt(sin^2 u_c + delta^2) cos u_c [-]
+};
+
+/// The speed- and yaw-rate-independent terms for errors y_e [m] and
+/// th_e [rad] at the virtual target and path curvature c [1/m].
 template <class T, class S>
-inline HbzTerms<T> hbz_law(const HbzGains<S>& g, S x_icr, const T& x_e, const T& y_e, const T& th_e,
-                           const T& c, const T& dc, const T& v, const T& w) noexcept {
+inline HbzGeometry<T> hbz_geometry(const HbzGains<S>& g, S x_icr, const T& y_e, const T& th_e,
+                                   const T& c) noexcept {
   using std::atan;
   using std::cos;
   using std::sin;
   using std::sqrt;
   using std::tanh;
-  HbzTerms<T> r;
-  const T st = sin(th_e), ct = cos(th_e);
-  T s_dot = v * ct + T(x_icr) * w * st + T(g.gamma) * x_e;
-  r.s_clamped = value_of(s_dot) < S(0);
-  if (r.s_clamped) s_dot = T(S(0));
-  r.s_dot = s_dot;
-  r.y_e_dot = v * st - T(x_icr) * w * ct - c * s_dot * x_e;
+  HbzGeometry<T> k;
+  k.st = sin(th_e);
+  k.ct = cos(th_e);
   const T th = tanh(T(g.k_psi) * y_e);
-  r.psi = -T(g.theta_a) * th;
-  r.psi_dot = -T(g.theta_a * g.k_psi) * (T(S(1)) - th * th) * r.y_e_dot;
+  k.psi = -T(g.theta_a) * th;
+  k.psi_gain = -T(g.theta_a * g.k_psi) * (T(S(1)) - th * th);
+  k.crab_den = T(S(1));
   if (g.crab_compensation) {
     const T xc = T(x_icr) * c;
-    r.psi = r.psi + atan(xc);
-    r.psi_dot = r.psi_dot + T(x_icr) * dc * s_dot / (T(S(1)) + xc * xc);
+    k.psi = k.psi + atan(xc);
+    k.crab_den = T(S(1)) + xc * xc;
   }
-  // u wrapped into [-pi, pi): the heading error relative to psi.
-  T u = th_e - r.psi;
+  T u = th_e - k.psi;
   const S uv = value_of(u);
   if (uv >= pi<S>()) u = u - T(S(2) * pi<S>());
   if (uv < -pi<S>()) u = u + T(S(2) * pi<S>());
-  r.u = u;
-  // F(u): smooth sign near 0 over cos u at u clamped to +-u_max.
+  k.u = u;
   const S umax = g.u_max;
   T uc = u;
   if (value_of(u) > umax) uc = T(umax);
   if (value_of(u) < -umax) uc = T(-umax);
   const T su = sin(uc);
-  const T bracket = -T(g.sigma) * y_e * v * st + T(g.sigma * x_icr) * y_e * w * ct - T(g.zeta) * u * u;
-  r.factor = su / (sqrt(su * su + T(g.delta * g.delta)) * cos(uc));
-  r.phi = r.psi_dot + r.factor * bracket;
+  k.factor_num = su;
+  k.factor_den = sqrt(su * su + T(g.delta * g.delta)) * cos(uc);
+  k.factor = k.factor_num / k.factor_den;
+  return k;
+}
+
+/// The geometry of the same errors in scalars and in jets (Jet<S, 1>, the
+/// type solve_affine_omega evaluates the law in), from one evaluation of
+/// the transcendental functions: each evaluation of the law takes the one
+/// of its own type, with the values hbz_law computes in that type (the
+/// errors are constants of the jet, whose every value is the scalar one,
+/// except for F(u): a jet divides through the reciprocal).
+template <class S>
+struct HbzGeometries {
+  HbzGeometry<S> scalar;       ///< for evaluations in S
+  HbzGeometry<Jet<S, 1>> jet;  ///< for evaluations in Jet<S, 1>
+
+  /// Both geometries of errors y_e [m], th_e [rad] and curvature c [1/m].
+  HbzGeometries(const HbzGains<S>& g, S x_icr, S y_e, S th_e, S c) noexcept
+      : scalar(hbz_geometry<S, S>(g, x_icr, y_e, th_e, c)) {
+    using J = Jet<S, 1>;
+    const HbzGeometry<S>& k = scalar;
+    jet = {J(k.st), J(k.ct), J(k.psi), J(k.psi_gain), J(k.crab_den), J(k.u),
+           J(k.factor_num * (S(1) / k.factor_den)), J(k.factor_num), J(k.factor_den)};
+  }
+
+  /// The geometry for evaluations in T (S or Jet<S, 1>).
+  template <class T>
+  const HbzGeometry<T>& get() const noexcept {
+    if constexpr (std::is_same<T, S>::value) {
+      return scalar;
+    } else {
+      return jet;
+    }
+  }
+};
+
+/// The HBZ law from its geometry k (hbz_geometry of the same y_e, th_e and
+/// c), errors x_e, y_e [m], curvature c [1/m] and its derivative dc
+/// [1/m^2], speed v [m/s] and yaw rate w [rad/s]: no transcendental call.
+template <class T, class S>
+inline HbzTerms<T> hbz_terms(const HbzGains<S>& g, S x_icr, const HbzGeometry<T>& k, const T& x_e, const T& y_e,
+                             const T& c, const T& dc, const T& v, const T& w) noexcept {
+  HbzTerms<T> r;
+  T s_dot = v * k.ct + T(x_icr) * w * k.st + T(g.gamma) * x_e;
+  r.s_clamped = value_of(s_dot) < S(0);
+  if (r.s_clamped) s_dot = T(S(0));
+  r.s_dot = s_dot;
+  r.y_e_dot = v * k.st - T(x_icr) * w * k.ct - c * s_dot * x_e;
+  r.psi = k.psi;
+  r.psi_dot = k.psi_gain * r.y_e_dot;
+  if (g.crab_compensation) r.psi_dot = r.psi_dot + T(x_icr) * dc * s_dot / k.crab_den;
+  r.u = k.u;
+  const T bracket = -T(g.sigma) * y_e * v * k.st + T(g.sigma * x_icr) * y_e * w * k.ct - T(g.zeta) * k.u * k.u;
+  r.factor = k.factor;
+  r.phi = r.psi_dot + k.factor * bracket;
   r.omega = r.phi + c * s_dot;
   return r;
 }
 
-/// |sin u| for |u| <= pi/2, continued monotonically as 2 - |sin u| beyond,
-/// so that a robot facing away from the path never counts as converged.
+/// The HBZ law for errors (x_e, y_e, th_e) at the virtual target, path
+/// curvature c and its derivative dc at s, speed v and yaw rate w.
+template <class T, class S>
+inline HbzTerms<T> hbz_law(const HbzGains<S>& g, S x_icr, const T& x_e, const T& y_e, const T& th_e,
+                           const T& c, const T& dc, const T& v, const T& w) noexcept {
+  return hbz_terms<T, S>(g, x_icr, hbz_geometry<T, S>(g, x_icr, y_e, th_e, c), x_e, y_e, c, dc, v, w);
+}
+
 template <class S>
 inline S hbz_sine_term(S u) noexcept {
   const S a = std::abs(std::sin(u));

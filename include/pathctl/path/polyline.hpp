@@ -139,6 +139,28 @@ constexpr Index kMaxCurvatureSamples = 4096;
 /// count is converted to an integer or any memory is sized from it.
 constexpr double kMaxGeneratedSamples = 2e6;
 
+/// Which interpolated field path_curvature reads.
+enum class CurvatureField { kappa, dkappa };
+
+/// The curvature kappa [1/m] or its derivative dkappa [1/m^2] (F) at arc
+/// length s of any path type: through its curvature_at / curvature_rate_at
+/// (s, segment) when it has them (BasicPolyline: the value at() returns,
+/// without the heading and position), else through at(s, segment).
+/// `segment` is the lookup's hint and is updated to the segment found;
+/// pass 0 as the last argument (it selects this overload when it exists).
+template <CurvatureField F, class Path, class S>
+inline auto path_curvature(const Path& path, S s, Index& segment, int) noexcept
+    -> decltype(path.curvature_at(s, segment) + path.curvature_rate_at(s, segment)) {
+  return F == CurvatureField::kappa ? path.curvature_at(s, segment) : path.curvature_rate_at(s, segment);
+}
+/// Fallback of path_curvature for path types with at() only.
+template <CurvatureField F, class Path, class S>
+inline S path_curvature(const Path& path, S s, Index& segment, long) noexcept {
+  const auto q = path.at(s, segment);
+  segment = q.segment;
+  return F == CurvatureField::kappa ? q.kappa : q.dkappa;
+}
+
 /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead]
 /// (clipped to the path), the discrete curvature measure of eq. 3.6. The
 /// sample count is computed in integers before the loop starts. Works on any
@@ -161,9 +183,7 @@ inline S curvature_sum(const Path& path, S s0, S lookahead, S spacing, Index hin
   S sum = S(0);
   Index h = hint;
   for (Index k = 0; k < n; ++k) {
-    const auto q = path.at(a + S(k) * step, h);
-    h = q.segment;
-    sum += std::abs(q.kappa);
+    sum += std::abs(path_curvature<CurvatureField::kappa>(path, a + S(k) * step, h, 0));
   }
   return n == static_cast<Index>(wanted) ? sum : sum * static_cast<S>(wanted / static_cast<double>(n));
 }
@@ -437,6 +457,15 @@ class BasicPolyline {
     const Index i = locate(s, hint);
     return interpolate(i, s);
   }
+
+  /// The curvature at arc length s [1/m], the value at(s, segment).kappa
+  /// returns, without the rest of the point (heading, position). `segment`
+  /// is the lookup's hint on entry (npos: none) and the segment holding s
+  /// on return.
+  S curvature_at(S s, Index& segment) const noexcept { return lerp_at<&Vertex::kappa>(s, segment); }
+  /// d kappa / ds at arc length s [1/m^2], the value at(s, segment).dkappa
+  /// returns; `segment` as for curvature_at.
+  S curvature_rate_at(S s, Index& segment) const noexcept { return lerp_at<&Vertex::dkappa>(s, segment); }
 
   /// Project point p onto the path. The search covers an arc-length window
   /// around the caller-owned hint (so it never jumps across a crossing or to
@@ -962,6 +991,22 @@ class BasicPolyline {
     Index i = static_cast<Index>(it - v_.begin());
     i = i == 0 ? 0 : i - 1;
     return std::min(i, nseg - 1);
+  }
+
+  // One field of the vertices interpolated at arc length s as at() does
+  // (clamped s, located from the hint `segment`, which is updated).
+  template <S Vertex::*F>
+  S lerp_at(S s, Index& segment) const noexcept {
+    if (v_.size() < 2 || !is_finite(s)) {
+      segment = 0;
+      return v_.empty() ? S(0) : v_[0].*F;
+    }
+    s = clamp(s, S(0), length());
+    const Index i = locate(s, segment);
+    segment = i;
+    const Vertex& a = v_[i];
+    const S t = clamp((s - a.s) / seg_[i].len, S(0), S(1));
+    return a.*F + t * (v_[i + 1].*F - a.*F);
   }
 
   PathPoint<S> interpolate(Index i, S s) const noexcept {
