@@ -441,6 +441,80 @@ TEST_CASE("AckermannPid advances waypoints and handles the path end", "[ackerman
   REQUIRE(x.pose.x == Approx(3.2).margin(0.06));
 }
 
+TEST_CASE("InputScaling's alphas from the step's trigonometric values equal those of jets through cos, sin, tan",
+          "[input_scaling][derivatives]") {
+  // chained_car_alphas builds the jets of cos, sin and tan th_e from values
+  // computed once per step; they must be, bit for bit, what the jet
+  // functions compute (the derivatives of x2 by s, d and th_e included).
+  using J = detail::Jet<double, 3>;
+  Rng rng(77);
+  for (int i = 0; i < 2000; ++i) {
+    const double d = rng.uniform<double>(-1, 1), th = rng.uniform<double>(-1.4, 1.4);
+    const double phi = rng.uniform<double>(-0.7, 0.7), c = rng.uniform<double>(-0.8, 0.8);
+    const double dc = rng.uniform<double>(-0.5, 0.5), ddc = rng.uniform<double>(-0.5, 0.5);
+    const double L = rng.uniform<double>(0.2, 3.0), K = i % 2 == 0 ? 1.0 : 2.0;
+    const auto al = detail::chained_car_alphas(d, th, c, dc, ddc, L, K, detail::CarTrig<double>(th, phi));
+    const J x2 = detail::chained_car_x2<J, double>(J::variable(d, 1), J::variable(th, 2), J(phi),
+                                                   J::make(c, {dc, 0.0, 0.0}), J::make(dc, {ddc, 0.0, 0.0}), L, K);
+    const double g = 1 - d * c, ct = std::cos(th), cp = std::cos(phi);
+    const double alpha1 = x2.d[0] + x2.d[1] * g * std::tan(th) + x2.d[2] * (K * std::tan(phi) * g / (L * ct) - c);
+    const double alpha2 = L * ct * ct * ct * cp * cp / (K * g * g);
+    INFO("case " << i);
+    REQUIRE(al[0] == alpha1);
+    REQUIRE(al[1] == alpha2);
+  }
+}
+
+TEST_CASE("AckermannPid's kept waypoint line gives the commands of a line made every step", "[ackermann_pid]") {
+  // The line wp_{n-1} -> wp_n is kept in the state while wp_n stays; two
+  // runs, one of them forced to make it again every step, must command
+  // the same bits, forwards and in reverse, on both car-like models, and
+  // across a path change with the same state.
+  const auto lem = shapes::lemniscate<double>(14.0, 1).value();
+  auto rev = shapes::u_curve<double>(3.0, 4.0).value();
+  rev.set_direction(Direction::reverse);
+  const Polyline<double>* paths[] = {&lem, &rev, &lem};
+  auto run = [&](auto model, bool fresh_line) {
+    using M = decltype(model);
+    const AckermannPid<M> c(model, {});
+    typename AckermannPid<M>::State st;
+    std::vector<double> cmds;
+    int moves = 0;
+    double last = -1;
+    for (const auto* path : paths) {
+      const auto q = path->at(0.0);
+      const double th = path->direction() == Direction::forward ? q.theta : q.theta + pi<double>();
+      auto x = model.make_state({q.x, q.y + 0.2, th});
+      for (int k = 0; k < 600; ++k) {
+        Observation<double> o;
+        o.dt = 0.02;  // [s]
+        o.pose = x.pose;
+        o.steering = steering_of(x);
+        if (fresh_line) st.line_s = -1;
+        const auto out = c(o, *path, st);
+        cmds.push_back(out.command.v);
+        cmds.push_back(out.command.steer);
+        if (st.s_next != last) ++moves;
+        last = st.s_next;
+        x = model.integrate(x, out.command, o.dt);
+      }
+    }
+    REQUIRE(moves > 20);  // wp_n moved many times: the kept line was replaced
+    return cmds;
+  };
+  for (int model = 0; model < 2; ++model) {
+    const auto kept = model == 0 ? run(pathctl_test::robot<Bicycle<double>>(), false)
+                                 : run(pathctl_test::robot<BiSteer<double>>(), false);
+    const auto fresh = model == 0 ? run(pathctl_test::robot<Bicycle<double>>(), true)
+                                  : run(pathctl_test::robot<BiSteer<double>>(), true);
+    REQUIRE(kept.size() == fresh.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      INFO("model " << model << " value " << i);
+      REQUIRE(kept[i] == fresh[i]);
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("Pid: gains, derivative on measurement, filter, anti-windup, limits", "[pid]", float, double) {
   using S = TestType;
   typename Pid<S>::Params p;

@@ -144,7 +144,7 @@ TEMPLATE_TEST_CASE("HBZ: the per-step geometry gives every evaluation the values
   using J = detail::Jet<S, 1>;
   Rng rng(74);
   detail::HbzGains<S> g;
-  int sliding = 0;
+  int sliding = 0, clamped = 0;
   for (int i = 0; i < 2000; ++i) {
     g.crab_compensation = i % 3 != 0;
     const S x_icr = rng.uniform<S>(S(-0.6), S(0.6));
@@ -161,6 +161,8 @@ TEMPLATE_TEST_CASE("HBZ: the per-step geometry gives every evaluation the values
     REQUIRE(fast.s_dot == full.s_dot);
     REQUIRE(fast.psi_dot == full.psi_dot);
     REQUIRE(fast.u == full.u);
+    REQUIRE(detail::hbz_lyapunov(xe, ye, geo.scalar, g.sigma) == detail::hbz_lyapunov(xe, ye, full.u, g.sigma));
+    if (std::abs(full.u) > g.u_max) ++clamped;
     const J wj = J::variable(w, 0);
     const auto full_j = detail::hbz_law<J, S>(g, x_icr, J(xe), J(ye), J(th), J(c), J(dc), J(v), wj);
     const auto fast_j = detail::hbz_terms<J, S>(g, x_icr, geo.template get<J>(), J(xe), J(ye), J(c), J(dc), J(v), wj);
@@ -171,6 +173,7 @@ TEMPLATE_TEST_CASE("HBZ: the per-step geometry gives every evaluation the values
     if (std::abs(full.u) < S(0.05)) ++sliding;
   }
   REQUIRE(sliding > 100);  // the band near u = 0 was exercised
+  REQUIRE(clamped > 100);  // and u beyond u_max (F's clamp, V's own sine)
 }
 
 TEMPLATE_TEST_CASE("HBZ law is finite at u = 0, u = +-pi/2, theta_e = +-pi/2 and v = 0", "[hbz][bad-input]", float, double) {

@@ -89,6 +89,13 @@ class AckermannPid {
     Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S s_next{-1};  ///< arc length of wp_n (-1: not yet chosen)
     TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
+    /// The waypoint line wp_{n-1} -> wp_n of the last step, kept while wp_n
+    /// stays (most steps): s_next it was made for (-1: none) [m], wp_{n-1}
+    /// [m], its unit direction [-] and heading [rad].
+    S line_s{-1};
+    Vec2<S> line_from{};     ///< wp_{n-1} of the kept line [m]
+    Vec2<S> line_dir{};      ///< unit direction of the kept line [-]
+    S line_heading{0};       ///< heading of the kept line [rad]
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -118,6 +125,7 @@ class AckermannPid {
     if (detail::path_changed(st.hint.path, path)) {  // the waypoint memory belongs to another path
       st.s_next = S(-1);
       st.segment = Polyline<S>::npos;
+      st.line_s = S(-1);
     }
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
@@ -150,16 +158,24 @@ class AckermannPid {
     S s_n = std::min(std::ceil((s_trail + tiny<S>()) / h) * h, L);
     if (s_n < st.s_next) s_n = st.s_next;
     st.s_next = s_n;
-    const S s_prev = std::max(s_n - h, S(0));
-    const PathPoint<S> a = path.at(s_prev, st.segment);
-    const PathPoint<S> b = path.at(s_n, a.segment);
-    st.segment = a.segment;
-    Vec2<S> dir_line = b.position() - a.position();
-    const S len = dir_line.norm();
-    if (!(len > tiny<S>())) dir_line = {std::cos(b.theta), std::sin(b.theta)};
-    else dir_line = dir_line * (S(1) / len);
-    const S theta_t = std::atan2(dir_line.y, dir_line.x);
-    auto dist = [&](const Vec2<S>& p) { return dir_line.cross(p - a.position()); };  // positive left
+    // The line is a function of s_n alone: made again only when wp_n moves.
+    if (!(st.line_s == s_n && all_finite(st.line_from.x, st.line_from.y, st.line_dir.x, st.line_dir.y, st.line_heading))) {
+      const S s_prev = std::max(s_n - h, S(0));
+      const PathPoint<S> a = path.at(s_prev, st.segment);
+      const PathPoint<S> b = path.at(s_n, a.segment);
+      st.segment = a.segment;
+      Vec2<S> dir_line = b.position() - a.position();
+      const S len = dir_line.norm();
+      if (!(len > tiny<S>())) dir_line = {std::cos(b.theta), std::sin(b.theta)};
+      else dir_line = dir_line * (S(1) / len);
+      st.line_s = s_n;
+      st.line_from = a.position();
+      st.line_dir = dir_line;
+      st.line_heading = std::atan2(dir_line.y, dir_line.x);
+    }
+    const Vec2<S> from = st.line_from, dir_line = st.line_dir;
+    const S theta_t = st.line_heading;
+    auto dist = [&](const Vec2<S>& p) { return dir_line.cross(p - from); };  // positive left
     const S e_f = dist(lead), e_r = dist(trail);
     const S e = -(p_.k1 * e_f + p_.k2 * e_r) + angle_diff(theta_t, pred.theta);  // eq. 6.22
     // PID on e with the derivative on the error (the "measurement" is -e).

@@ -206,7 +206,7 @@ class Hbz {
       };
     };
     // V (eq. 4.13 as corrected in detail/hbz_law.hpp) depends on u, not on w.
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar.u, p_.gains.sigma);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar, p_.gains.sigma);
     S v = S(0), w = S(0);
     for (int pass = 0; pass < 2; ++pass) {
       const S turn = pass == 0 ? st.omega_prev : w;

@@ -177,7 +177,7 @@ class HbzFollow {
     if (gap < p_.min_gap) v_x = S(0);
     // V_m for eq. 4.33 such that its small-error branch returns v_x.
     const S tread_limit = model_.limits().max_tread_speed;
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar.u, hp.gains.sigma);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar, hp.gains.sigma);
     out.diag.lyapunov = lyap;
     const bool left = wp >= S(0);
     const S alpha = left ? icr.alpha_r : icr.alpha_l;

@@ -94,6 +94,29 @@ inline std::array<S, 2> unicycle_inputs(S u1, S u2, S d, S th, S c, S dc) noexce
   return {g / ct * u1, u2 * ct * ct / g + u1 * (c * (S(1) + st * st) + d * dc * st * ct / g)};
 }
 
+/// The trigonometric values of a car step: of th_e and of the steering phi,
+/// each evaluated once (the chained coordinates, their jets and the alphas
+/// all read them).
+template <class S>
+struct CarTrig {
+  S ct;  ///< cos th_e [-]
+  S st;  ///< sin th_e [-]
+  S tt;  ///< tan th_e [-]
+  S tp;  ///< tan phi [-]
+  S cp;  ///< cos phi [-]
+  /// The values for th_e [rad] and phi [rad].
+  CarTrig(S th, S phi) noexcept
+      : ct(std::cos(th)), st(std::sin(th)), tt(std::tan(th)), tp(std::tan(phi)), cp(std::cos(phi)) {}
+};
+
+/// x2 of eq. 6.14 from cos, sin and tan of th_e and tan phi (as T).
+template <class T, class S>
+inline T chained_car_x2_trig(const T& d, const T& c, const T& dc, const T& ct, const T& st, const T& tt,
+                             const T& tp, S L, S K) noexcept {
+  const T g = T(S(1)) - d * c;
+  return -dc * d * tt - c * g * (T(S(1)) + st * st) / (ct * ct) + g * g * T(K) * tp / (T(L) * ct * ct * ct);
+}
+
 /// x2 of eq. 6.14 for curvature factor K (1 Ackermann, 2 bi-steer). c and
 /// dc are the curvature and its derivative at s (jets carry d/ds).
 template <class T, class S>
@@ -101,25 +124,34 @@ inline T chained_car_x2(const T& d, const T& th, const T& phi, const T& c, const
   using std::cos;
   using std::sin;
   using std::tan;
-  const T g = T(S(1)) - d * c;
-  const T ct = cos(th), st = sin(th);
-  return -dc * d * tan(th) - c * g * (T(S(1)) + st * st) / (ct * ct) + g * g * T(K) * tan(phi) / (T(L) * ct * ct * ct);
+  return chained_car_x2_trig<T, S>(d, c, dc, cos(th), sin(th), tan(th), tan(phi), L, K);
 }
 
-/// alpha1 and alpha2 of eq. 6.16 (derived again from eq. 6.14).
+/// alpha1 and alpha2 of eq. 6.16 (derived again from eq. 6.14), from the
+/// step's trigonometric values k of th and phi.
 template <class S>
-inline std::array<S, 2> chained_car_alphas(S d, S th, S phi, S c, S dc, S ddc, S L, S K) noexcept {
-  // Jet over (s, d, theta_e): c(s) and c'(s) carry their s-derivatives.
+inline std::array<S, 2> chained_car_alphas(S d, S th, S c, S dc, S ddc, S L, S K, const CarTrig<S>& k) noexcept {
+  // Jet over (s, d, theta_e): c(s) and c'(s) carry their s-derivatives;
+  // the jets of cos, sin and tan th_e are made from k's values (what
+  // cos(), sin() and tan() of the jet compute).
   using J = Jet<S, 3>;
   const J jd = J::variable(d, 1), jt = J::variable(th, 2);
   const J jc = J::make(c, {dc, S(0), S(0)});
   const J jdc = J::make(dc, {ddc, S(0), S(0)});
-  const J x2 = chained_car_x2<J, S>(jd, jt, J(phi), jc, jdc, L, K);
-  const S g = S(1) - d * c, ct = std::cos(th);
-  const S alpha1 = x2.d[0] + x2.d[1] * g * std::tan(th) + x2.d[2] * (K * std::tan(phi) * g / (L * ct) - c);
-  const S cp = std::cos(phi);
+  const J x2 = chained_car_x2_trig<J, S>(jd, jc, jdc, chain(jt, k.ct, -k.st), chain(jt, k.st, k.ct),
+                                         chain(jt, k.tt, S(1) + k.tt * k.tt), chain(J(S(0)), k.tp, S(1) + k.tp * k.tp),
+                                         L, K);
+  const S g = S(1) - d * c, ct = k.ct;
+  const S alpha1 = x2.d[0] + x2.d[1] * g * k.tt + x2.d[2] * (K * k.tp * g / (L * ct) - c);
+  const S cp = k.cp;
   const S alpha2 = L * ct * ct * ct * cp * cp / (K * g * g);
   return {alpha1, alpha2};
+}
+
+/// alpha1 and alpha2 of eq. 6.16 for th_e [rad] and phi [rad].
+template <class S>
+inline std::array<S, 2> chained_car_alphas(S d, S th, S phi, S c, S dc, S ddc, S L, S K) noexcept {
+  return chained_car_alphas(d, th, c, dc, ddc, L, K, CarTrig<S>(th, phi));
 }
 
 }  // namespace detail
@@ -298,7 +330,8 @@ class InputScaling {
       const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
       const S L = model_.wheelbase();
       const S phi = obs.steering;
-      if (!(std::abs(std::cos(phi)) > S(1e-6))) return singular();
+      const detail::CarTrig<S> trig(th, phi);
+      if (!(std::abs(trig.cp) > S(1e-6))) return singular();
       // c'' by a central difference of c' along the path.
       const S h = S(0.05);
       Index ahead = pr.segment, behind = pr.segment;
@@ -306,10 +339,10 @@ class InputScaling {
       const S ddc = (detail::path_curvature<dkappa>(path, pr.s + h, ahead, 0) -
                      detail::path_curvature<dkappa>(path, pr.s - h, behind, 0)) /
                     (S(2) * h);
-      const S x2 = detail::chained_car_x2<S, S>(d, th, phi, c, dc, L, K);
-      const S x3 = g * std::tan(th), x4 = d;
+      const S x2 = detail::chained_car_x2_trig<S, S>(d, c, dc, trig.ct, trig.st, trig.tt, trig.tp, L, K);
+      const S x3 = g * trig.tt, x4 = d;
       const S u2 = -k * k * k * std::abs(u1) * x4 - S(3) * k * k * u1 * x3 - S(3) * k * std::abs(u1) * x2;  // eq. 6.17
-      const auto al = detail::chained_car_alphas(d, th, phi, c, dc, ddc, L, K);
+      const auto al = detail::chained_car_alphas(d, th, c, dc, ddc, L, K, trig);
       S rate = al[1] * (u2 - al[0] * u1);  // eq. 6.15
       rate = clamp(rate, -model_.limits().max_steer_rate, model_.limits().max_steer_rate);
       if (!st.started) {

@@ -105,6 +105,7 @@ struct HbzGeometry {
   T factor;     ///< F(u) = factor_num / factor_den, finite (see the top of this file) [-]
   T factor_num; ///< sin u_c (u clamped to +-u_max) [-]
   T factor_den; ///< sqrt(sin^2 u_c + delta^2) cos u_c [-]
+  T sin_u;      ///< sin u, for the Lyapunov value (sin u_c when u is not clamped) [-]
 };
 
 /// The speed- and yaw-rate-independent terms for errors y_e [m] and
@@ -142,6 +143,7 @@ inline HbzGeometry<T> hbz_geometry(const HbzGains<S>& g, S x_icr, const T& y_e, 
   k.factor_num = su;
   k.factor_den = sqrt(su * su + T(g.delta * g.delta)) * cos(uc);
   k.factor = k.factor_num / k.factor_den;
+  k.sin_u = value_of(u) > umax || value_of(u) < -umax ? sin(u) : su;
   return k;
 }
 
@@ -162,7 +164,7 @@ struct HbzGeometries {
     using J = Jet<S, 1>;
     const HbzGeometry<S>& k = scalar;
     jet = {J(k.st), J(k.ct), J(k.psi), J(k.psi_gain), J(k.crab_den), J(k.u),
-           J(k.factor_num * (S(1) / k.factor_den)), J(k.factor_num), J(k.factor_den)};
+           J(k.factor_num * (S(1) / k.factor_den)), J(k.factor_num), J(k.factor_den), J(k.sin_u)};
   }
 
   /// The geometry for evaluations in T (S or Jet<S, 1>).
@@ -207,16 +209,28 @@ inline HbzTerms<T> hbz_law(const HbzGains<S>& g, S x_icr, const T& x_e, const T&
   return hbz_terms<T, S>(g, x_icr, hbz_geometry<T, S>(g, x_icr, y_e, th_e, c), x_e, y_e, c, dc, v, w);
 }
 
+/// The sine term of V: |sin u| for |u| <= pi/2, 2 - |sin u| beyond (so V
+/// keeps growing with |u|), from u [rad] and sin_u = sin u.
+template <class S>
+inline S hbz_sine_term(S u, S sin_u) noexcept {
+  const S a = std::abs(sin_u);
+  return std::abs(u) <= pi<S>() / S(2) ? a : S(2) - a;
+}
+/// The sine term of V for u [rad].
 template <class S>
 inline S hbz_sine_term(S u) noexcept {
-  const S a = std::abs(std::sin(u));
-  return std::abs(u) <= pi<S>() / S(2) ? a : S(2) - a;
+  return hbz_sine_term(u, std::sin(u));
 }
 
 /// Lyapunov value V = (x_e^2 + y_e^2) / 2 + |sin u| / sigma (see above).
 template <class S>
 inline S hbz_lyapunov(S x_e, S y_e, S u, S sigma) noexcept {
   return (x_e * x_e + y_e * y_e) / S(2) + hbz_sine_term(u) / sigma;
+}
+/// V from the step's geometry k (its u and sin u: no sine evaluated).
+template <class S>
+inline S hbz_lyapunov(S x_e, S y_e, const HbzGeometry<S>& k, S sigma) noexcept {
+  return (x_e * x_e + y_e * y_e) / S(2) + hbz_sine_term(k.u, k.sin_u) / sigma;
 }
 
 }  // namespace detail

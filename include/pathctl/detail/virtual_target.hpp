@@ -71,7 +71,9 @@ struct VirtualTarget {
     }
     s = clamp(s, S(0), path.length());
     TargetErrors<S> e = errors_at(path, s, segment, drive);
-    if (std::hypot(e.x_e, e.y_e) > reset_distance) {
+    // Squared: a hypot less per step (the poses are finite, checked by
+    // every law's precheck; a square that overflows is +inf, beyond too).
+    if (e.x_e * e.x_e + e.y_e * e.y_e > reset_distance * reset_distance) {
       hint = {};
       s = path.project(measured.position(), hint, proj).s;
       segment = Polyline<S>::npos;
