@@ -149,7 +149,8 @@ class AckermannPid {
     const Pose2<S> pred = integrate_twist(drive, Twist2<S>{v, S(0), v * kappa_drive}, p_.dead_time);
     // Leading (driving-frame front) and trailing axles of the prediction.
     const S cp = std::cos(pred.theta), sp = std::sin(pred.theta);  // once for both axles
-    const Vec2<S> lead = axle(pred, cp, sp, leading_offset(fwd)), trail = axle(pred, cp, sp, trailing_offset(fwd));
+    const Vec2<S> lead = to_world(pred, cp, sp, Vec2<S>{leading_offset(fwd), S(0)});
+    const Vec2<S> trail = to_world(pred, cp, sp, Vec2<S>{trailing_offset(fwd), S(0)});
     // Waypoint line: wp_n is the first waypoint ahead of the projected
     // trailing axle; it never moves backwards.
     const S L = path.length(), h = p_.waypoint_spacing;
@@ -204,11 +205,6 @@ class AckermannPid {
     const S L = model_.wheelbase();
     if constexpr (std::is_same<Model, BiSteer<S>>::value) return -L / S(2);
     return fwd ? S(0) : -L;
-  }
-  // The point `along` metres ahead of pose p on its heading, from
-  // cp = cos(p.theta) and sp = sin(p.theta) (to_world of {along, 0}).
-  static Vec2<S> axle(const Pose2<S>& p, S cp, S sp, S along) noexcept {
-    return {p.x + cp * along - sp * S(0), p.y + sp * along + cp * S(0)};
   }
 
   static typename Pid<S>::Params steering_pid(const Model& m, typename Pid<S>::Params p) noexcept {

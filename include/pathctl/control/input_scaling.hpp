@@ -104,9 +104,11 @@ struct CarTrig {
   S tt;  ///< tan th_e [-]
   S tp;  ///< tan phi [-]
   S cp;  ///< cos phi [-]
+  /// The values for th_e [rad], whose cosine cos_th is known, and phi [rad].
+  CarTrig(S th, S cos_th, S phi) noexcept
+      : ct(cos_th), st(std::sin(th)), tt(std::tan(th)), tp(std::tan(phi)), cp(std::cos(phi)) {}
   /// The values for th_e [rad] and phi [rad].
-  CarTrig(S th, S phi) noexcept
-      : ct(std::cos(th)), st(std::sin(th)), tt(std::tan(th)), tp(std::tan(phi)), cp(std::cos(phi)) {}
+  CarTrig(S th, S phi) noexcept : CarTrig(th, std::cos(th), phi) {}
 };
 
 /// x2 of eq. 6.14 from cos, sin and tan of th_e and tan phi (as T).
@@ -330,7 +332,7 @@ class InputScaling {
       const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
       const S L = model_.wheelbase();
       const S phi = obs.steering;
-      const detail::CarTrig<S> trig(th, phi);
+      const detail::CarTrig<S> trig(th, ct, phi);
       if (!(std::abs(trig.cp) > S(1e-6))) return singular();
       // c'' by a central difference of c' along the path.
       const S h = S(0.05);

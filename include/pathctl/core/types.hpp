@@ -87,11 +87,17 @@ inline Vec2<S> to_body(const Pose2<S>& p, const Vec2<S>& world) noexcept {
   return {c * dx + s * dy, -s * dx + c * dy};
 }
 
+/// Express a body-frame point of pose p in the world frame, given
+/// c = cos(p.theta) and s = sin(p.theta) (for several points of one pose).
+template <class S>
+inline Vec2<S> to_world(const Pose2<S>& p, S c, S s, const Vec2<S>& body) noexcept {
+  return {p.x + c * body.x - s * body.y, p.y + s * body.x + c * body.y};
+}
+
 /// Express a body-frame point of pose p in the world frame.
 template <class S>
 inline Vec2<S> to_world(const Pose2<S>& p, const Vec2<S>& body) noexcept {
-  const S c = std::cos(p.theta), s = std::sin(p.theta);
-  return {p.x + c * body.x - s * body.y, p.y + s * body.x + c * body.y};
+  return to_world(p, std::cos(p.theta), std::sin(p.theta), body);
 }
 
 /// Rotate a vector by angle a [rad].

@@ -1005,15 +1005,17 @@ class BasicPolyline {
     const Index i = locate(s, segment);
     segment = i;
     const Vertex& a = v_[i];
-    const S t = clamp((s - a.s) / seg_[i].len, S(0), S(1));
+    const S t = fraction(i, s);
     return a.*F + t * (v_[i + 1].*F - a.*F);
   }
+
+  // Where arc length s lies along segment i, in [0, 1].
+  S fraction(Index i, S s) const noexcept { return clamp((s - v_[i].s) / seg_[i].len, S(0), S(1)); }
 
   PathPoint<S> interpolate(Index i, S s) const noexcept {
     const Vertex& a = v_[i];
     const Vertex& b = v_[i + 1];
-    const S len = seg_[i].len;
-    const S t = clamp((s - a.s) / len, S(0), S(1));
+    const S t = fraction(i, s);
     PathPoint<S> q;
     q.s = s;
     q.x = a.x + t * (b.x - a.x);
