@@ -2,8 +2,10 @@
 // Tests for plan/obstacle_set.hpp and plan/footprint.hpp.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -126,6 +128,129 @@ TEMPLATE_TEST_CASE("ObstacleSet collides() agrees with the brute-force footprint
   }
   REQUIRE(hits > 100);
   REQUIRE(misses > 100);
+}
+
+TEMPLATE_TEST_CASE("ObstacleSet queries among sparse posts skip only empty cells: the brute-force answers, exactly",
+                   "[obstacles][property]", float, double) {
+  // Posts (small rings of points) with wide empty space between them, the
+  // scenes of Dwa and the local planner: whole rings, rows and rectangles
+  // of cells are passed over through the summed-area table, and every
+  // answer must still be the one a look at every point gives.
+  using S = TestType;
+  Rng rng(142);
+  ObstacleSet<S> set;
+  set.reserve(4000, 4096, S(0.25));
+  int found = 0, none = 0, hits = 0, misses = 0;
+  for (int c = 0; c < pathctl_test::count(25); ++c) {
+    set.clear();
+    std::vector<Vec2<S>> pts;
+    const int posts = rng.integer(1, 40);
+    const S spread = rng.uniform<S>(S(2), S(30));
+    for (int k = 0; k < posts; ++k) {
+      const Vec2<S> ctr{rng.uniform<S>(-spread, spread), rng.uniform<S>(-spread, spread)};
+      const int m = rng.integer(1, 60);
+      const S rad = rng.uniform<S>(S(0), S(0.5));
+      for (int i = 0; i < m; ++i) {
+        const S a = S(6.283185307179586) * S(i) / S(m);
+        const Vec2<S> p{ctr.x + rad * std::cos(a), ctr.y + rad * std::sin(a)};
+        pts.push_back(p);
+        REQUIRE(set.add(p));
+      }
+    }
+    set.build();
+    for (int k = 0; k < 100; ++k) {
+      const Vec2<S> q{rng.uniform<S>(S(-1.3) * spread, S(1.3) * spread), rng.uniform<S>(S(-1.3) * spread, S(1.3) * spread)};
+      const S range = rng.uniform<S>(S(0), S(8));
+      // nearest within a range: npos exactly when no point is within it,
+      // otherwise a point at the smallest squared distance.
+      S best2 = std::numeric_limits<S>::max();
+      for (const auto& p : pts) best2 = std::min(best2, (p - q).squared_norm());
+      S d = S(0);
+      const std::size_t i = set.nearest(q, range, &d);
+      if (best2 <= range * range) {
+        REQUIRE(i != ObstacleSet<S>::npos);
+        REQUIRE((set.point(i) - q).squared_norm() == best2);
+        REQUIRE(d == (set.point(i) - q).norm());
+        ++found;
+      } else {
+        REQUIRE(i == ObstacleSet<S>::npos);
+        ++none;
+      }
+      const S r = rng.uniform<S>(S(0), S(3));
+      int brute = 0;
+      for (const auto& p : pts) brute += (p - q).squared_norm() <= r * r ? 1 : 0;
+      int fast = 0;
+      set.for_each_within(q, r, [&](std::size_t) { ++fast; });
+      REQUIRE(fast == brute);
+      REQUIRE(set.any_within(q, r) == (brute > 0));
+      // Footprint queries: collides() and clearance() against every point.
+      Footprint<S> f;
+      f.length = rng.uniform<S>(S(0.2), S(1.5));
+      f.width = rng.uniform<S>(S(0.2), S(1));
+      const Pose2<S> pose{q.x, q.y, rng.uniform<S>(S(-4), S(4))};
+      const S horizon = rng.uniform<S>(S(0), S(3));
+      bool inside = false;
+      S closest = std::numeric_limits<S>::max(), clear = std::numeric_limits<S>::max();
+      const auto b = f.bounds();
+      const S reach = std::max({std::hypot(b[0], b[2]), std::hypot(b[1], b[3]), std::hypot(b[0], b[3]),
+                                std::hypot(b[1], b[2])});
+      for (const auto& p : pts) {
+        const S sd = f.signed_distance(pose, p);
+        closest = std::min(closest, std::abs(sd));
+        inside = inside || sd <= S(0);
+        if ((p - q).squared_norm() <= (reach + horizon) * (reach + horizon)) clear = std::min(clear, sd);
+      }
+      REQUIRE(set.clearance(f, pose, S(0), horizon) == clear);
+      if (closest < pathctl_test::tol<S>(1e-9, 1e-4)) continue;
+      REQUIRE(set.collides(f, pose) == inside);
+      (inside ? hits : misses) += 1;
+    }
+  }
+  REQUIRE(found > 200);
+  REQUIRE(none > 200);
+  REQUIRE(hits > 20);
+  REQUIRE(misses > 200);
+}
+
+TEMPLATE_TEST_CASE("Footprint signed_distance from the pose's cos and sin, and hypot_compare, are the full computations",
+                   "[obstacles][footprint][property]", float, double) {
+  using S = TestType;
+  Rng rng(143);
+  for (int k = 0; k < 20000; ++k) {
+    Footprint<S> f;
+    f.length = rng.uniform<S>(S(0.1), S(2));
+    f.width = rng.uniform<S>(S(0.1), S(1.5));
+    f.center_offset = rng.uniform<S>(S(-0.5), S(0.5));
+    f.margin = rng.uniform<S>(S(0), S(0.4));
+    const Pose2<S> pose{rng.uniform<S>(S(-50), S(50)), rng.uniform<S>(S(-50), S(50)), rng.uniform<S>(S(-4), S(4))};
+    // Points beside a side, beyond a corner and inside.
+    const Vec2<S> p{pose.x + rng.uniform<S>(S(-3), S(3)), pose.y + rng.uniform<S>(S(-3), S(3))};
+    const S speed = rng.uniform<S>(S(0), S(2));
+    // The reference: the body point and std::hypot of the outside offsets.
+    const auto b = f.bounds(speed);
+    const Vec2<S> qb = to_body(pose, p);
+    const S dx = std::abs(qb.x - (b[0] + b[1]) / S(2)) - (b[1] - b[0]) / S(2);
+    const S dy = std::abs(qb.y - (b[2] + b[3]) / S(2)) - (b[3] - b[2]) / S(2);
+    const S ref = std::hypot(std::max(dx, S(0)), std::max(dy, S(0))) + std::min(std::max(dx, dy), S(0));
+    REQUIRE(f.signed_distance(pose, p, speed) == ref);
+    REQUIRE(f.signed_distance(pose, std::cos(pose.theta), std::sin(pose.theta), p, speed) == ref);
+    // hypot_compare: the sign of std::hypot(x, y) - r, also for r within
+    // rounding of hypot (both sides of it) and for zero, huge and tiny values.
+    const S x = rng.uniform<S>(S(-10), S(10)) * std::pow(S(10), S(rng.integer(-20, 20)));
+    const S y = rng.uniform<S>(S(-10), S(10)) * std::pow(S(10), S(rng.integer(-20, 20)));
+    const S h = std::hypot(x, y);
+    const S rs[] = {h, std::nextafter(h, S(0)), std::nextafter(h, std::numeric_limits<S>::max()), h * S(1.0000001),
+                    h * S(0.9999999), rng.uniform<S>(S(0), S(2)) * h, S(0), -h, std::numeric_limits<S>::max()};
+    for (const S r : rs) {
+      const int want = h < r ? -1 : (h > r ? 1 : 0);
+      REQUIRE(detail::hypot_compare(x, y, r) == want);
+    }
+  }
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  REQUIRE(detail::hypot_compare(nan, S(1), S(1)) == 0);
+  REQUIRE(detail::hypot_compare(inf, nan, S(1)) == 1);
+  REQUIRE(detail::hypot_compare(S(1), S(1), nan) == 0);
+  REQUIRE(detail::hypot_compare(S(3), S(4), inf) == -1);
 }
 
 TEMPLATE_TEST_CASE("ObstacleSet survives points spread over the whole scalar range", "[obstacles][bad-input]", float, double) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -79,12 +80,18 @@ struct Twist2 {
   bool is_finite() const noexcept { return all_finite(vx, vy, omega); }
 };
 
+/// Express a world point in the body frame of pose p, given c = cos(p.theta)
+/// and s = sin(p.theta) (a caller with many points computes them once).
+template <class S>
+inline Vec2<S> to_body(const Pose2<S>& p, S c, S s, const Vec2<S>& world) noexcept {
+  const S dx = world.x - p.x, dy = world.y - p.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
 /// Express a world point in the body frame of pose p.
 template <class S>
 inline Vec2<S> to_body(const Pose2<S>& p, const Vec2<S>& world) noexcept {
-  const S c = std::cos(p.theta), s = std::sin(p.theta);
-  const S dx = world.x - p.x, dy = world.y - p.y;
-  return {c * dx + s * dy, -s * dx + c * dy};
+  return to_body(p, std::cos(p.theta), std::sin(p.theta), world);
 }
 
 /// Express a body-frame point of pose p in the world frame, given
@@ -100,19 +107,26 @@ inline Vec2<S> to_world(const Pose2<S>& p, const Vec2<S>& body) noexcept {
   return to_world(p, std::cos(p.theta), std::sin(p.theta), body);
 }
 
+/// Rotate a vector by the angle whose cosine is c and sine is s.
+template <class S>
+inline Vec2<S> rotate(const Vec2<S>& v, S c, S s) noexcept {
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
 /// Rotate a vector by angle a [rad].
 template <class S>
 inline Vec2<S> rotate(const Vec2<S>& v, S a) noexcept {
-  const S c = std::cos(a), s = std::sin(a);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
+  return rotate(v, std::cos(a), std::sin(a));
 }
 
 /// The pose reached by moving with a constant body twist for dt seconds: the
 /// exact SE(2) exponential (a circular arc, a straight line when omega = 0).
 /// Small |omega dt| uses series expansions so that the result is exact to
-/// rounding and has no 0/0.
+/// rounding and has no 0/0. cos_theta and sin_theta are cos(p.theta) and
+/// sin(p.theta), which a caller rolling out many arcs from one pose computes
+/// once.
 template <class S>
-inline Pose2<S> integrate_twist(const Pose2<S>& p, const Twist2<S>& t, S dt) noexcept {
+inline Pose2<S> integrate_twist(const Pose2<S>& p, S cos_theta, S sin_theta, const Twist2<S>& t, S dt) noexcept {
   const S a = t.omega * dt;
   S sa_over_a;      // sin(a) / a
   S one_minus_ca;   // (1 - cos(a)) / a
@@ -127,8 +141,15 @@ inline Pose2<S> integrate_twist(const Pose2<S>& p, const Twist2<S>& t, S dt) noe
   // Displacement in the body frame at the start of the interval.
   const S dx_b = dt * (t.vx * sa_over_a - t.vy * one_minus_ca);
   const S dy_b = dt * (t.vx * one_minus_ca + t.vy * sa_over_a);
-  const Vec2<S> w = rotate(Vec2<S>{dx_b, dy_b}, p.theta);
+  const Vec2<S> w = rotate(Vec2<S>{dx_b, dy_b}, cos_theta, sin_theta);
   return {p.x + w.x, p.y + w.y, wrap_angle(p.theta + a)};
+}
+
+/// The pose reached by moving with a constant body twist for dt seconds [s]
+/// (the overload above with the pose's own cos and sin).
+template <class S>
+inline Pose2<S> integrate_twist(const Pose2<S>& p, const Twist2<S>& t, S dt) noexcept {
+  return integrate_twist(p, std::cos(p.theta), std::sin(p.theta), t, dt);
 }
 
 /// Which way the robot drives along a path: with its nose along the path
@@ -140,6 +161,27 @@ template <class S>
 constexpr S direction_sign(Direction d) noexcept {
   return d == Direction::forward ? S(1) : S(-1);
 }
+
+namespace detail {
+
+// hypot(dx, dy) compared with r: -1 below, +1 above, 0 equal or not
+// ordered (NaN), the answer of comparing std::hypot with r. Decided from the
+// squares whenever they are clear of their rounding (relative 8 eps of r^2:
+// the squares' error is at most 3 eps, hypot's 1 ulp), so hypot is only
+// called within that band or outside the squares' normal range.
+template <class S>
+inline int hypot_compare(S dx, S dy, S r) noexcept {
+  constexpr S eps = std::numeric_limits<S>::epsilon();
+  const S d2 = dx * dx + dy * dy, r2 = r * r;
+  if (r > S(0) && r2 >= std::numeric_limits<S>::min() / eps && r2 <= std::numeric_limits<S>::max() / S(2)) {
+    if (d2 < r2 * (S(1) - S(8) * eps)) return -1;
+    if (d2 > r2 * (S(1) + S(8) * eps)) return 1;
+  }
+  const S h = std::hypot(dx, dy);
+  return h < r ? -1 : (h > r ? 1 : 0);
+}
+
+}  // namespace detail
 
 namespace detail {
 

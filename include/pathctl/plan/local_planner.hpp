@@ -258,8 +258,9 @@ class LocalPlanner {
   bool edge_free(const Pose2<S>& from, S k, S len, S speed, const Obstacles& obs) const noexcept {
     const Footprint<S> f = grown();
     const int n = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
+    const S c = std::cos(from.theta), s = std::sin(from.theta);
     for (int i = 1; i <= n; ++i) {
-      const Pose2<S> q = integrate_twist(from, Twist2<S>{S(1), S(0), k}, len * to_scalar<S>(i) / to_scalar<S>(n));
+      const Pose2<S> q = integrate_twist(from, c, s, Twist2<S>{S(1), S(0), k}, len * to_scalar<S>(i) / to_scalar<S>(n));
       if (obs.collides(f, q, speed)) return false;
     }
     return true;
@@ -298,15 +299,16 @@ class LocalPlanner {
     if (pp) cost += w.curvature_change * std::abs(c.kappa - pp->kappa);
     // Eq. 5.1.
     if (w.obstacle > S(0) && !obs.empty()) {
-      S dist = S(0);
-      const std::size_t i = obs.nearest(c.pose.position(), S(5), &dist);
+      // The point only: its distance is not used here.
+      const std::size_t i = obs.nearest(c.pose.position(), S(5), nullptr);
       if (i != Obstacles::npos) {
-        const Vec2<S> ob = to_body(c.pose, obs.point(i));
+        const S ct = std::cos(c.pose.theta), st = std::sin(c.pose.theta);
+        const Vec2<S> ob = to_body(c.pose, ct, st, obs.point(i));
         const S alpha = std::atan2(ob.y, ob.x);
         if (std::abs(alpha) <= pi<S>() / S(2)) {
-          const Vec2<S> pb = to_body(c.pose, pr.point);
-          const S beta = pb.norm() > S(1e-6) ? std::atan2(pb.y, pb.x) : S(0);
-          const S d_min = std::max(grown().signed_distance(c.pose, obs.point(i), speed), S(0.05));
+          const Vec2<S> pb = to_body(c.pose, ct, st, pr.point);
+          const S beta = detail::hypot_compare(pb.x, pb.y, S(1e-6)) > 0 ? std::atan2(pb.y, pb.x) : S(0);
+          const S d_min = std::max(grown().signed_distance(c.pose, ct, st, obs.point(i), speed), S(0.05));
           const S e = std::min(w.k_obstacle / d_min, S(20));
           cost += w.obstacle * std::cos(alpha) * (S(1) - std::abs(std::cos(beta / S(2)))) * (std::exp(e) - S(1));
         }
@@ -347,6 +349,7 @@ class LocalPlanner {
     const Pose2<S> a = integrate_twist(o, Twist2<S>{S(1), S(0), S(0)}, len);
     const Pose2<S> b = integrate_twist(o, Twist2<S>{S(1), S(0), k_max}, len);
     const S radius = distance(a.position(), b.position());
+    const S dup_radius = radius * S(0.999);
     // The robot itself (its footprint and own margin, no planner safety).
     if (obs.collides(p_.footprint, start, S(0))) {
       ws.in_collision = true;
@@ -406,7 +409,8 @@ class LocalPlanner {
         // Circular discretisation: duplicates of same-level nodes are dropped.
         bool dup = false;
         for (int j : ws.levels[static_cast<std::size_t>(c.depth)]) {
-          if (distance(ws.nodes[static_cast<std::size_t>(j)].pose.position(), c.pose.position()) < radius * S(0.999)) {
+          const Vec2<S> e = ws.nodes[static_cast<std::size_t>(j)].pose.position() - c.pose.position();
+          if (detail::hypot_compare(e.x, e.y, dup_radius) < 0) {
             dup = true;
             break;
           }

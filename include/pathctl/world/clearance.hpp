@@ -69,10 +69,11 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   // any_within, as every sample was before (it stops at the first point it
   // finds, so a blocked arc costs no nearest-point search).
   const S reach = r + S(8) * step;
+  const S cos_theta = std::cos(pose.theta), sin_theta = std::sin(pose.theta);
   for (; k <= n; ++k) {
     const S d = S(k) * step;
     // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
-    const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
+    const Pose2<S> p = integrate_twist(pose, cos_theta, sin_theta, Twist2<S>{dir, S(0), kappa}, d);
     if (obstacles->any_within(p.position(), r)) return travelled;
     travelled = d;
     S clear = reach;

@@ -56,12 +56,20 @@ struct Footprint {
   /// Signed distance from world point `p` to the footprint at `pose` [m]:
   /// positive outside, negative inside (penetration depth).
   S signed_distance(const Pose2<S>& pose, const Vec2<S>& p, S speed = S(0)) const noexcept {
+    return signed_distance(pose, std::cos(pose.theta), std::sin(pose.theta), p, speed);
+  }
+
+  /// As above, given c = cos(pose.theta) and s = sin(pose.theta) (a caller
+  /// measuring many points from one pose computes them once) [m].
+  S signed_distance(const Pose2<S>& pose, S c, S s, const Vec2<S>& p, S speed = S(0)) const noexcept {
     const auto b = bounds(speed);
-    const Vec2<S> q = to_body(pose, p);
+    const Vec2<S> q = to_body(pose, c, s, p);
     const S cx = (b[0] + b[1]) / S(2), cy = (b[2] + b[3]) / S(2);
     const S hx = (b[1] - b[0]) / S(2), hy = (b[3] - b[2]) / S(2);
     const S dx = std::abs(q.x - cx) - hx, dy = std::abs(q.y - cy) - hy;
-    const S outside = std::hypot(std::max(dx, S(0)), std::max(dy, S(0)));
+    // hypot(x, 0) is x exactly: the call is only needed beyond a corner.
+    const S ox = std::max(dx, S(0)), oy = std::max(dy, S(0));
+    const S outside = ox == S(0) || oy == S(0) ? ox + oy : std::hypot(ox, oy);
     const S inside = std::min(std::max(dx, dy), S(0));
     return outside + inside;
   }

@@ -34,9 +34,12 @@ class ObstacleSet {
   void reserve(std::size_t max_points, std::size_t max_cells = 4096, S cell_size = S(0.25)) {
     pts_.reserve(max_points);
     order_.resize(max_points);
+    sorted_.resize(max_points);
     cell_of_.resize(max_points);
     max_cells_ = std::max<std::size_t>(max_cells, 1);
     start_.resize(max_cells_ + 1);
+    // (nx + 1) (ny + 1) <= 2 max_cells + 2 whenever nx ny <= max_cells.
+    sat_.resize(2 * max_cells_ + 2);
     cell_pref_ = cell_size > S(0) && is_finite(cell_size) ? cell_size : S(0.25);
     capacity_ = max_points;
   }
@@ -113,8 +116,25 @@ class ObstacleSet {
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     // Counting sort into order_ (start_ shifted back afterwards).
     for (std::size_t i = 0; i < n; ++i) order_[start_[cell_of_[i]]++] = i;
+    // The points in cell order too, so that a cell's points are read from
+    // contiguous memory (order_ maps them back to their indices).
+    for (std::size_t k = 0; k < n; ++k) sorted_[k] = pts_[order_[k]];
     for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
     start_[0] = 0;
+    // Summed-area table of the cell counts: sat_[y (nx + 1) + x] is the
+    // number of points in the cells [0, x) x [0, y), so that any rectangle
+    // of cells is known to be empty from four reads.
+    const std::size_t w = nx_ + 1;
+    std::fill(sat_.begin(), sat_.begin() + static_cast<std::ptrdiff_t>(w), std::size_t(0));
+    for (std::size_t iy = 0; iy < ny_; ++iy) {
+      std::size_t row = 0;
+      sat_[(iy + 1) * w] = 0;
+      for (std::size_t ix = 0; ix < nx_; ++ix) {
+        const std::size_t c = iy * nx_ + ix;
+        row += start_[c + 1] - start_[c];
+        sat_[(iy + 1) * w + ix + 1] = sat_[iy * w + ix + 1] + row;
+      }
+    }
   }
 
   /// Number of points.
@@ -158,8 +178,8 @@ class ObstacleSet {
     long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
     const S range_rings = max_range / cell_;
     if (range_rings < S(1e9)) r1 = std::min(r1, static_cast<long>(std::ceil(range_rings)) + 1);
-    auto consider_point = [&](std::size_t i) {
-      const S d2 = std::min((pts_[i] - q).squared_norm(), big);
+    auto consider_point = [&](std::size_t i, const Vec2<S>& p) {
+      const S d2 = std::min((p - q).squared_norm(), big);
       if (d2 < best_d2 || (best == npos && d2 <= best_d2)) {
         best_d2 = d2;
         best = i;
@@ -188,7 +208,13 @@ class ObstacleSet {
       // column outside the grid is skipped whole.
       const long xa = std::max(cx - r, 0L), xb = std::min(cx + r, gx);
       const long ya = std::max(cy - r + 1, 0L), yb = std::min(cy + r - 1, gy);
-      const bool bottom = cy - r >= 0, top = cy + r <= gy, left = cx - r >= 0, right = cx + r <= gx;
+      // A side of the ring without points (the summed-area table says so in
+      // four reads) is skipped whole: only empty cells are passed over, so
+      // the cells searched, and their order, are those of a full visit.
+      const bool bottom = cy - r >= 0 && count_in(xa, xb, cy - r, cy - r) != 0;
+      const bool top = cy + r <= gy && count_in(xa, xb, cy + r, cy + r) != 0;
+      const bool left = cx - r >= 0 && count_in(cx - r, cx - r, ya, yb) != 0;
+      const bool right = cx + r <= gx && count_in(cx + r, cx + r, ya, yb) != 0;
       if (bottom || top) {
         for (long ix = xa; ix <= xb; ++ix) {
           if (bottom) consider_cell(ix, cy - r);
@@ -217,16 +243,7 @@ class ObstacleSet {
   /// Call f(index) for every point within radius r of q.
   template <class F>
   void for_each_within(const Vec2<S>& q, S r, F f) const noexcept {
-    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
-    const CellRange c = cells_around(q, r);
-    const S r2 = r * r;
-    for (long iy = c.y0; iy <= c.y1; ++iy) {
-      for (long ix = c.x0; ix <= c.x1; ++ix) {
-        visit_cell(ix, iy, [&](std::size_t i) {
-          if ((pts_[i] - q).squared_norm() <= r2) f(i);
-        });
-      }
-    }
+    for_each_point_within(q, r, [&](std::size_t i, const Vec2<S>&) { f(i); });
   }
 
   /// True when any point lies within radius r of q.
@@ -234,12 +251,14 @@ class ObstacleSet {
     if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return false;
     // As for_each_within, but stops at the first point found.
     const CellRange cr = cells_around(q, r);
+    if (count_in(cr.x0, cr.x1, cr.y0, cr.y1) == 0) return false;
     const S r2 = r * r;
     for (long iy = cr.y0; iy <= cr.y1; ++iy) {
+      if (count_in(cr.x0, cr.x1, iy, iy) == 0) continue;
       for (long ix = cr.x0; ix <= cr.x1; ++ix) {
         const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
         for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) {
-          if ((pts_[order_[k]] - q).squared_norm() <= r2) return true;
+          if ((sorted_[k] - q).squared_norm() <= r2) return true;
         }
       }
     }
@@ -255,8 +274,9 @@ class ObstacleSet {
     const auto b = fp.bounds(speed);
     const S reach = std::max({std::hypot(b[0], b[2]), std::hypot(b[1], b[3]), std::hypot(b[0], b[3]),
                               std::hypot(b[1], b[2])});
-    for_each_within(pose.position(), reach + horizon, [&](std::size_t i) {
-      best = std::min(best, fp.signed_distance(pose, pts_[i], speed));
+    const S c = std::cos(pose.theta), s = std::sin(pose.theta);
+    for_each_point_within(pose.position(), reach + horizon, [&](std::size_t, const Vec2<S>& p) {
+      best = std::min(best, fp.signed_distance(pose, c, s, p, speed));
     });
     return best;
   }
@@ -281,7 +301,9 @@ class ObstacleSet {
     };
     const long x0 = std::max(0L, cell_coord(ctr.x - ex, x0_)), x1 = std::min(static_cast<long>(nx_) - 1, cell_coord(ctr.x + ex, x0_));
     const long y0 = std::max(0L, cell_coord(ctr.y - ey, y0_)), y1 = std::min(static_cast<long>(ny_) - 1, cell_coord(ctr.y + ey, y0_));
+    if (count_in(x0, x1, y0, y1) == 0) return false;
     for (long iy = y0; iy <= y1; ++iy) {
+      if (count_in(x0, x1, iy, iy) == 0) continue;
       for (long ix = x0; ix <= x1; ++ix) {
         const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
         if (start_[cell] == start_[cell + 1]) continue;
@@ -290,7 +312,7 @@ class ObstacleSet {
                                int(inside({ax + cell_, ay + cell_}));
         if (corners_in == 4) return true;  // the rectangle is convex: the whole cell is inside
         for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) {
-          if (inside(pts_[order_[k]])) return true;
+          if (inside(sorted_[k])) return true;
         }
       }
     }
@@ -300,6 +322,23 @@ class ObstacleSet {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);  ///< "no index"
 
  private:
+  // Call f(index, point) for every point within radius r of q.
+  template <class F>
+  void for_each_point_within(const Vec2<S>& q, S r, F&& f) const noexcept {
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
+    const CellRange c = cells_around(q, r);
+    if (count_in(c.x0, c.x1, c.y0, c.y1) == 0) return;
+    const S r2 = r * r;
+    for (long iy = c.y0; iy <= c.y1; ++iy) {
+      if (count_in(c.x0, c.x1, iy, iy) == 0) continue;
+      for (long ix = c.x0; ix <= c.x1; ++ix) {
+        visit_cell(ix, iy, [&](std::size_t i, const Vec2<S>& p) {
+          if ((p - q).squared_norm() <= r2) f(i, p);
+        });
+      }
+    }
+  }
+
   // Cells that can hold a point within r of q, clipped to the grid (so a
   // loop over them is bounded by the grid whatever r is).
   struct CellRange {
@@ -308,6 +347,16 @@ class ObstacleSet {
   CellRange cells_around(const Vec2<S>& q, S r) const noexcept {
     return {std::max(cell_coord(q.x - r, x0_), 0L), std::min(cell_coord(q.x + r, x0_), static_cast<long>(nx_) - 1),
             std::max(cell_coord(q.y - r, y0_), 0L), std::min(cell_coord(q.y + r, y0_), static_cast<long>(ny_) - 1)};
+  }
+
+  // Points in the cells [x0, x1] x [y0, y1] (inclusive, within the grid;
+  // an empty range holds none), from the summed-area table.
+  std::size_t count_in(long x0, long x1, long y0, long y1) const noexcept {
+    if (x0 > x1 || y0 > y1) return 0;
+    const std::size_t w = nx_ + 1;
+    const std::size_t a = static_cast<std::size_t>(x0), b = static_cast<std::size_t>(x1) + 1;
+    const std::size_t lo = static_cast<std::size_t>(y0) * w, hi = (static_cast<std::size_t>(y1) + 1) * w;
+    return sat_[hi + b] - sat_[hi + a] - sat_[lo + b] + sat_[lo + a];
   }
 
   long cell_coord(S v, S origin) const noexcept {
@@ -324,11 +373,11 @@ class ObstacleSet {
   void visit_cell(long ix, long iy, F&& f) const noexcept {
     if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_)) return;
     const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
-    for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
+    for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k], sorted_[k]);
   }
 
-  std::vector<Vec2<S>> pts_;
-  std::vector<std::size_t> order_, cell_of_, start_;
+  std::vector<Vec2<S>> pts_, sorted_;
+  std::vector<std::size_t> order_, cell_of_, start_, sat_;
   std::size_t capacity_{0}, max_cells_{1}, nx_{0}, ny_{0};
   std::size_t dropped_{0}, rejected_{0};
   S cell_pref_{S(0.25)}, cell_{S(0.25)}, x0_{0}, y0_{0};
