@@ -121,3 +121,33 @@ TEST_CASE("Pbr: the foot point on the offset path and w are exact (brute force)"
   INFO("worst foot error " << worst_s << " m, worst w error " << worst_w << " rad/s over " << checked);
   CHECK(checked > 0);
 }
+
+TEMPLATE_TEST_CASE("Pbr: the offset foot's chord skip from squares is the hypot test", "[pbr][property]", float, double) {
+  // detail::chord_beyond decides `|v| - qn > 0 && (|v| - qn)^2 >= best`
+  // from |v|^2 away from the boundary; here against the test as written,
+  // with |v| placed on, just inside and just outside the boundary, and at
+  // random, over many magnitudes.
+  using S = TestType;
+  pathctl_test::Rng rng(1402);
+  int near = 0;
+  for (int k = 0; k < 50000; ++k) {
+    const S scale = std::pow(S(10), S(rng.integer(-12, 12)));
+    const S qn = rng.uniform<S>(S(0), S(2)) * scale * (rng.integer(0, 5) == 0 ? S(0) : S(1));
+    const S best = sq(rng.uniform<S>(S(0), S(3)) * scale) * (rng.integer(0, 7) == 0 ? S(0) : S(1));
+    const S a = rng.uniform<S>(S(-3.2), S(3.2));
+    S len = rng.uniform<S>(S(0), S(6)) * scale;
+    if (rng.integer(0, 1) == 0) {
+      // On the boundary, give or take a few ulps.
+      len = qn + std::sqrt(best);
+      for (int u = rng.integer(-4, 4); u != 0; u += u > 0 ? -1 : 1) {
+        len = std::nextafter(len, u > 0 ? std::numeric_limits<S>::max() : S(0));
+      }
+      ++near;
+    }
+    const Vec2<S> v{len * std::cos(a), len * std::sin(a)};
+    const S chord = v.norm();
+    const bool want = chord - qn > S(0) && sq(chord - qn) >= best;
+    REQUIRE(detail::chord_beyond(v, qn, best) == want);
+  }
+  REQUIRE(near > 10000);
+}

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/estimate/icr_ekf.hpp"
@@ -120,6 +121,24 @@ inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S d
   return tau;
 }
 
+/// The skip test of offset_foot's scan, `chord - qn > 0 && (chord - qn)^2
+/// >= best` with chord = |v| (hypot), decided from the squares whenever
+/// |v|^2 is clear of (qn + sqrt(best))^2 by a relative 32 eps (the
+/// rounding of the squares, the root and the differences is below 20 eps),
+/// so that std::hypot is only called within that band: the same answer.
+template <class S>
+inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
+  constexpr S eps = std::numeric_limits<S>::epsilon();
+  const S R = qn + std::sqrt(best), R2 = R * R;
+  if (R > S(0) && R2 >= std::numeric_limits<S>::min() / eps && R2 <= std::numeric_limits<S>::max() / S(4)) {
+    const S c2 = v.squared_norm();
+    if (c2 > R2 * (S(1) + S(32) * eps)) return true;
+    if (c2 < R2 * (S(1) - S(32) * eps)) return false;
+  }
+  const S chord = v.norm();
+  return chord - qn > S(0) && sq(chord - qn) >= best;
+}
+
 /// The foot of P on the offset path P'(s) = p(s) + R(theta(s)) q: the
 /// nearest point of the offset path on the pass of the path that holds the
 /// local minimum of |P - P'(s)| reached by walking segments from arc length
@@ -171,8 +190,7 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
       // Lower bound: |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
       const Vec2<S> ab{b.x - a.x, b.y - a.y}, ap{P.x - a.x, P.y - a.y};
       const S t = clamp(ap.dot(ab) / std::max(ab.squared_norm(), tiny<S>()), S(0), S(1));
-      const S chord = (ap - ab * t).norm();
-      if (chord - qn > S(0) && sq(chord - qn) >= best) continue;
+      if (chord_beyond(ap - ab * t, qn, best)) continue;
       int side = 0;
       const S dth = angle_diff(b.theta, a.theta);
       const S tj = offset_min_on_segment(a, b, dth, q, P, side);
