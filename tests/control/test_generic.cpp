@@ -270,6 +270,39 @@ TEST_CASE("Dwa chooses the best admissible sample of eq. 5.14 (brute force), gri
   REQUIRE(checked > pathctl_test::count(30));
 }
 
+TEST_CASE("Dwa's rollouts end at the deciding length: the admissibility and clearance term of the full horizon",
+          "[dwa][property]") {
+  // A rollout stops at detail::dwa_deciding_length (a step beyond dist_max
+  // and both braking distances): every sample must get the same
+  // admissibility (eq. 5.11) and the same clearance term as with a rollout
+  // over the whole horizon, over random fields, poses, arcs and parameters.
+  Rng rng(162);
+  ObstacleSet<double> set;
+  set.reserve(1000);
+  int capped = 0, touched_late = 0;
+  for (int c = 0; c < pathctl_test::count(200); ++c) {
+    random_world(rng, set, rng.integer(3, 25));
+    const double step = rng.uniform(0.02, 0.3), horizon = rng.uniform(0.5, 8.0), dist_max = rng.uniform(0.2, 5.0);
+    const double bv = rng.uniform(0.3, 4.0), bw = rng.uniform(0.3, 6.0), radius = rng.uniform(0.05, 0.6);
+    const Pose2<double> pose{rng.uniform(0.0, 6.0), rng.uniform(-1.0, 1.0), rng.uniform(-3.0, 3.0)};
+    for (int k = 0; k < 20; ++k) {
+      const double v = rng.uniform(0.0, 3.0), w = rng.uniform(-2.0, 2.0);
+      const double cap = detail::dwa_deciding_length(dist_max, bv, bw, step, horizon, v, w);
+      const double full = detail::free_distance_on_arc(&set, pose, v, w, radius, horizon, step);
+      const double part = detail::free_distance_on_arc(&set, pose, v, w, radius, cap, step);
+      auto admissible = [&](double d) { return !(v > std::sqrt(2 * d * bv) || std::abs(w) > std::sqrt(2 * d * bw)); };
+      INFO("case " << c << " v " << v << " w " << w << " cap " << cap << " full " << full << " part " << part);
+      REQUIRE(admissible(part) == admissible(full));
+      REQUIRE(std::min(part, dist_max) == std::min(full, dist_max));
+      REQUIRE(part <= full);
+      if (cap < horizon) ++capped;
+      if (part < full && full < horizon) ++touched_late;
+    }
+  }
+  REQUIRE(capped > 500);
+  REQUIRE(touched_late > 50);
+}
+
 TEST_CASE("Dwa and PotentialField follow a free path and pass an obstacle", "[dwa][potential_field][closed-loop]") {
   const auto path = shapes::line<double>(15).value();
   ObstacleSet<double> set;

@@ -183,6 +183,15 @@ TEMPLATE_TEST_CASE("ObstacleSet queries among sparse posts skip only empty cells
       set.for_each_within(q, r, [&](std::size_t) { ++fast; });
       REQUIRE(fast == brute);
       REQUIRE(set.any_within(q, r) == (brute > 0));
+      // probe(): any_within's answer, and otherwise the distance to the
+      // nearest point within reach (reach when none), to rounding.
+      const S reach = r + rng.uniform<S>(S(0), S(2));
+      S clear_probe = S(-1);
+      REQUIRE(set.probe(q, r, reach, clear_probe) == (brute > 0));
+      if (brute == 0) {
+        const S want = std::min(std::sqrt(best2), reach);
+        REQUIRE(std::abs(clear_probe - want) <= S(4) * std::numeric_limits<S>::epsilon() * (S(1) + want));
+      }
       // Footprint queries: collides() and clearance() against every point.
       Footprint<S> f;
       f.length = rng.uniform<S>(S(0.2), S(1.5));
@@ -192,13 +201,13 @@ TEMPLATE_TEST_CASE("ObstacleSet queries among sparse posts skip only empty cells
       bool inside = false;
       S closest = std::numeric_limits<S>::max(), clear = std::numeric_limits<S>::max();
       const auto b = f.bounds();
-      const S reach = std::max({std::hypot(b[0], b[2]), std::hypot(b[1], b[3]), std::hypot(b[0], b[3]),
-                                std::hypot(b[1], b[2])});
+      const S fp_reach = std::max({std::hypot(b[0], b[2]), std::hypot(b[1], b[3]), std::hypot(b[0], b[3]),
+                                   std::hypot(b[1], b[2])});
       for (const auto& p : pts) {
         const S sd = f.signed_distance(pose, p);
         closest = std::min(closest, std::abs(sd));
         inside = inside || sd <= S(0);
-        if ((p - q).squared_norm() <= (reach + horizon) * (reach + horizon)) clear = std::min(clear, sd);
+        if ((p - q).squared_norm() <= (fp_reach + horizon) * (fp_reach + horizon)) clear = std::min(clear, sd);
       }
       REQUIRE(set.clearance(f, pose, S(0), horizon) == clear);
       if (closest < pathctl_test::tol<S>(1e-9, 1e-4)) continue;

@@ -40,6 +40,25 @@
 
 namespace pathctl {
 
+namespace detail {
+
+/// The free arc length [m] beyond which a DWA sample's terms cannot change:
+/// its clearance term saturates at `dist_max` and eq. 5.11 holds once the
+/// free length exceeds both braking distances v^2 / (2 b_v) and
+/// w^2 / (2 b_w). The first multiple of `step` at or beyond 1.001 times
+/// the largest of them (so that any free length from there on gives the
+/// same admissibility and score: the 1.001 covers the rounding of eq. 5.11's
+/// root), plus one step of margin, at most `horizon`: a rollout need look
+/// no farther.
+template <class S>
+inline S dwa_deciding_length(S dist_max, S brake_v, S brake_w, S step, S horizon, S v, S w) noexcept {
+  const S need = std::max({dist_max, v * v / (S(2) * brake_v), w * w / (S(2) * brake_w)}) * S(1.001);
+  const S cap = (std::ceil(need / step) + S(1)) * step;
+  return cap < horizon ? cap : horizon;
+}
+
+}  // namespace detail
+
 /// Dynamic window approach (thesis eqs. 5.5-5.14): samples (v, w) in the reachable window, scores heading, clearance and speed along exact arcs.
 template <class Model>
 class Dwa {
@@ -129,7 +148,11 @@ class Dwa {
     Index segment{Polyline<S>::npos};  ///< path lookup hint (segment of the last query)
     S v{0};      ///< previous command [m/s]
     S w{0};      ///< previous yaw-rate command [rad/s]
-    S last_dist{0};  ///< dist(v, w) of the chosen sample [m] (for tests and logs)
+    /// dist(v, w) of the chosen sample [m] (for tests and logs), looked for
+    /// up to the length that can change the choice (a step beyond dist_max
+    /// and both braking distances, at most horizon): a longer free arc
+    /// reports that length.
+    S last_dist{0};
     std::array<Rollout, kCachedSamples> rollouts{};  ///< scratch of one step
   };
 
@@ -193,7 +216,8 @@ class Dwa {
     auto roll_out = [&](S v, S w) {
       Rollout r;
       if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) return r;
-      r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, here, v, w, radius, p_.horizon, p_.rollout_step);
+      r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, here, v, w, radius, deciding_length(v, w),
+                                            p_.rollout_step);
       // Eq. 5.11: the robot can stop before the obstacle.
       if (v > std::sqrt(S(2) * r.dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * r.dist * p_.brake_w)) return r;
       const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);
@@ -261,6 +285,10 @@ class Dwa {
   }
 
  private:
+  S deciding_length(S v, S w) const noexcept {
+    return detail::dwa_deciding_length(p_.dist_max, p_.brake_v, p_.brake_w, p_.rollout_step, p_.horizon, v, w);
+  }
+
   S max_curvature() const noexcept {
     if constexpr (steered) return model_.max_curvature();
     return std::numeric_limits<S>::max();

@@ -74,10 +74,9 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
     const S d = S(k) * step;
     // Exact arc (eqs. 5.8 / 5.10): unit speed along curvature kappa for d metres.
     const Pose2<S> p = integrate_twist(pose, cos_theta, sin_theta, Twist2<S>{dir, S(0), kappa}, d);
-    if (obstacles->any_within(p.position(), r)) return travelled;
-    travelled = d;
     S clear = reach;
-    if (obstacles->nearest(p.position(), reach, &clear) == ObstacleSet<S>::npos) clear = reach;  // at least reach away
+    if (obstacles->probe(p.position(), r, reach, clear)) return travelled;
+    travelled = d;
     const long skip = std::min(inside(clear - r - margin), n - k);
     if (skip > 0) {
       k += skip;

@@ -265,6 +265,62 @@ class ObstacleSet {
     return false;
   }
 
+  /// One look at the points within `reach` [m] of q (reach >= r): true
+  /// when a point lies within r [m] of q (the answer of any_within(q, r),
+  /// stopping at the first one found); otherwise `clear` receives the
+  /// distance to the nearest point within reach, or reach when there is
+  /// none (a lower bound of the true distance, to rounding). A row of cells
+  /// is one contiguous run of the cell-ordered points, read in one loop;
+  /// the cells within r are read first, and the look ends at the first
+  /// point within r.
+  bool probe(const Vec2<S>& q, S r, S reach, S& clear) const noexcept {
+    clear = reach;
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r, reach) || r < S(0) || reach < r) return false;
+    const CellRange cr = cells_around(q, reach);
+    if (count_in(cr.x0, cr.x1, cr.y0, cr.y1) == 0) return false;
+    const S r2 = r * r;
+    S best2 = reach * reach;
+    // The smallest squared distance over the points of cells [x0, x1] of
+    // row iy (one contiguous run; max() for none).
+    auto run = [&](long iy, long x0, long x1) PATHCTL_LAMBDA_INLINE {
+      S m = std::numeric_limits<S>::max();
+      if (x0 > x1) return m;
+      const std::size_t row = static_cast<std::size_t>(iy) * nx_;
+      const std::size_t k1 = start_[row + static_cast<std::size_t>(x1) + 1];
+      for (std::size_t k = start_[row + static_cast<std::size_t>(x0)]; k < k1; ++k) {
+        const S dx = sorted_[k].x - q.x, dy = sorted_[k].y - q.y;
+        const S d2 = dx * dx + dy * dy;
+        m = d2 < m ? d2 : m;
+      }
+      return m;
+    };
+    // First the cells any_within(q, r) reads, ending at the first point
+    // within r; then the rest of the reach square for the distance only.
+    const CellRange ci = cells_around(q, r);
+    const bool inner = ci.x0 <= ci.x1 && ci.y0 <= ci.y1;
+    if (inner) {
+      for (long iy = ci.y0; iy <= ci.y1; ++iy) {
+        const std::size_t row = static_cast<std::size_t>(iy) * nx_;
+        const std::size_t k1 = start_[row + static_cast<std::size_t>(ci.x1) + 1];
+        for (std::size_t k = start_[row + static_cast<std::size_t>(ci.x0)]; k < k1; ++k) {
+          const S dx = sorted_[k].x - q.x, dy = sorted_[k].y - q.y;
+          const S d2 = dx * dx + dy * dy;
+          if (d2 <= r2) return true;
+          best2 = d2 < best2 ? d2 : best2;
+        }
+      }
+    }
+    for (long iy = cr.y0; iy <= cr.y1; ++iy) {
+      if (inner && iy >= ci.y0 && iy <= ci.y1) {
+        best2 = std::min({best2, run(iy, cr.x0, ci.x0 - 1), run(iy, ci.x1 + 1, cr.x1)});
+      } else {
+        best2 = std::min(best2, run(iy, cr.x0, cr.x1));
+      }
+    }
+    clear = std::min(std::sqrt(best2), reach);
+    return false;
+  }
+
   /// Smallest signed distance from the footprint at `pose` (speed-scaled
   /// front margin at `speed`) to the points [m]: negative inside. Points
   /// farther than `horizon` [m] beyond the footprint's bounding radius are
