@@ -193,7 +193,8 @@ void drive(benchmark::State& state, const Model& m, Step step, Restart restart, 
 // A pathctl law on the loop (projection, goal and speed rules, validation
 // and diagnostics included); restarted when it reports anything but ok.
 template <class Law, class Model, class Path>
-void drive_pathctl(benchmark::State& state, const Model& m, const Law& law, const Path& path) {
+void drive_pathctl(benchmark::State& state, const Model& m, const Law& law, const Path& path,
+                   const char* counter = "mean_e_mm") {
   using S = typename Model::Scalar;
   typename Law::State st;
   drive(
@@ -210,7 +211,7 @@ void drive_pathctl(benchmark::State& state, const Model& m, const Law& law, cons
         if (again) st = {};
         return out.command;
       },
-      [](const typename Model::State&) { return false; }, "mean_e_mm");
+      [](const typename Model::State&) { return false; }, counter);
 }
 
 // A reference law on the loop; restarted at the end of the path.
@@ -245,15 +246,26 @@ static void BM_RefPurePursuit(benchmark::State& state) {
   drive_reference(state, m, pp, "mean_e_mm");
 }
 
-// pathctl::PurePursuit on the same loop.
+// pathctl::PurePursuit on the same loop, its diagnostics on (the default)
+// or off (Params::diagnostics: no Frenet errors, the same commands; its
+// counter "quiet_e" is 0 by design).
 template <class Model>
-static void BM_PathctlPurePursuit(benchmark::State& state) {
+static void pathctl_pure_pursuit(benchmark::State& state, bool diagnostics) {
   using S = typename Model::Scalar;
   static const Polyline<S> path = lemniscate_path<S>();
   const Model m = presets::lab<Model>();
   typename PurePursuit<Model>::Params p;
   p.cruise.speed = S(1);
-  drive_pathctl(state, m, PurePursuit<Model>(m, p), path);
+  p.diagnostics = diagnostics;
+  drive_pathctl(state, m, PurePursuit<Model>(m, p), path, diagnostics ? "mean_e_mm" : "quiet_e");
+}
+template <class Model>
+static void BM_PathctlPurePursuit(benchmark::State& state) {
+  pathctl_pure_pursuit<Model>(state, true);
+}
+template <class Model>
+static void BM_PathctlPurePursuitQuiet(benchmark::State& state) {
+  pathctl_pure_pursuit<Model>(state, false);
 }
 
 // The reference Stanley on an Ackermann robot.
@@ -266,23 +278,37 @@ static void BM_RefStanley(benchmark::State& state) {
   drive_reference(state, m, law, "front_axle_e_mm");
 }
 
-// pathctl::Stanley on the same loop.
+// pathctl::Stanley on the same loop, diagnostics on or off.
 template <class S>
-static void BM_PathctlStanley(benchmark::State& state) {
+static void pathctl_stanley(benchmark::State& state, bool diagnostics) {
   static const Polyline<S> path = lemniscate_path<S>();
   const Bicycle<S> m = presets::lab<Bicycle<S>>();
   typename Stanley<Bicycle<S>>::Params p;
   p.cruise.speed = S(1);
-  drive_pathctl(state, m, Stanley<Bicycle<S>>(m, p), path);
+  p.diagnostics = diagnostics;
+  drive_pathctl(state, m, Stanley<Bicycle<S>>(m, p), path, diagnostics ? "mean_e_mm" : "quiet_e");
+}
+template <class S>
+static void BM_PathctlStanley(benchmark::State& state) {
+  pathctl_stanley<S>(state, true);
+}
+template <class S>
+static void BM_PathctlStanleyQuiet(benchmark::State& state) {
+  pathctl_stanley<S>(state, false);
 }
 
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<float>);
+BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_RefStanley, double);
 BENCHMARK_TEMPLATE(BM_PathctlStanley, double);
+BENCHMARK_TEMPLATE(BM_PathctlStanleyQuiet, double);
 BENCHMARK_TEMPLATE(BM_RefStanley, float);
 BENCHMARK_TEMPLATE(BM_PathctlStanley, float);
+BENCHMARK_TEMPLATE(BM_PathctlStanleyQuiet, float);

@@ -392,7 +392,8 @@ TEST_CASE("split_at_cusps rejects a NaN cusp angle", "[hardening][issue15]") {
 // ---- issue 22.2: PlannedFollower's step cost with the global path length ----
 
 namespace {
-/// A Polyline that counts the projections which, by project()'s documented
+/// A Polyline that counts the projections (project() and project_point(),
+/// which the planner's node scores use) which, by project()'s documented
 /// rule, ran the global search: no valid hint, a re-acquisition, or a
 /// windowed match farther than reacquire_distance.
 struct CountingPath : Polyline<double> {
@@ -401,8 +402,16 @@ struct CountingPath : Polyline<double> {
   explicit CountingPath(Polyline<double> p) : Polyline<double>(std::move(p)) {}
   Projection<double> project(const Vec2<double>& p, ProjectionHint<double>& h,
                              const ProjectionParams<double>& prm = {}) const noexcept {
+    return count(h, prm, [&] { return Polyline<double>::project(p, h, prm); });
+  }
+  Projection<double> project_point(const Vec2<double>& p, ProjectionHint<double>& h,
+                                   const ProjectionParams<double>& prm = {}) const noexcept {
+    return count(h, prm, [&] { return Polyline<double>::project_point(p, h, prm); });
+  }
+  template <class F>
+  Projection<double> count(const ProjectionHint<double>& h, const ProjectionParams<double>& prm, F f) const noexcept {
     const bool had_hint = h.valid;
-    const Projection<double> r = Polyline<double>::project(p, h, prm);
+    const Projection<double> r = f();
     ++calls;
     if (!had_hint || r.reacquired || r.distance > prm.reacquire_distance) ++global_searches;
     return r;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -222,5 +223,113 @@ TEMPLATE_TEST_CASE("Pure pursuit commands are finite at exotic poses", "[control
     REQUIRE(std::isfinite(out.command.left));
     REQUIRE(std::isfinite(out.command.right));
     REQUIRE((is_operational(out.status) || out.status == Status::goal_reached));
+  }
+}
+
+namespace {
+
+// Two copies of a law, diagnostics on and off, driving the same closed loop
+// (the plant follows the copy with diagnostics on): the same commands,
+// status, progress and curvature every step, and the Frenet errors (and
+// Stanley's omega) 0 in the quiet copy only.
+template <class Law, class Model>
+int quiet_matches_loud(const Model& m, typename Law::Params p, const Polyline<typename Model::Scalar>& path,
+                       const Pose2<typename Model::Scalar>& start, bool omega_is_diagnostic) {
+  using S = typename Model::Scalar;
+  p.diagnostics = true;
+  const Law loud(m, p);
+  p.diagnostics = false;
+  const Law quiet(m, p);
+  REQUIRE(loud.valid());
+  REQUIRE(quiet.valid());
+  typename Law::State sl, sq;
+  auto x = m.make_state(start);
+  int nonzero = 0;
+  for (int k = 0; k < 1500; ++k) {
+    Observation<S> o;
+    o.dt = S(0.02);
+    o.pose = x.pose;
+    o.twist.vx = S(0.8);
+    o.steering = steering_of(x);
+    const auto a = loud(o, path, sl);
+    const auto b = quiet(o, path, sq);
+    REQUIRE(a.status == b.status);
+    REQUIRE(a.command.to_array() == b.command.to_array());
+    REQUIRE(a.diag.s == b.diag.s);
+    REQUIRE(a.diag.kappa == b.diag.kappa);
+    REQUIRE(a.diag.remaining == b.diag.remaining);
+    REQUIRE(a.diag.v == b.diag.v);
+    REQUIRE(a.diag.limited == b.diag.limited);
+    REQUIRE(b.diag.x_e == S(0));
+    REQUIRE(b.diag.y_e == S(0));
+    REQUIRE(b.diag.theta_e == S(0));
+    if (omega_is_diagnostic) {
+      REQUIRE(b.diag.omega == S(0));
+    } else {
+      REQUIRE(a.diag.omega == b.diag.omega);
+    }
+    nonzero += a.diag.y_e != S(0) ? 1 : 0;
+    if (a.status != Status::ok && a.status != Status::lost) break;
+    x = m.integrate(x, a.command, o.dt);
+  }
+  return nonzero;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("PurePursuit and Stanley with diagnostics off: the same commands, no Frenet errors",
+                   "[control][diagnostics]", float, double) {
+  using S = TestType;
+  shapes::ShapeOptions<S> o;
+  o.spacing = S(0.05);
+  const auto path = shapes::lemniscate<S>(S(22.15), 1, o).value();
+  // Reverse driving too: the flipped robot of the reverse sub-path.
+  PolylineOptions<S> rev;
+  rev.direction = Direction::reverse;
+  std::vector<Vec2<S>> pts;
+  for (int i = 0; i <= 200; ++i) pts.push_back({S(0.05) * S(i), S(0.3) * std::sin(S(0.02) * S(i))});
+  const auto back = Polyline<S>::create(pts, rev).value();
+  const Pose2<S> start{S(0.1), S(-0.1), S(-0.7)};
+  const Pose2<S> start_back{S(0), S(0.05), S(0.1)};
+  int seen = 0;
+  seen += quiet_matches_loud<PurePursuit<Unicycle<S>>>(presets::lab<Unicycle<S>>(), {}, path, start, false);
+  seen += quiet_matches_loud<PurePursuit<Bicycle<S>>>(presets::lab<Bicycle<S>>(), {}, path, start, false);
+  seen += quiet_matches_loud<PurePursuit<Bicycle<S>>>(presets::lab<Bicycle<S>>(), {}, back, start_back, false);
+  seen += quiet_matches_loud<Stanley<Bicycle<S>>>(presets::lab<Bicycle<S>>(), {}, path, start, true);
+  seen += quiet_matches_loud<Stanley<BiSteer<S>>>(presets::lab<BiSteer<S>>(), {}, path, start, true);
+  seen += quiet_matches_loud<Stanley<Bicycle<S>>>(presets::lab<Bicycle<S>>(), {}, back, start_back, true);
+  REQUIRE(seen > 3000);  // the loud copies did report errors
+}
+
+TEMPLATE_TEST_CASE("Polyline::project_point is project() without the Frenet errors", "[path][projection]", float,
+                   double) {
+  using S = TestType;
+  shapes::ShapeOptions<S> o;
+  o.spacing = S(0.05);
+  const auto path = shapes::lemniscate<S>(S(22.15), 2, o).value();
+  Rng rng(1801);
+  ProjectionHint<S> ha, hb;
+  Vec2<S> p = path.at(S(0)).position();
+  for (int k = 0; k < 3000; ++k) {
+    // A walk along the path with jumps (re-acquisition) now and then.
+    const S s = rng.uniform<S>(S(0), path.length());
+    const auto q = path.at(s);
+    p = rng.integer(0, 20) == 0 ? Vec2<S>{q.x + rng.uniform<S>(S(-3), S(3)), q.y + rng.uniform<S>(S(-3), S(3))}
+                                : Vec2<S>{p.x + rng.uniform<S>(S(-0.05), S(0.05)), p.y + rng.uniform<S>(S(-0.05), S(0.05))};
+    const Projection<S> a = path.project(p, ha);
+    const Projection<S> b = path.project_point(p, hb);
+    REQUIRE(a.s == b.s);
+    REQUIRE(a.point.x == b.point.x);
+    REQUIRE(a.point.y == b.point.y);
+    REQUIRE(a.theta == b.theta);
+    REQUIRE(a.kappa == b.kappa);
+    REQUIRE(a.dkappa == b.dkappa);
+    REQUIRE(a.distance == b.distance);
+    REQUIRE(a.segment == b.segment);
+    REQUIRE(a.reacquired == b.reacquired);
+    REQUIRE(b.lateral == S(0));
+    REQUIRE(b.along == S(0));
+    REQUIRE(ha.s == hb.s);
+    REQUIRE(ha.segment == hb.segment);
   }
 }

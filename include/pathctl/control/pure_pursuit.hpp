@@ -49,6 +49,10 @@ class PurePursuit {
     /// (measured) or the commanded one.
     SpeedSource speed_source{SpeedSource::measured};
     ProjectionParams<S> projection{};  ///< windowed projection settings
+    /// Fill the Frenet errors of the diagnostics (x_e, y_e, theta_e):
+    /// the projection's sincos of the path heading and an angle difference per step. false leaves them 0 for a loop that does not read
+    /// them; the command, the status and every other field are the same.
+    bool diagnostics{true};
 
     /// True when every parameter is in range.
     /// Field-by-field check: the first field out of its documented range
@@ -96,9 +100,12 @@ class PurePursuit {
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     const Direction dir = path.direction();
-    const Projection<S> proj = path.project(obs.pose.position(), st.hint, p_.projection);
+    // The law needs the projection's arc length only; its Frenet errors are diagnostics.
+    const Projection<S> proj = p_.diagnostics
+                                   ? path.project(obs.pose.position(), st.hint, p_.projection)
+                                   : detail::project_point(path, obs.pose.position(), st.hint, p_.projection, 0);
     Output out;
-    detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir);
+    detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir, p_.diagnostics);
     const S remaining = out.diag.remaining;
     // Goal (GoalApproach::at_end): within the tolerance of the end along the
     // path (past the end counts as remaining = 0) and near the end point;

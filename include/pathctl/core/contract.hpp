@@ -459,14 +459,18 @@ inline Status goal_status(const Model& model, const Goal& goal, S remaining, con
 /// Frenet errors of a pose against a projection (heading error against the
 /// direction of travel: the path heading, or its opposite when reversing).
 /// `Proj` is the path's projection type (Projection<S> for Polyline).
+/// `errors` false (a law's diagnostics switched off) leaves x_e, y_e and
+/// theta_e at 0; s, kappa, remaining and reacquired are always filled.
 template <class S, class Proj>
 inline void fill_errors(Diagnostics<S>& d, const Proj& p, const Pose2<S>& pose,
-                        S path_length, Direction dir) noexcept {
+                        S path_length, Direction dir, bool errors = true) noexcept {
   d.s = p.s;
-  d.x_e = p.along;
-  d.y_e = p.lateral;
-  const S ref = dir == Direction::forward ? p.theta : p.theta + pi<S>();
-  d.theta_e = angle_diff(pose.theta, ref);
+  if (errors) {
+    d.x_e = p.along;
+    d.y_e = p.lateral;
+    const S ref = dir == Direction::forward ? p.theta : p.theta + pi<S>();
+    d.theta_e = angle_diff(pose.theta, ref);
+  }
   d.kappa = p.kappa;
   d.remaining = std::max(path_length - p.s, S(0));
   d.reacquired = p.reacquired;

@@ -119,6 +119,49 @@ inline Vec2<S> rotate(const Vec2<S>& v, S a) noexcept {
   return rotate(v, std::cos(a), std::sin(a));
 }
 
+namespace detail {
+
+/// The turn terms of integrate_twist for a turn a = omega dt [rad]:
+/// sin(a) / a and (1 - cos(a)) / a (series expansions for small |a|, so
+/// that the result is exact to rounding and has no 0/0). A caller that
+/// integrates many poses by the same turn (a planner's edges) computes them
+/// once.
+template <class S>
+struct ArcTerms {
+  S sa_over_a{1};     ///< sin(a) / a [-]
+  S one_minus_ca{0};  ///< (1 - cos(a)) / a [-]
+};
+
+/// ArcTerms of the turn a [rad].
+template <class S>
+inline ArcTerms<S> arc_terms(S a) noexcept {
+  ArcTerms<S> k;
+  if (std::abs(a) < (sizeof(S) == 4 ? S(1e-2) : S(1e-4))) {
+    const S a2 = a * a;
+    k.sa_over_a = S(1) - a2 / S(6) + a2 * a2 / S(120);
+    k.one_minus_ca = a * (S(0.5) - a2 / S(24) + a2 * a2 / S(720));
+  } else {
+    k.sa_over_a = std::sin(a) / a;
+    k.one_minus_ca = (S(1) - std::cos(a)) / a;
+  }
+  return k;
+}
+
+}  // namespace detail
+
+/// The pose reached by moving with a constant body twist for dt seconds [s],
+/// given cos_theta = cos(p.theta), sin_theta = sin(p.theta) and the turn
+/// terms k = detail::arc_terms(t.omega * dt).
+template <class S>
+inline Pose2<S> integrate_twist(const Pose2<S>& p, S cos_theta, S sin_theta, const Twist2<S>& t, S dt,
+                                const detail::ArcTerms<S>& k) noexcept {
+  // Displacement in the body frame at the start of the interval.
+  const S dx_b = dt * (t.vx * k.sa_over_a - t.vy * k.one_minus_ca);
+  const S dy_b = dt * (t.vx * k.one_minus_ca + t.vy * k.sa_over_a);
+  const Vec2<S> w = rotate(Vec2<S>{dx_b, dy_b}, cos_theta, sin_theta);
+  return {p.x + w.x, p.y + w.y, wrap_angle(p.theta + t.omega * dt)};
+}
+
 /// The pose reached by moving with a constant body twist for dt seconds: the
 /// exact SE(2) exponential (a circular arc, a straight line when omega = 0).
 /// Small |omega dt| uses series expansions so that the result is exact to
@@ -127,22 +170,7 @@ inline Vec2<S> rotate(const Vec2<S>& v, S a) noexcept {
 /// once.
 template <class S>
 inline Pose2<S> integrate_twist(const Pose2<S>& p, S cos_theta, S sin_theta, const Twist2<S>& t, S dt) noexcept {
-  const S a = t.omega * dt;
-  S sa_over_a;      // sin(a) / a
-  S one_minus_ca;   // (1 - cos(a)) / a
-  if (std::abs(a) < (sizeof(S) == 4 ? S(1e-2) : S(1e-4))) {
-    const S a2 = a * a;
-    sa_over_a = S(1) - a2 / S(6) + a2 * a2 / S(120);
-    one_minus_ca = a * (S(0.5) - a2 / S(24) + a2 * a2 / S(720));
-  } else {
-    sa_over_a = std::sin(a) / a;
-    one_minus_ca = (S(1) - std::cos(a)) / a;
-  }
-  // Displacement in the body frame at the start of the interval.
-  const S dx_b = dt * (t.vx * sa_over_a - t.vy * one_minus_ca);
-  const S dy_b = dt * (t.vx * one_minus_ca + t.vy * sa_over_a);
-  const Vec2<S> w = rotate(Vec2<S>{dx_b, dy_b}, cos_theta, sin_theta);
-  return {p.x + w.x, p.y + w.y, wrap_angle(p.theta + a)};
+  return integrate_twist(p, cos_theta, sin_theta, t, dt, detail::arc_terms(t.omega * dt));
 }
 
 /// The pose reached by moving with a constant body twist for dt seconds [s]

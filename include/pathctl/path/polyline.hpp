@@ -475,6 +475,21 @@ class BasicPolyline {
   /// valid. The hint is updated. Requires !empty() and finite p.
   Projection<S> project(const Vec2<S>& p, ProjectionHint<S>& hint,
                         const ProjectionParams<S>& params = {}) const noexcept {
+    return project_impl(p, hint, params, true);
+  }
+
+  /// project() without the Frenet errors: `lateral` and `along` are left 0
+  /// (no sincos of the path heading), for a caller that needs only the
+  /// point, arc length, distance, heading and curvature; the search, the
+  /// hint and every other field are project()'s.
+  Projection<S> project_point(const Vec2<S>& p, ProjectionHint<S>& hint,
+                              const ProjectionParams<S>& params = {}) const noexcept {
+    return project_impl(p, hint, params, false);
+  }
+
+ private:
+  Projection<S> project_impl(const Vec2<S>& p, ProjectionHint<S>& hint, const ProjectionParams<S>& params,
+                             bool errors) const noexcept {
     Projection<S> best;
     if (empty()) {
       return best;
@@ -500,7 +515,7 @@ class BasicPolyline {
       const Candidate g = global_search(p, Candidate{});
       c = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, S(0), g), params);
     }
-    best = finish(p, c);
+    best = finish(p, c, errors);
     best.reacquired = reacquired;
     hint.s = best.s;
     hint.segment = best.segment;
@@ -509,6 +524,8 @@ class BasicPolyline {
     hint.path = id_;
     return best;
   }
+
+ public:
 
   /// The globally closest point (no hint, no tie-breaking): a scan of every
   /// segment, pruned by the hierarchy of bounding capsules. Requires !empty().
@@ -1334,7 +1351,7 @@ class BasicPolyline {
     return window_search(p, h, local);
   }
 
-  Projection<S> finish(const Vec2<S>& p, const Candidate& c) const noexcept {
+  Projection<S> finish(const Vec2<S>& p, const Candidate& c, bool errors = true) const noexcept {
     const Index i = c.seg;
     const S s = v_[i].s + c.t * seg_[i].len;
     const PathPoint<S> q = interpolate(i, s);
@@ -1345,10 +1362,12 @@ class BasicPolyline {
     r.kappa = q.kappa;
     r.dkappa = q.dkappa;
     r.segment = i;
-    const S ex = p.x - r.point.x, ey = p.y - r.point.y;
-    const S ct = std::cos(q.theta), st = std::sin(q.theta);
-    r.along = ct * ex + st * ey;
-    r.lateral = -st * ex + ct * ey;
+    if (errors) {
+      const S ex = p.x - r.point.x, ey = p.y - r.point.y;
+      const S ct = std::cos(q.theta), st = std::sin(q.theta);
+      r.along = ct * ex + st * ey;
+      r.lateral = -st * ex + ct * ey;
+    }
     r.distance = std::sqrt(c.d2);
     return r;
   }
@@ -1426,5 +1445,24 @@ class Polyline : public BasicPolyline<S, detail::HeapStorage> {
 /// about N * 11 scalars (vertices, segments, index nodes) inside the object.
 template <class S, Index N>
 using StaticPolyline = BasicPolyline<S, detail::FixedStorage<N>>;
+
+namespace detail {
+
+/// The projection without Frenet errors of any path type: its
+/// project_point() when it has one (BasicPolyline), else its project().
+/// Pass 0 as the last argument (it selects this overload when it exists).
+template <class Path, class S, class Hint, class Params>
+inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, int) noexcept
+    -> decltype(path.project_point(p, hint, params)) {
+  return path.project_point(p, hint, params);
+}
+/// Fallback of project_point for path types with project() only.
+template <class Path, class S, class Hint, class Params>
+inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, long) noexcept
+    -> decltype(path.project(p, hint, params)) {
+  return path.project(p, hint, params);
+}
+
+}  // namespace detail
 
 }  // namespace pathctl

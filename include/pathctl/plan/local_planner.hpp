@@ -254,16 +254,25 @@ class LocalPlanner {
     return f;
   }
 
-  // Is the edge from `from` along curvature k for `len` metres free?
-  bool edge_free(const Pose2<S>& from, S k, S len, S speed, const Obstacles& obs) const noexcept {
+  // Is the edge from `from` along curvature k for `len` metres free? c and
+  // s are cos and sin of from.theta; `terms`, when not null, holds the turn
+  // terms of the edge's samples (arc_terms of k len i / n for i = 1..n),
+  // which every edge of one expansion shares.
+  bool edge_free(const Pose2<S>& from, S c, S s, S k, S len, S speed, const Obstacles& obs,
+                 const detail::ArcTerms<S>* terms = nullptr) const noexcept {
     const Footprint<S> f = grown();
     const int n = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
-    const S c = std::cos(from.theta), s = std::sin(from.theta);
+    const Twist2<S> tw{S(1), S(0), k};
     for (int i = 1; i <= n; ++i) {
-      const Pose2<S> q = integrate_twist(from, c, s, Twist2<S>{S(1), S(0), k}, len * to_scalar<S>(i) / to_scalar<S>(n));
+      const S dt = len * to_scalar<S>(i) / to_scalar<S>(n);
+      const Pose2<S> q = integrate_twist(from, c, s, tw, dt,
+                                         terms != nullptr ? terms[i - 1] : detail::arc_terms(k * dt));
       if (obs.collides(f, q, speed)) return false;
     }
     return true;
+  }
+  bool edge_free(const Pose2<S>& from, S k, S len, S speed, const Obstacles& obs) const noexcept {
+    return edge_free(from, std::cos(from.theta), std::sin(from.theta), k, len, speed, obs);
   }
 
   // Projection settings of node scoring: the window only (reacquisition
@@ -286,7 +295,8 @@ class LocalPlanner {
     // Windowed projection seeded from the parent, never the global search
     // (issue 22.2): a node 1-2.5 m off the path must not cost a search over
     // the whole global path, so the cost of a plan does not grow with it.
-    const Projection<S> pr = global.project(c.pose.position(), h, corridor_projection());
+    // The score reads the point, s, distance and curvature only: no Frenet errors.
+    const Projection<S> pr = detail::project_point(global, c.pose.position(), h, corridor_projection(), 0);
     c.s = pr.s;
     c.segment = pr.segment;
     c.d2p = pr.distance;
@@ -304,7 +314,10 @@ class LocalPlanner {
       if (i != Obstacles::npos) {
         const S ct = std::cos(c.pose.theta), st = std::sin(c.pose.theta);
         const Vec2<S> ob = to_body(c.pose, ct, st, obs.point(i));
-        const S alpha = std::atan2(ob.y, ob.x);
+        // A point clearly behind (x < 0 beyond the rounding of atan2 at
+        // pi / 2) has |alpha| > pi / 2: no term, and no atan2 needed.
+        const bool behind = ob.x < S(0) && -ob.x > S(1e-6) * std::abs(ob.y);
+        const S alpha = behind ? pi<S>() : std::atan2(ob.y, ob.x);
         if (std::abs(alpha) <= pi<S>() / S(2)) {
           const Vec2<S> pb = to_body(c.pose, ct, st, pr.point);
           const S beta = detail::hypot_compare(pb.x, pb.y, S(1e-6)) > 0 ? std::atan2(pb.y, pb.x) : S(0);
@@ -373,6 +386,19 @@ class LocalPlanner {
     ws.levels[0].push_back(0);
     push_open(ws, 0);
     const S kappas[3] = {S(0), k_max, -k_max};
+    // Every expansion turns by the same angles: the turn terms of the
+    // children (k len) and of the edge samples (k len i / n) are computed
+    // once per plan (for edges of at most kEdgeTable samples).
+    constexpr int kEdgeTable = 16;
+    const int n_edge = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
+    const bool tabled = n_edge <= kEdgeTable;
+    detail::ArcTerms<S> child_terms[3], edge_terms[3][kEdgeTable];
+    for (int ki = 0; ki < 3; ++ki) {
+      child_terms[ki] = detail::arc_terms(kappas[ki] * len);
+      for (int i = 1; tabled && i <= n_edge; ++i) {
+        edge_terms[ki][i - 1] = detail::arc_terms(kappas[ki] * (len * to_scalar<S>(i) / to_scalar<S>(n_edge)));
+      }
+    }
     int best_leaf = -1;
     S best_leaf_f = std::numeric_limits<S>::max();
     bool any_child = false;
@@ -399,10 +425,12 @@ class LocalPlanner {
       cn.expanded = true;
       ++ws.expanded;
       const Node parent = cn;  // copy: the vector may not grow (reserved), but keep it simple
-      for (S k : kappas) {
+      const S pc = std::cos(parent.pose.theta), ps = std::sin(parent.pose.theta);
+      for (int ki = 0; ki < 3; ++ki) {
+        const S k = kappas[ki];
         if (static_cast<int>(ws.nodes.size()) >= node_cap) break;
         Node c;
-        c.pose = integrate_twist(parent.pose, Twist2<S>{S(1), S(0), k}, len);
+        c.pose = integrate_twist(parent.pose, pc, ps, Twist2<S>{S(1), S(0), k}, len, child_terms[ki]);
         c.kappa = k;
         c.parent = cur;
         c.depth = parent.depth + 1;
@@ -416,7 +444,7 @@ class LocalPlanner {
           }
         }
         if (dup) continue;
-        if (!edge_free(parent.pose, k, len, speed, obs)) continue;
+        if (!edge_free(parent.pose, pc, ps, k, len, speed, obs, tabled ? edge_terms[ki] : nullptr)) continue;
         score(c, &parent, len, speed, global, obs);
         if (c.d2p > p_.corridor) continue;
         const int idx = static_cast<int>(ws.nodes.size());

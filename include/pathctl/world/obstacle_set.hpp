@@ -178,7 +178,7 @@ class ObstacleSet {
     long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
     const S range_rings = max_range / cell_;
     if (range_rings < S(1e9)) r1 = std::min(r1, static_cast<long>(std::ceil(range_rings)) + 1);
-    auto consider_point = [&](std::size_t i, const Vec2<S>& p) {
+    auto consider_point = [&](std::size_t i, const Vec2<S>& p) PATHCTL_LAMBDA_INLINE {
       const S d2 = std::min((p - q).squared_norm(), big);
       if (d2 < best_d2 || (best == npos && d2 <= best_d2)) {
         best_d2 = d2;
@@ -186,7 +186,7 @@ class ObstacleSet {
       }
     };
     // A cell is searched only when its box is nearer than the best so far.
-    auto consider_cell = [&](long ix, long iy) {
+    auto consider_cell = [&](long ix, long iy) PATHCTL_LAMBDA_INLINE {
       const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
       if (start_[cell] == start_[cell + 1]) return;
       const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
@@ -358,12 +358,22 @@ class ObstacleSet {
     const long x0 = std::max(0L, cell_coord(ctr.x - ex, x0_)), x1 = std::min(static_cast<long>(nx_) - 1, cell_coord(ctr.x + ex, x0_));
     const long y0 = std::max(0L, cell_coord(ctr.y - ey, y0_)), y1 = std::min(static_cast<long>(ny_) - 1, cell_coord(ctr.y + ey, y0_));
     if (count_in(x0, x1, y0, y1) == 0) return false;
+    // A cell of the bounding box that the rotated rectangle does not reach
+    // (separated along one of the rectangle's axes by more than the
+    // rounding of the coordinates) holds no point inside it: skipped.
+    const S half = cell_ / S(2), ext = half * (std::abs(c) + std::abs(s));
+    const S tol = S(64) * std::numeric_limits<S>::epsilon() *
+                  (std::abs(ctr.x) + std::abs(ctr.y) + std::abs(x0_) + std::abs(y0_) + hx + hy + cell_ * S(nx_ + ny_));
     for (long iy = y0; iy <= y1; ++iy) {
       if (count_in(x0, x1, iy, iy) == 0) continue;
       for (long ix = x0; ix <= x1; ++ix) {
         const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
         if (start_[cell] == start_[cell + 1]) continue;
         const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
+        {
+          const S dx = ax + half - ctr.x, dy = ay + half - ctr.y;
+          if (std::abs(c * dx + s * dy) > hx + ext + tol || std::abs(-s * dx + c * dy) > hy + ext + tol) continue;
+        }
         const int corners_in = int(inside({ax, ay})) + int(inside({ax + cell_, ay})) + int(inside({ax, ay + cell_})) +
                                int(inside({ax + cell_, ay + cell_}));
         if (corners_in == 4) return true;  // the rectangle is convex: the whole cell is inside
@@ -426,7 +436,7 @@ class ObstacleSet {
     return static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
   }
   template <class F>
-  void visit_cell(long ix, long iy, F&& f) const noexcept {
+  PATHCTL_ALWAYS_INLINE void visit_cell(long ix, long iy, F&& f) const noexcept {
     if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_)) return;
     const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
     for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k], sorted_[k]);
