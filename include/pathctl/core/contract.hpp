@@ -189,7 +189,9 @@ inline Status check_magnitudes(const Observation<S>& o, const Model& model) noex
 /// measured body velocity, or the commanded speed (its magnitude).
 template <class S>
 inline S law_speed(SpeedSource source, const Observation<S>& obs, S commanded) noexcept {
-  return source == SpeedSource::measured ? std::hypot(obs.twist.vx, obs.twist.vy) : std::abs(commanded);
+  if (source != SpeedSource::measured) return std::abs(commanded);
+  // hypot(vx, 0) is |vx| exactly: no call for a robot without lateral velocity.
+  return obs.twist.vy == S(0) ? std::abs(obs.twist.vx) : std::hypot(obs.twist.vx, obs.twist.vy);
 }
 
 /// The safe output: the model's stop command and the given status.
