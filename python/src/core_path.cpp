@@ -127,7 +127,8 @@ void bind_core(py::module_& m) {
   py::reinterpret_borrow<py::class_<Twist2<S>>>(class_of<Twist2<S>>())
       .def(py::init([](S vx, S vy, S omega) { return Twist2<S>{vx, vy, omega}; }), py::arg("vx"), py::arg("vy") = 0.0,
            py::arg("omega") = 0.0);
-  m.def("integrate_twist", &integrate_twist<S>, py::arg("pose"), py::arg("twist"), py::arg("dt"),
+  m.def("integrate_twist", [](const Pose2<S>& p, const Twist2<S>& t, S dt) { return integrate_twist(p, t, dt); },
+        py::arg("pose"), py::arg("twist"), py::arg("dt"),
         "The pose reached with a constant body twist for dt [s] (exact SE(2) exponential).");
   m.def("wrap_angle", [](S a) { return wrap_angle(a); }, py::arg("angle"), "Angle wrapped to [-pi, pi) [rad].");
 
