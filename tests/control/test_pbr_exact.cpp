@@ -151,3 +151,32 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's chord skip from squares is the hypot 
   }
   REQUIRE(near > 10000);
 }
+
+TEMPLATE_TEST_CASE("Pbr: offset_min_on_segment's D is that of an evaluation at its tau", "[pbr][property]", float, double) {
+  // The minimiser keeps its end evaluations and reports D at the tau it
+  // returns; offset_foot uses that D instead of evaluating again, so it
+  // must be the evaluation's value exactly, at both ends and inside.
+  using S = TestType;
+  pathctl_test::Rng rng(1403);
+  int ends = 0, inside = 0;
+  for (int k = 0; k < 20000; ++k) {
+    PathPoint<S> a, b;
+    a.x = rng.uniform<S>(S(-5), S(5));
+    a.y = rng.uniform<S>(S(-5), S(5));
+    a.theta = rng.uniform<S>(S(-3), S(3));
+    const S len = rng.uniform<S>(S(0.01), S(1));
+    b.x = a.x + len * std::cos(a.theta);
+    b.y = a.y + len * std::sin(a.theta);
+    b.theta = a.theta + rng.uniform<S>(S(-0.3), S(0.3));
+    const S dth = angle_diff(b.theta, a.theta);
+    const Vec2<S> q{rng.uniform<S>(S(-0.5), S(0.5)), rng.uniform<S>(S(-0.5), S(0.5))};
+    const Vec2<S> P{a.x + rng.uniform<S>(S(-2), S(2)), a.y + rng.uniform<S>(S(-2), S(2))};
+    int side = 0;
+    S d2 = S(-1);
+    const S tau = detail::offset_min_on_segment(a, b, dth, q, P, side, d2);
+    REQUIRE(d2 == (P - detail::offset_eval(a, b, dth, q, P, tau).off).squared_norm());
+    (side != 0 ? ends : inside) += 1;
+  }
+  REQUIRE(ends > 1000);
+  REQUIRE(inside > 1000);
+}

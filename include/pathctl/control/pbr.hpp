@@ -86,25 +86,32 @@ inline OffsetEval<S> offset_eval(const PathPoint<S>& a, const PathPoint<S>& b, S
 /// Minimiser of D on [0, 1] of segment i: tau and the side it lies on
 /// (-1 at tau = 0 with D increasing, +1 at tau = 1 with D decreasing, 0
 /// inside). Safeguarded Newton on g = 0 within a sign bracket, to 1e-12.
+/// `d2` receives D at the returned tau (the value of
+/// (P - offset_eval(..., tau).off).squared_norm(); the end evaluations are
+/// kept, so an end costs no evaluation more).
 template <class S>
 inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
-                               const Vec2<S>& P, int& side) noexcept {
-  const S g0 = offset_eval(a, b, dth, q, P, S(0)).g;
-  const S g1 = offset_eval(a, b, dth, q, P, S(1)).g;
+                               const Vec2<S>& P, int& side, S& d2) noexcept {
+  const OffsetEval<S> e0 = offset_eval(a, b, dth, q, P, S(0));
+  const OffsetEval<S> e1 = offset_eval(a, b, dth, q, P, S(1));
+  const S g0 = e0.g, g1 = e1.g;
   if (g0 >= S(0) && g1 >= S(0)) {
     side = -1;
+    d2 = (P - e0.off).squared_norm();
     return S(0);
   }
   if (g0 <= S(0) && g1 <= S(0)) {
     side = 1;
+    d2 = (P - e1.off).squared_norm();
     return S(1);
   }
   side = 0;
   if (!(g0 < S(0) && g1 > S(0))) {
     // g decreasing through zero: a maximum inside; the minimum is at an end.
-    const S d0 = (P - offset_eval(a, b, dth, q, P, S(0)).off).squared_norm();
-    const S d1 = (P - offset_eval(a, b, dth, q, P, S(1)).off).squared_norm();
+    const S d0 = (P - e0.off).squared_norm();
+    const S d1 = (P - e1.off).squared_norm();
     side = d0 <= d1 ? -1 : 1;
+    d2 = d0 <= d1 ? d0 : d1;
     return d0 <= d1 ? S(0) : S(1);
   }
   S lo = S(0), hi = S(1);
@@ -118,6 +125,7 @@ inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S d
     tau = next;
     if (step < S(1e-12) || hi - lo < S(1e-12)) break;
   }
+  d2 = (P - offset_eval(a, b, dth, q, P, tau).off).squared_norm();
   return tau;
 }
 
@@ -157,10 +165,12 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
   int last_dir = 0;
   bool at_vertex = false;  // the walk turned back: the foot is the vertex between two segments
   S tau = S(0);
+  S walk_d2 = S(0);
+  bool walk_d2_of_i = false;  // walk_d2 is D at tau on segment i (the walk ended on it)
   for (Index walked = 0; walked < max_segments; ++walked) {
     const PathPoint<S> a = path.vertex(i), b = path.vertex(i + 1);
     int side = 0;
-    tau = offset_min_on_segment(a, b, angle_diff(b.theta, a.theta), q, P, side);
+    tau = offset_min_on_segment(a, b, angle_diff(b.theta, a.theta), q, P, side, walk_d2);
     if (side < 0 && i > 0 && last_dir <= 0) {
       --i;  // the minimum lies before this segment
       last_dir = -1;
@@ -172,12 +182,14 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
       continue;
     }
     at_vertex = (side < 0 && last_dir > 0) || (side > 0 && last_dir < 0);
+    walk_d2_of_i = true;
     break;  // inside this segment, at a path end, or at the vertex between two walks
   }
   {
     // The other local minima near this one.
     const PathPoint<S> a0 = path.vertex(i), b0 = path.vertex(i + 1);
-    S best = (P - offset_eval(a0, b0, angle_diff(b0.theta, a0.theta), q, P, tau).off).squared_norm();
+    S best = walk_d2_of_i ? walk_d2
+                          : (P - offset_eval(a0, b0, angle_diff(b0.theta, a0.theta), q, P, tau).off).squared_norm();
     const S qn = q.norm();
     const S reach = pi<S>() * (std::sqrt(best) + qn) + S(1e-9);
     const S s0 = a0.s + tau * (b0.s - a0.s);
@@ -193,8 +205,8 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
       if (chord_beyond(ap - ab * t, qn, best)) continue;
       int side = 0;
       const S dth = angle_diff(b.theta, a.theta);
-      const S tj = offset_min_on_segment(a, b, dth, q, P, side);
-      const S dj = (P - offset_eval(a, b, dth, q, P, tj).off).squared_norm();
+      S dj = S(0);
+      const S tj = offset_min_on_segment(a, b, dth, q, P, side, dj);
       if (dj < best) {
         best = dj;
         i = j;
