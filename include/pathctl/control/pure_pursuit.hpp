@@ -101,9 +101,7 @@ class PurePursuit {
 
     const Direction dir = path.direction();
     // The law needs the projection's arc length only; its Frenet errors are diagnostics.
-    const Projection<S> proj = p_.diagnostics
-                                   ? path.project(obs.pose.position(), st.hint, p_.projection)
-                                   : detail::project_point(path, obs.pose.position(), st.hint, p_.projection, 0);
+    const Projection<S> proj = detail::project_for(path, obs.pose.position(), st.hint, p_.projection, p_.diagnostics);
     Output out;
     detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir, p_.diagnostics);
     const S remaining = out.diag.remaining;

@@ -103,9 +103,7 @@ class Stanley {
     const Projection<S> pa = path.project(axle, st.axle, p_.projection);
     // The reference point's projection gives progress (goal, turn limit);
     // its Frenet errors are diagnostics.
-    const Projection<S> pr = p_.diagnostics
-                                 ? path.project(obs.pose.position(), st.robot, p_.projection)
-                                 : detail::project_point(path, obs.pose.position(), st.robot, p_.projection, 0);
+    const Projection<S> pr = detail::project_for(path, obs.pose.position(), st.robot, p_.projection, p_.diagnostics);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir, p_.diagnostics);
     if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {

@@ -209,10 +209,6 @@ inline int hypot_compare(S dx, S dy, S r) noexcept {
   return h < r ? -1 : (h > r ? 1 : 0);
 }
 
-}  // namespace detail
-
-namespace detail {
-
 template <class P, class = void>
 struct has_path_id : std::false_type {};
 template <class P>

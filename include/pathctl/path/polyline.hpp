@@ -1463,6 +1463,14 @@ inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const 
   return path.project(p, hint, params);
 }
 
+/// A law's projection: path.project() when its diagnostics want the Frenet
+/// errors (`errors`), else project_point().
+template <class Path, class S, class Hint, class Params>
+inline auto project_for(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, bool errors) noexcept
+    -> decltype(path.project(p, hint, params)) {
+  return errors ? path.project(p, hint, params) : project_point(path, p, hint, params, 0);
+}
+
 }  // namespace detail
 
 }  // namespace pathctl

@@ -254,6 +254,11 @@ class LocalPlanner {
     return f;
   }
 
+  // Samples of an arc of `len` metres at sample_spacing (at least one): the
+  // edge checks and the output path, and the size of the plan's table of
+  // edge turn terms.
+  int samples_on(S len) const noexcept { return std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing))); }
+
   // Is the edge from `from` along curvature k for `len` metres free? c and
   // s are cos and sin of from.theta; `terms`, when not null, holds the turn
   // terms of the edge's samples (arc_terms of k len i / n for i = 1..n),
@@ -261,7 +266,7 @@ class LocalPlanner {
   bool edge_free(const Pose2<S>& from, S c, S s, S k, S len, S speed, const Obstacles& obs,
                  const detail::ArcTerms<S>* terms = nullptr) const noexcept {
     const Footprint<S> f = grown();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
+    const int n = samples_on(len);
     const Twist2<S> tw{S(1), S(0), k};
     for (int i = 1; i <= n; ++i) {
       const S dt = len * to_scalar<S>(i) / to_scalar<S>(n);
@@ -390,7 +395,7 @@ class LocalPlanner {
     // children (k len) and of the edge samples (k len i / n) are computed
     // once per plan (for edges of at most kEdgeTable samples).
     constexpr int kEdgeTable = 16;
-    const int n_edge = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
+    const int n_edge = samples_on(len);
     const bool tabled = n_edge <= kEdgeTable;
     detail::ArcTerms<S> child_terms[3], edge_terms[3][kEdgeTable];
     for (int ki = 0; ki < 3; ++ki) {
@@ -563,7 +568,7 @@ class LocalPlanner {
 
   bool emit_arc(const Pose2<S>& start, S k, S len, Workspace& ws) const noexcept {
     ws.samples.clear();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / p_.sample_spacing)));
+    const int n = samples_on(len);
     for (int i = 0; i <= n; ++i) {
       push_sample(ws, integrate_twist(start, Twist2<S>{S(1), S(0), k}, len * to_scalar<S>(i) / to_scalar<S>(n)), start, k);
     }
@@ -585,7 +590,7 @@ class LocalPlanner {
       // The edge is an arc of curvature b.kappa; its length follows from the chord.
       const S half = std::abs(b.kappa) * len / S(2);
       const S arc = std::abs(b.kappa) > S(1e-9) ? S(2) * std::asin(std::min(S(1), half)) / std::abs(b.kappa) : len;
-      const int n = std::max(1, static_cast<int>(std::ceil(arc / p_.sample_spacing)));
+      const int n = samples_on(arc);
       for (int k = 1; k <= n; ++k) {
         push_sample(ws, integrate_twist(a.pose, Twist2<S>{S(1), S(0), b.kappa}, arc * to_scalar<S>(k) / to_scalar<S>(n)),
                     start, b.kappa);

@@ -66,8 +66,8 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
   // The same argument at every sample queried: its distance to the points
   // (looked up no farther than eight steps beyond r) frees the samples that
   // follow within that distance less r. Each sample queried is decided by
-  // any_within, as every sample was before (it stops at the first point it
-  // finds, so a blocked arc costs no nearest-point search).
+  // ObstacleSet::probe: any_within's answer (its cells first, stopping at
+  // the first point within r), and otherwise that distance, in one look.
   const S reach = r + S(8) * step;
   const S cos_theta = std::cos(pose.theta), sin_theta = std::sin(pose.theta);
   for (; k <= n; ++k) {
