@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
@@ -20,7 +21,8 @@ namespace {
 
 // Run `steps` control steps with allocation counting on; return the count.
 template <class Controller, class Model, class Path>
-long allocations_in_steps(const Controller& c, const Model& m, const Path& path, int steps) {
+long allocations_in_steps(const Controller& c, const Model& m, const Path& path, int steps,
+                          const ObstacleSet<typename Model::Scalar>* points = nullptr) {
   using S = typename Model::Scalar;
   typename Controller::State st{};
   const PathPoint<S> p0 = path.at(S(0));
@@ -36,6 +38,7 @@ long allocations_in_steps(const Controller& c, const Model& m, const Path& path,
     const PathPoint<S> ahead = path.at(S(0.02) * S(k) + S(3));
     o.target = {true, {ahead.x, ahead.y, ahead.theta}, S(1)};
     o.obstacle = {true, S(1.5), S(0.3)};
+    o.obstacles = points;
     const auto out = c(o, path, st);
     x = m.integrate(x, out.command, o.dt);
   }
@@ -74,6 +77,23 @@ TEMPLATE_TEST_CASE("A control step allocates nothing", "[alloc]", float, double)
   REQUIRE(allocations_in_steps(AckermannPid<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 500) == 0);
   // PBR runs its EKF (Eigen, fixed size) every step.
   REQUIRE(allocations_in_steps(Pbr<SkidSteer<S>>(pathctl_test::robot<SkidSteer<S>>()), pathctl_test::robot<SkidSteer<S>>(), path, 500) == 0);
+  // The obstacle laws among posts beside the path: Dwa collects the cells
+  // near the robot into its State each step, PotentialField rolls out its
+  // arcs; neither allocates.
+  ObstacleSet<S> posts;
+  posts.reserve(2000);
+  for (int c = 0; c < 30; ++c) {
+    const PathPoint<S> q = path.at(S(1.5) * S(c) + S(2));
+    const S off = c % 2 == 0 ? S(1.2) : S(-1.2);
+    for (int k = 0; k < 40; ++k) {
+      const S a = S(0.157) * S(k);
+      posts.add({q.x - std::sin(q.theta) * off + S(0.25) * std::cos(a), q.y + std::cos(q.theta) * off + S(0.25) * std::sin(a)});
+    }
+  }
+  posts.build();
+  REQUIRE(allocations_in_steps(Dwa<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>(), path, 500, &posts) == 0);
+  REQUIRE(allocations_in_steps(Dwa<Bicycle<S>>(pathctl_test::robot<Bicycle<S>>()), pathctl_test::robot<Bicycle<S>>(), path, 300, &posts) == 0);
+  REQUIRE(allocations_in_steps(PotentialField<Unicycle<S>>(pathctl_test::robot<Unicycle<S>>()), pathctl_test::robot<Unicycle<S>>(), path, 500, &posts) == 0);
 }
 
 TEMPLATE_TEST_CASE("A local replan after the first allocates nothing", "[alloc][planner]", float, double) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -280,6 +281,31 @@ TEMPLATE_TEST_CASE("ObstacleSet survives points spread over the whole scalar ran
   REQUIRE_FALSE(set.collides(f, Pose2<S>{S(5), S(5), S(0)}, S(0)));
 }
 
+namespace {
+// The free arc length of free_distance_on_arc with every sample queried
+// by any_within: no skip, no pruning (the definition the fast versions
+// must reproduce exactly).
+template <class S>
+S every_sample_free(const ObstacleSet<S>& set, const Pose2<S>& pose, S v, S w, S radius, S horizon, S step) {
+  const S here = set.distance(pose.position());
+  const S speed = std::abs(v);
+  if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
+  const S r = here < radius ? here - S(1e-3) : radius;
+  if (!(r > S(0))) return S(0);
+  if (here > horizon + r) return horizon;
+  const S kappa = w / speed, dir = v >= S(0) ? S(1) : S(-1);
+  const long n = static_cast<long>(std::floor(double(horizon) / double(step) + 1e-9));
+  S travelled = 0;
+  for (long k = 1; k <= n; ++k) {
+    const S d = S(k) * step;
+    const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
+    if (set.any_within(p.position(), r)) return travelled;
+    travelled = d;
+  }
+  return horizon;
+}
+}  // namespace
+
 TEMPLATE_TEST_CASE("free_distance_on_arc skips only samples that cannot touch: the sample-by-sample result",
                    "[obstacles][property]", float, double) {
   // The clearance along an arc skips the samples nearer to the start than
@@ -291,22 +317,7 @@ TEMPLATE_TEST_CASE("free_distance_on_arc skips only samples that cannot touch: t
   ObstacleSet<S> set;
   set.reserve(2000, 1024, S(0.25));
   auto every_sample = [&](const Pose2<S>& pose, S v, S w, S radius, S horizon, S step) {
-    const S here = set.distance(pose.position());
-    const S speed = std::abs(v);
-    if (!(speed > S(1e-6))) return clamp(here - radius, S(0), horizon);
-    const S r = here < radius ? here - S(1e-3) : radius;
-    if (!(r > S(0))) return S(0);
-    if (here > horizon + r) return horizon;
-    const S kappa = w / speed, dir = v >= S(0) ? S(1) : S(-1);
-    const long n = static_cast<long>(std::floor(double(horizon) / double(step) + 1e-9));
-    S travelled = 0;
-    for (long k = 1; k <= n; ++k) {
-      const S d = S(k) * step;
-      const Pose2<S> p = integrate_twist(pose, Twist2<S>{dir, S(0), kappa}, d);
-      if (set.any_within(p.position(), r)) return travelled;
-      travelled = d;
-    }
-    return horizon;
+    return every_sample_free(set, pose, v, w, radius, horizon, step);
   };
   long compared = 0, partial = 0;
   for (int c = 0; c < pathctl_test::count(30); ++c) {
@@ -330,4 +341,135 @@ TEMPLATE_TEST_CASE("free_distance_on_arc skips only samples that cannot touch: t
     }
   }
   CHECK(partial > compared / 10);  // the arcs do meet points: the comparison is not all-free
+}
+
+TEMPLATE_TEST_CASE("free_distance_on_arc over the cells near the pose (NearCells): the sample-by-sample result",
+                   "[obstacles][property]", float, double) {
+  // Dwa collects the obstacle cells within reach of the pose once per step
+  // and each rollout reads only the cells whose circle comes near its arc's
+  // full circle. The free length must be the one of every sample queried,
+  // exactly: random fields and posts (points in clusters, as a laser sees
+  // them), tight turns, reversing, straight arcs, poses far from the origin,
+  // and a capacity too small (the grid is read instead).
+  using S = TestType;
+  Rng rng(142);
+  ObstacleSet<S> set;
+  set.reserve(2000, 1024, S(0.25));
+  detail::NearCells<S> near;
+  detail::NearCells<S, 4> small;
+  long compared = 0, partial = 0, free_arcs = 0, via_near = 0;
+  for (int c = 0; c < pathctl_test::count(40); ++c) {
+    set.clear();
+    const S spread = rng.uniform<S>(S(2), S(12));
+    const S ox = c % 4 == 3 ? rng.uniform<S>(S(-3000), S(3000)) : S(0), oy = c % 4 == 3 ? rng.uniform<S>(S(-3000), S(3000)) : S(0);
+    const int posts = rng.integer(1, 40);
+    for (int k = 0; k < posts; ++k) {
+      const S px = ox + rng.uniform<S>(-spread, spread), py = oy + rng.uniform<S>(-spread, spread);
+      const S pr = rng.uniform<S>(S(0.02), S(0.5));
+      const int m = rng.integer(1, 60);
+      for (int i = 0; i < m; ++i) {
+        const S a = rng.uniform<S>(-S(3.2), S(3.2));
+        set.add({px + pr * std::cos(a), py + pr * std::sin(a)});
+      }
+    }
+    set.build();
+    for (int k = 0; k < 60; ++k) {
+      const Pose2<S> pose{ox + rng.uniform<S>(-spread, spread), oy + rng.uniform<S>(-spread, spread),
+                          rng.uniform<S>(-S(3.1), S(3.1))};
+      const S radius = rng.uniform<S>(S(0.05), S(0.6)), horizon = rng.uniform<S>(S(0.5), S(5));
+      const S step = rng.uniform<S>(S(0.02), S(0.3));
+      const S here = set.distance(pose.position());
+      const bool complete = near.collect(set, pose, horizon + radius + S(2e-3));
+      small.collect(set, pose, horizon + radius + S(2e-3));
+      for (int a = 0; a < 12; ++a) {
+        S v = rng.uniform<S>(-S(2), S(2)), w = rng.uniform<S>(-S(2), S(2));
+        if (a == 0) w = S(0);                  // a straight arc
+        if (a == 1) v = rng.uniform<S>(S(-0.05), S(0.05));  // turning almost on the spot
+        if (a == 2) w = S(1e-5) * v;           // a curvature within the series of integrate_twist
+        const S slow = every_sample_free(set, pose, v, w, radius, horizon, step);
+        const S fast = detail::free_distance_on_arc(&set, pose, here, v, w, radius, horizon, step, &near);
+        const S capped = detail::free_distance_on_arc(&set, pose, here, v, w, radius, horizon, step, &small);
+        INFO("case " << c << "." << k << "." << a << " v " << v << " w " << w);
+        REQUIRE(fast == slow);
+        REQUIRE(capped == slow);
+        ++compared;
+        partial += slow > S(0) && slow < horizon ? 1 : 0;
+        free_arcs += slow == horizon ? 1 : 0;
+        via_near += complete && here <= horizon + radius ? 1 : 0;
+      }
+    }
+  }
+  // Both kinds of arcs are compared, most of them through the cells.
+  CHECK(partial > compared / 10);
+  CHECK(free_arcs > compared / 10);
+  CHECK(via_near > compared / 2);
+  // A pose that moved, or a shorter reach, is not served by the cells: the
+  // grid answers, the same.
+  set.clear();
+  for (int i = 0; i < 50; ++i) set.add({S(1) + S(0.01) * S(i), S(0.3)});
+  set.build();
+  const Pose2<S> pose{S(0), S(0), S(0)};
+  REQUIRE(near.collect(set, pose, S(1)));
+  const S here = set.distance(pose.position());
+  const S want = every_sample_free(set, pose, S(1), S(0.2), S(0.4), S(3), S(0.1));
+  CHECK(detail::free_distance_on_arc(&set, pose, here, S(1), S(0.2), S(0.4), S(3), S(0.1), &near) == want);
+  const Pose2<S> moved{S(0.5), S(0), S(0)};
+  CHECK(detail::free_distance_on_arc(&set, moved, set.distance(moved.position()), S(1), S(0.2), S(0.4), S(3), S(0.1),
+                                     &near) == every_sample_free(set, moved, S(1), S(0.2), S(0.4), S(3), S(0.1)));
+}
+
+TEMPLATE_TEST_CASE("ObstacleSet::for_each_cell gives each point of the square once, in contiguous runs",
+                   "[obstacles][property]", float, double) {
+  // Every point within the square of half-side r around q is in exactly one
+  // run, no point is given twice, and every point given is one of the set's.
+  using S = TestType;
+  Rng rng(143);
+  ObstacleSet<S> set;
+  set.reserve(3000, 512, S(0.3));
+  for (int c = 0; c < pathctl_test::count(20); ++c) {
+    set.clear();
+    const int n = rng.integer(1, 2500);
+    const S spread = rng.uniform<S>(S(1), S(40));
+    std::vector<Vec2<S>> pts;
+    for (int i = 0; i < n; ++i) {
+      pts.push_back({rng.uniform<S>(-spread, spread), rng.uniform<S>(-spread, spread)});
+      set.add(pts.back());
+    }
+    set.build();
+    for (int k = 0; k < 30; ++k) {
+      const Vec2<S> q{rng.uniform<S>(-S(1.5) * spread, S(1.5) * spread), rng.uniform<S>(-S(1.5) * spread, S(1.5) * spread)};
+      const S r = rng.uniform<S>(S(0), spread / 2);
+      std::vector<Vec2<S>> given;
+      int runs = 0;
+      set.for_each_cell(q, r, [&](const Vec2<S>* first, std::size_t count) {
+        REQUIRE(count > 0);
+        ++runs;
+        for (std::size_t i = 0; i < count; ++i) given.push_back(first[i]);
+      });
+      auto key = [](const Vec2<S>& p) { return std::make_pair(p.x, p.y); };
+      std::vector<std::pair<S, S>> got, all, want;
+      for (const auto& p : given) got.push_back(key(p));
+      for (const auto& p : pts) {
+        all.push_back(key(p));
+        if (std::abs(p.x - q.x) <= r && std::abs(p.y - q.y) <= r) want.push_back(key(p));
+      }
+      std::sort(got.begin(), got.end());
+      std::sort(all.begin(), all.end());
+      std::sort(want.begin(), want.end());
+      INFO("case " << c << "." << k);
+      // Each point given once (as often as it was added), all of the set's.
+      std::vector<std::pair<S, S>> extra;
+      std::set_difference(got.begin(), got.end(), all.begin(), all.end(), std::back_inserter(extra));
+      REQUIRE(extra.empty());
+      REQUIRE(got.size() <= all.size());
+      REQUIRE(std::includes(got.begin(), got.end(), want.begin(), want.end()));
+      REQUIRE(runs <= static_cast<int>(got.size()));
+    }
+  }
+  ObstacleSet<S> empty;
+  int calls = 0;
+  empty.for_each_cell({S(0), S(0)}, S(1), [&](const Vec2<S>*, std::size_t) { ++calls; });
+  set.for_each_cell({S(0), std::numeric_limits<S>::quiet_NaN()}, S(1), [&](const Vec2<S>*, std::size_t) { ++calls; });
+  set.for_each_cell({S(0), S(0)}, -S(1), [&](const Vec2<S>*, std::size_t) { ++calls; });
+  CHECK(calls == 0);
 }

@@ -22,6 +22,10 @@
 // visited twice; the rollouts of the first kCachedSamples samples are kept
 // in the caller's State between the passes (the default 9 x 21 grid fits),
 // larger grids roll out the rest again. No allocation either way.
+// The obstacle cells within reach of every rollout are collected once per
+// step (in the State, up to 256 cells; more, and the rollouts read the
+// grid): each rollout reads only those near its arc's circle, with the
+// same free lengths as sample-by-sample queries.
 #pragma once
 
 #include <algorithm>
@@ -154,6 +158,9 @@ class Dwa {
     /// reports that length.
     S last_dist{0};
     std::array<Rollout, kCachedSamples> rollouts{};  ///< scratch of one step
+    /// The obstacle cells the rollouts of one step can reach (scratch of one
+    /// step: collected once, read by every rollout).
+    detail::NearCells<S> near{};
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -211,16 +218,27 @@ class Dwa {
     // The obstacles' distance from the robot, once for every rollout.
     const S here = obs.obstacles != nullptr && !obs.obstacles->empty() ? obs.obstacles->distance(obs.pose.position())
                                                                        : std::numeric_limits<S>::max();
+    // The cells within reach of every rollout (the longest deciding length
+    // of the window, plus the disc), collected once: each rollout then reads
+    // only the cells near its circle. None are needed when the nearest point
+    // is beyond that reach (every arc is free); too many to keep, and the
+    // rollouts read the grid instead. The same results either way.
+    const S reach_all = deciding_length(std::max(std::abs(v_lo), std::abs(v_hi)), std::max(std::abs(w_lo), std::abs(w_hi))) +
+                        radius + S(2e-3);
+    const detail::NearCells<S>* near =
+        here <= reach_all && st.near.collect(*obs.obstacles, obs.pose, reach_all) ? &st.near : nullptr;
 
+    // The pose's cos and sin, once for every heading term.
+    const S cos_theta = std::cos(obs.pose.theta), sin_theta = std::sin(obs.pose.theta);
     // One sample: eqs. 5.7-5.11 and the heading term.
     auto roll_out = [&](S v, S w) {
       Rollout r;
       if (steered && std::abs(w) > std::abs(v) * k_max + S(1e-9)) return r;
       r.dist = detail::free_distance_on_arc(obs.obstacles, obs.pose, here, v, w, radius, deciding_length(v, w),
-                                            p_.rollout_step);
+                                            p_.rollout_step, near);
       // Eq. 5.11: the robot can stop before the obstacle.
       if (v > std::sqrt(S(2) * r.dist * p_.brake_v) || std::abs(w) > std::sqrt(S(2) * r.dist * p_.brake_w)) return r;
-      const Pose2<S> pred = integrate_twist(obs.pose, Twist2<S>{v, S(0), w}, p_.heading_time);
+      const Pose2<S> pred = integrate_twist(obs.pose, cos_theta, sin_theta, Twist2<S>{v, S(0), w}, p_.heading_time);
       const S bearing = angle_diff(std::atan2(aim.y - pred.y, aim.x - pred.x), pred.theta);
       r.heading = S(1) - std::abs(bearing) / pi<S>();
       r.ok = true;

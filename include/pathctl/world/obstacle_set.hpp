@@ -246,6 +246,27 @@ class ObstacleSet {
     for_each_point_within(q, r, [&](std::size_t i, const Vec2<S>&) { f(i); });
   }
 
+  /// Call f(first, count) once for every non-empty grid cell that can hold
+  /// a point within the square of half-side r [m] around q (the cells that
+  /// any_within(q, r) reads, row by row): `first` points to the cell's
+  /// `count` points, contiguous (the cell-ordered copy; valid until the set
+  /// is changed or rebuilt). A caller that runs many queries near one
+  /// place (Dwa's rollouts from one pose) collects them once.
+  template <class F>
+  void for_each_cell(const Vec2<S>& q, S r, F f) const noexcept {
+    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
+    const CellRange cr = cells_around(q, r);
+    if (count_in(cr.x0, cr.x1, cr.y0, cr.y1) == 0) return;
+    for (long iy = cr.y0; iy <= cr.y1; ++iy) {
+      if (count_in(cr.x0, cr.x1, iy, iy) == 0) continue;
+      const std::size_t row = static_cast<std::size_t>(iy) * nx_;
+      for (long ix = cr.x0; ix <= cr.x1; ++ix) {
+        const std::size_t c = row + static_cast<std::size_t>(ix);
+        if (start_[c + 1] > start_[c]) f(sorted_.data() + start_[c], start_[c + 1] - start_[c]);
+      }
+    }
+  }
+
   /// True when any point lies within radius r of q.
   bool any_within(const Vec2<S>& q, S r) const noexcept {
     if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return false;
