@@ -155,7 +155,7 @@ class AckermannPid {
     // trailing axle; it never moves backwards.
     const S L = path.length(), h = p_.waypoint_spacing;
     ProjectionHint<S> tmp = st.hint;
-    const S s_trail = path.project(trail, tmp, p_.projection).s;
+    const S s_trail = detail::project_point(path, trail, tmp, p_.projection, 0).s;  // its arc length only
     S s_n = std::min(std::ceil((s_trail + tiny<S>()) / h) * h, L);
     if (s_n < st.s_next) s_n = st.s_next;
     st.s_next = s_n;

@@ -154,7 +154,7 @@ class HbzFollow {
     st.started = true;
     // A target beyond the path's end (a short local path) counts the
     // straight distance from the end on top of the path length.
-    const Projection<S> tp = path.project(obs.target.pose.position(), st.target_hint, hp.projection);
+    const Projection<S> tp = detail::project_point(path, obs.target.pose.position(), st.target_hint, hp.projection, 0);
     S s_p = tp.s;
     if (path.length() - tp.s < S(1e-6)) {
       const auto end = path.at(path.length());

@@ -65,7 +65,7 @@ struct VirtualTarget {
       hint = ProjectionHint<S>{};
     }
     if (!initialized) {
-      s = path.project(measured.position(), hint, proj).s;
+      s = project_point(path, measured.position(), hint, proj, 0).s;
       initialized = true;
       on_path = path_id(path);
     }
@@ -75,7 +75,7 @@ struct VirtualTarget {
     // every law's precheck; a square that overflows is +inf, beyond too).
     if (e.x_e * e.x_e + e.y_e * e.y_e > reset_distance * reset_distance) {
       hint = {};
-      s = path.project(measured.position(), hint, proj).s;
+      s = project_point(path, measured.position(), hint, proj, 0).s;
       segment = Polyline<S>::npos;
       e = errors_at(path, s, segment, drive);
       reacquired = true;
