@@ -134,19 +134,25 @@ inline bool arc_samples(const Pose2<S>& pose, S here, S v, S w, S radius, S hori
     return true;
   }
   a.r = here < radius ? here - S(1e-3) : radius;
-  answer = S(0);
-  if (!(a.r > S(0))) return true;
+  if (!(a.r > S(0))) {
+    answer = S(0);
+    return true;
+  }
   // No sample of an arc of length horizon is farther than horizon from the
   // start, so when the nearest point is beyond horizon + r the arc is free.
-  answer = horizon;
-  if (here > horizon + a.r) return true;
+  if (here > horizon + a.r) {
+    answer = horizon;
+    return true;
+  }
   a.kappa = w / speed;
   a.dir = v >= S(0) ? S(1) : S(-1);
   // The sample count is fixed in integers before the loop (at most
   // kMaxArcSamples; callers validate horizon / step far below that).
   constexpr long kMaxArcSamples = 100000;
-  answer = S(0);
-  if (!(step > S(0)) || !(horizon > S(0))) return true;
+  if (!(step > S(0)) || !(horizon > S(0))) {
+    answer = S(0);
+    return true;
+  }
   const double wanted = std::floor(static_cast<double>(horizon) / static_cast<double>(step) + 1e-9);
   a.n = wanted >= double(kMaxArcSamples) ? kMaxArcSamples : static_cast<long>(wanted);
   a.step = step;
@@ -292,7 +298,10 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
       kept_near = std::min(kept_near, c.near);
     }
     if (m == 0 && next == count) return horizon;
-    S clear = std::min(next < count ? cells[next].near : std::numeric_limits<S>::max(), kept_near) - d;
+    // No point of the cell waiting (nor of those after it) is within this
+    // of the sample.
+    const S wait = next < count ? cells[next].near - d : std::numeric_limits<S>::max();
+    S clear = std::min(wait, kept_near - d);
     if (clear - r - margin <= S(0)) {
       const Vec2<S> q = sample(d).position();
       const S r2 = r * r;
@@ -315,8 +324,7 @@ inline S free_distance_on_arc(const ObstacleSet<S>* obstacles, const Pose2<S>& p
           best2 = d2 < best2 ? d2 : best2;
         }
       }
-      clear = std::min({next < count ? cells[next].near - d : std::numeric_limits<S>::max(), std::sqrt(best2),
-                        std::sqrt(far2) - far_radius - margin});
+      clear = std::min({wait, std::sqrt(best2), std::sqrt(far2) - far_radius - margin});
     }
     free_from(d, clear);
   }

@@ -412,18 +412,13 @@ class ObstacleSet {
   // Call f(index, point) for every point within radius r of q.
   template <class F>
   void for_each_point_within(const Vec2<S>& q, S r, F&& f) const noexcept {
-    if (!built_ || pts_.empty() || !all_finite(q.x, q.y, r) || r < S(0)) return;
-    const CellRange c = cells_around(q, r);
-    if (count_in(c.x0, c.x1, c.y0, c.y1) == 0) return;
     const S r2 = r * r;
-    for (long iy = c.y0; iy <= c.y1; ++iy) {
-      if (count_in(c.x0, c.x1, iy, iy) == 0) continue;
-      for (long ix = c.x0; ix <= c.x1; ++ix) {
-        visit_cell(ix, iy, [&](std::size_t i, const Vec2<S>& p) {
-          if ((p - q).squared_norm() <= r2) f(i, p);
-        });
+    for_each_cell(q, r, [&](const Vec2<S>* first, std::size_t count) PATHCTL_LAMBDA_INLINE {
+      const std::size_t k0 = static_cast<std::size_t>(first - sorted_.data());
+      for (std::size_t k = k0; k < k0 + count; ++k) {
+        if ((sorted_[k] - q).squared_norm() <= r2) f(order_[k], sorted_[k]);
       }
-    }
+    });
   }
 
   // Cells that can hold a point within r of q, clipped to the grid (so a
