@@ -26,19 +26,25 @@ static void run_steps(benchmark::State& state, const Controller& c) {
   const auto& path = lemniscate_path();
   typename Controller::State st;
   auto x = m.make_state({0.05, -0.05, -0.75});
+  // The encoders and the body twist measure the treads applied during the
+  // last period (the plant follows the command exactly), so that an
+  // estimator (Pbr's EKF) sees the robot it drives and learns its ICRs.
+  TreadSpeeds<double> applied{0.0, 0.0};
   for (auto _ : state) {
     Observation<double> o;
     o.dt = 0.02;  // [s]
     o.pose = x.pose;
-    o.twist = m.body_twist(x, {1.0, 1.0});
-    o.wheels = {true, 1.0, 1.0};
+    o.twist = m.body_twist(x, applied);
+    o.wheels = {true, applied.left, applied.right};
     o.target = {true, {x.pose.x + 2.0, x.pose.y, x.pose.theta}, 1.0};
     const auto out = c(o, path, st);
     benchmark::DoNotOptimize(out);
     x = m.integrate(x, out.command, o.dt);
+    applied = out.command;
     if (out.status == Status::goal_reached || !is_operational(out.status)) {
       st = {};
       x = m.make_state({0.05, -0.05, -0.75});
+      applied = {0.0, 0.0};
     }
   }
 }

@@ -180,3 +180,64 @@ TEMPLATE_TEST_CASE("Pbr: offset_min_on_segment's D is that of an evaluation at i
   REQUIRE(ends > 1000);
   REQUIRE(inside > 1000);
 }
+
+TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solving every segment", "[pbr][property]", float, double) {
+  // offset_foot skips a scanned segment only when a lower bound proves it
+  // cannot win (the rotated-offset bound from the vertices and from the
+  // chord, the chord bound); with pruning off it solves every segment of
+  // the scan. The two must agree exactly: on a lemniscate, a tight arc,
+  // arcs, zigzags with sharp corners and a hairpin, and on samples whose headings
+  // are not the chords' (random, with jumps of up to pi at vertices), for
+  // offsets |q| up to 0.8 m and points up to 1.5 m off the path.
+  using S = TestType;
+  pathctl_test::Rng rng(1404);
+  std::vector<Polyline<S>> paths;
+  paths.push_back(shapes::lemniscate<S>(S(22.15), 1).value());
+  paths.push_back(shapes::arc<S>(S(1.2), S(-2.5)).value());
+  paths.push_back(shapes::arc<S>(S(0.5), S(5.0)).value());
+  {
+    std::vector<Vec2<S>> zig;
+    for (int k = 0; k < 40; ++k) zig.push_back({S(0.3) * S(k), (k % 2 == 0 ? S(0) : S(0.25))});
+    paths.push_back(Polyline<S>::create(zig).value());
+    std::vector<Vec2<S>> hairpin;
+    for (int k = 0; k <= 40; ++k) hairpin.push_back({S(0.05) * S(k), S(0)});
+    for (int k = 40; k >= 0; --k) hairpin.push_back({S(0.05) * S(k), S(0.04)});
+    paths.push_back(Polyline<S>::create(hairpin).value());
+    std::vector<PathSample<S>> odd;
+    for (int k = 0; k < 120; ++k) {
+      PathSample<S> ps;
+      ps.x = S(0.05) * S(k);
+      ps.y = S(0.3) * std::sin(S(0.2) * S(k));
+      ps.theta = rng.integer(0, 3) == 0 ? rng.uniform<S>(S(-3.1), S(3.1)) : rng.uniform<S>(S(-0.4), S(0.4));
+      odd.push_back(ps);
+    }
+    paths.push_back(Polyline<S>::create_from_samples(odd).value());
+  }
+  int moved = 0, checked = 0;
+  for (int k = 0; k < pathctl_test::count(20000); ++k) {
+    const Polyline<S>& path = paths[static_cast<std::size_t>(k) % paths.size()];
+    const S s = rng.uniform<S>(S(0), path.length());
+    const PathPoint<S> on = path.at(s);
+    // A third of the points near the centre of curvature (inside a curve,
+    // where the offset path has several local minima), the rest around it.
+    const S inner = on.kappa != S(0) ? S(1) / on.kappa : S(1);
+    const S lat = rng.integer(0, 2) == 0 ? inner * rng.uniform<S>(S(0.6), S(1.2))
+                                          : rng.uniform<S>(S(-1.5), S(1.5)) * (rng.integer(0, 2) == 0 ? S(0.1) : S(1));
+    const Vec2<S> P{on.x - std::sin(on.theta) * lat + rng.uniform<S>(S(-0.05), S(0.05)), on.y + std::cos(on.theta) * lat};
+    const S qs = rng.integer(0, 3) == 0 ? S(0.8) : S(0.3);
+    const Vec2<S> q{rng.uniform<S>(-qs, qs), rng.uniform<S>(-qs, qs)};
+    const S s_start = clamp(s + rng.uniform<S>(S(-0.3), S(0.3)), S(0), path.length());
+    const auto f = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096));
+    const auto g = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096), false);
+    INFO("case " << k << " path " << k % paths.size() << " s " << s << " lat " << lat << " q " << q.x << " " << q.y);
+    REQUIRE(f.segment == g.segment);
+    REQUIRE(f.s == g.s);
+    REQUIRE(f.point.x == g.point.x);
+    REQUIRE(f.point.y == g.point.y);
+    REQUIRE(f.tangent.x == g.tangent.x);
+    REQUIRE(f.tangent.y == g.tangent.y);
+    moved += std::abs(f.s - s_start) > S(0.05) ? 1 : 0;
+    ++checked;
+  }
+  CHECK(moved > checked / 10);
+}

@@ -58,21 +58,37 @@ struct OffsetFoot {
   S kappa{0};          ///< path curvature at s [1/m]
 };
 
-/// On segment i (vertices a, b; heading a.theta + tau dth), the offset
-/// point P'(tau) = a + tau (b - a) + R(theta(tau)) q, its derivative in tau
-/// and g = D'(tau) / 2, gp = D''(tau) / 2 for D = |P - P'|^2.
+/// R(th) q: the offset vector at path heading th [rad] (q in the path's frame) [m].
+template <class S>
+inline Vec2<S> rotated_offset(S th, const Vec2<S>& q) noexcept {
+  const S c = std::cos(th), sn = std::sin(th);
+  return {c * q.x - sn * q.y, sn * q.x + c * q.y};
+}
+
+/// The path heading on a segment at fraction tau [rad]: a.theta + tau dth
+/// inside and at tau = 0, b.theta at tau = 1 (the vertex's own heading, so
+/// that the two segments meeting at a vertex give the same offset point
+/// there bit for bit, and one R(theta) q serves both).
+template <class S>
+inline S offset_heading(const PathPoint<S>& a, const PathPoint<S>& b, S dth, S tau) noexcept {
+  return tau == S(1) ? b.theta : a.theta + tau * dth;
+}
+
+/// On segment i (vertices a, b; heading offset_heading(a, b, dth, tau)),
+/// the offset point P'(tau) = a + tau (b - a) + R(theta(tau)) q, its
+/// derivative in tau and g = D'(tau) / 2, gp = D''(tau) / 2 for
+/// D = |P - P'|^2.
 template <class S>
 struct OffsetEval {
   Vec2<S> off, der;
   S g, gp;
 };
+/// offset_eval with w = R(theta(tau)) q given (a vertex's, computed once
+/// for both of its segments) [m].
 template <class S>
-inline OffsetEval<S> offset_eval(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
-                                 const Vec2<S>& P, S tau) noexcept {
-  const S th = a.theta + tau * dth;
-  const S c = std::cos(th), sn = std::sin(th);
-  const Vec2<S> w{c * q.x - sn * q.y, sn * q.x + c * q.y};  // R(theta) q
-  const Vec2<S> jw{-w.y, w.x};                              // d/dtheta of R(theta) q
+inline OffsetEval<S> offset_eval_with(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& w,
+                                      const Vec2<S>& P, S tau) noexcept {
+  const Vec2<S> jw{-w.y, w.x};  // d/dtheta of R(theta) q
   const Vec2<S> d{b.x - a.x, b.y - a.y};
   OffsetEval<S> e;
   e.off = Vec2<S>{a.x + tau * d.x + w.x, a.y + tau * d.y + w.y};
@@ -82,27 +98,38 @@ inline OffsetEval<S> offset_eval(const PathPoint<S>& a, const PathPoint<S>& b, S
   e.gp = e.der.squared_norm() + dth * dth * r.dot(w);
   return e;
 }
+/// The offset point of segment (a, b) at fraction tau and D's derivatives there.
+template <class S>
+inline OffsetEval<S> offset_eval(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
+                                 const Vec2<S>& P, S tau) noexcept {
+  return offset_eval_with(a, b, dth, rotated_offset(offset_heading(a, b, dth, tau), q), P, tau);
+}
 
 /// Minimiser of D on [0, 1] of segment i: tau and the side it lies on
 /// (-1 at tau = 0 with D increasing, +1 at tau = 1 with D decreasing, 0
-/// inside). Safeguarded Newton on g = 0 within a sign bracket, to 1e-12.
-/// `d2` receives D at the returned tau (the value of
-/// (P - offset_eval(..., tau).off).squared_norm(); the end evaluations are
-/// kept, so an end costs no evaluation more).
+/// inside). Safeguarded Newton on g = 0 within a sign bracket, to 1e-12;
+/// w0, w1 are R(theta) q at the vertices (rotated_offset of a.theta and
+/// b.theta) [m]. `d2` receives D at the returned tau (the value of
+/// (P - offset_eval(..., tau).off).squared_norm(); every evaluation is
+/// kept, so the ends and the last Newton iterate cost no evaluation more)
+/// and `w` R(theta) q there [m].
 template <class S>
 inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
-                               const Vec2<S>& P, int& side, S& d2) noexcept {
-  const OffsetEval<S> e0 = offset_eval(a, b, dth, q, P, S(0));
-  const OffsetEval<S> e1 = offset_eval(a, b, dth, q, P, S(1));
+                               const Vec2<S>& w0, const Vec2<S>& w1, const Vec2<S>& P, int& side, S& d2,
+                               Vec2<S>& w) noexcept {
+  const OffsetEval<S> e0 = offset_eval_with(a, b, dth, w0, P, S(0));
+  const OffsetEval<S> e1 = offset_eval_with(a, b, dth, w1, P, S(1));
   const S g0 = e0.g, g1 = e1.g;
   if (g0 >= S(0) && g1 >= S(0)) {
     side = -1;
     d2 = (P - e0.off).squared_norm();
+    w = w0;
     return S(0);
   }
   if (g0 <= S(0) && g1 <= S(0)) {
     side = 1;
     d2 = (P - e1.off).squared_norm();
+    w = w1;
     return S(1);
   }
   side = 0;
@@ -112,21 +139,37 @@ inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S d
     const S d1 = (P - e1.off).squared_norm();
     side = d0 <= d1 ? -1 : 1;
     d2 = d0 <= d1 ? d0 : d1;
+    w = d0 <= d1 ? w0 : w1;
     return d0 <= d1 ? S(0) : S(1);
   }
   S lo = S(0), hi = S(1);
   S tau = g0 / (g0 - g1);
   for (int it = 0; it < 60; ++it) {
-    const OffsetEval<S> e = offset_eval(a, b, dth, q, P, tau);
+    w = rotated_offset(offset_heading(a, b, dth, tau), q);
+    const OffsetEval<S> e = offset_eval_with(a, b, dth, w, P, tau);
     if (e.g < S(0)) lo = tau; else hi = tau;
     S next = e.gp > S(0) ? tau - e.g / e.gp : S(0.5) * (lo + hi);
     if (!(next > lo && next < hi)) next = S(0.5) * (lo + hi);  // keep the bracket
-    const S step = std::abs(next - tau);
+    // Converged: the Newton step is the error of tau to first order, and
+    // is below 1e-12, so tau (evaluated) is the answer; a bracket narrower
+    // than 1e-12 holds both.
+    if (std::abs(next - tau) < S(1e-12) || hi - lo < S(1e-12)) {
+      d2 = (P - e.off).squared_norm();
+      return tau;
+    }
     tau = next;
-    if (step < S(1e-12) || hi - lo < S(1e-12)) break;
   }
-  d2 = (P - offset_eval(a, b, dth, q, P, tau).off).squared_norm();
+  w = rotated_offset(offset_heading(a, b, dth, tau), q);
+  d2 = (P - offset_eval_with(a, b, dth, w, P, tau).off).squared_norm();
   return tau;
+}
+
+/// offset_min_on_segment with the vertices' R(theta) q computed here.
+template <class S>
+inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S dth, const Vec2<S>& q,
+                               const Vec2<S>& P, int& side, S& d2) noexcept {
+  Vec2<S> w;
+  return offset_min_on_segment(a, b, dth, q, rotated_offset(a.theta, q), rotated_offset(b.theta, q), P, side, d2, w);
 }
 
 /// The skip test of offset_foot's scan, `chord - qn > 0 && (chord - qn)^2
@@ -135,9 +178,9 @@ inline S offset_min_on_segment(const PathPoint<S>& a, const PathPoint<S>& b, S d
 /// rounding of the squares, the root and the differences is below 20 eps),
 /// so that std::hypot is only called within that band: the same answer.
 template <class S>
-inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
+inline bool chord_beyond(const Vec2<S>& v, S qn, S best, S R) noexcept {
   constexpr S eps = std::numeric_limits<S>::epsilon();
-  const S R = qn + std::sqrt(best), R2 = R * R;
+  const S R2 = R * R;
   if (R > S(0) && R2 >= std::numeric_limits<S>::min() / eps && R2 <= std::numeric_limits<S>::max() / S(4)) {
     const S c2 = v.squared_norm();
     if (c2 > R2 * (S(1) + S(32) * eps)) return true;
@@ -146,6 +189,35 @@ inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
   const S chord = v.norm();
   return chord - qn > S(0) && sq(chord - qn) >= best;
 }
+/// chord_beyond with R = qn + sqrt(best) computed here.
+template <class S>
+inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
+  return chord_beyond(v, qn, best, qn + std::sqrt(best));
+}
+
+/// R(theta) q at the vertices an offset_foot reads, each computed once (a
+/// small direct-mapped table by vertex index: the walk and the scan read
+/// runs of neighbouring vertices, each vertex shared by two segments).
+template <class S>
+class VertexOffsets {
+ public:
+  /// R(v.theta) q for vertex k (v = path.vertex(k)) [m].
+  const Vec2<S>& at(Index k, const PathPoint<S>& v, const Vec2<S>& q) noexcept {
+    const std::size_t slot = static_cast<std::size_t>(k) % kSlots;
+    if (!filled_[slot] || key_[slot] != k) {
+      filled_[slot] = true;
+      key_[slot] = k;
+      w_[slot] = rotated_offset(v.theta, q);
+    }
+    return w_[slot];
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 8;
+  Index key_[kSlots]{};
+  bool filled_[kSlots]{};
+  Vec2<S> w_[kSlots]{};
+};
 
 /// The foot of P on the offset path P'(s) = p(s) + R(theta(s)) q: the
 /// nearest point of the offset path on the pass of the path that holds the
@@ -153,24 +225,40 @@ inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
 /// `s_start` (at most `max_segments` segments). Every segment within
 /// pi (d + |q|) of arc length of that minimum (d its distance; a closer
 /// point on the same pass lies within 2 (d + |q|) in space) is then solved
-/// exactly too, skipping those whose chord is farther than d + |q|, and the
-/// nearest wins: a polyline's offset has several local minima where the
-/// point is inside a curve.
+/// exactly too, and the nearest wins: a polyline's offset has several
+/// local minima where the point is inside a curve.
+///
+/// The scan skips a segment only when a lower bound of its distance proves
+/// that it cannot win: the distance of P - R(th_f) q from its chord (th_f
+/// the walk's foot heading) less |q| times the segment's largest heading
+/// difference from th_f, first from its vertices, then from the chord
+/// itself; or the distance of P from the chord less |q|. `prune` (default
+/// true) false solves every segment of the scan, for tests: the same
+/// answer. R(theta) q is computed once per vertex (VertexOffsets).
 template <class S, class Path>
 inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<S>& q, S s_start, Index hint,
-                                 Index max_segments) noexcept {
+                                 Index max_segments, bool prune = true) noexcept {
   const Index nseg = path.size() - 1;
   Index i = path.at(clamp(s_start, S(0), path.length()), hint).segment;
   if (i >= nseg) i = nseg - 1;
+  VertexOffsets<S> wv;  // R(theta) q at each vertex read, once
+  // The minimiser on segment j (vertices va, vb): tau, its side, D and
+  // R(theta) q there.
+  auto solve = [&](Index j, const PathPoint<S>& va, const PathPoint<S>& vb, int& side, S& d2, Vec2<S>& w) {
+    const Vec2<S> w0 = wv.at(j, va, q);
+    const Vec2<S> w1 = wv.at(j + 1, vb, q);
+    return offset_min_on_segment(va, vb, angle_diff(vb.theta, va.theta), q, w0, w1, P, side, d2, w);
+  };
   int last_dir = 0;
   bool at_vertex = false;  // the walk turned back: the foot is the vertex between two segments
   S tau = S(0);
   S walk_d2 = S(0);
-  bool walk_d2_of_i = false;  // walk_d2 is D at tau on segment i (the walk ended on it)
+  Vec2<S> w_foot{};  // R(theta) q at the foot
+  bool walk_d2_of_i = false;  // walk_d2 and w_foot are those of tau on segment i (the walk ended on it)
   for (Index walked = 0; walked < max_segments; ++walked) {
     const PathPoint<S> a = path.vertex(i), b = path.vertex(i + 1);
     int side = 0;
-    tau = offset_min_on_segment(a, b, angle_diff(b.theta, a.theta), q, P, side, walk_d2);
+    tau = solve(i, a, b, side, walk_d2, w_foot);
     if (side < 0 && i > 0 && last_dir <= 0) {
       --i;  // the minimum lies before this segment
       last_dir = -1;
@@ -188,45 +276,109 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
   {
     // The other local minima near this one.
     const PathPoint<S> a0 = path.vertex(i), b0 = path.vertex(i + 1);
-    S best = walk_d2_of_i ? walk_d2
-                          : (P - offset_eval(a0, b0, angle_diff(b0.theta, a0.theta), q, P, tau).off).squared_norm();
+    if (!walk_d2_of_i) {
+      // The walk ran out of segments: the last segment's minimiser.
+      w_foot = rotated_offset(offset_heading(a0, b0, angle_diff(b0.theta, a0.theta), tau), q);
+      walk_d2 = (P - offset_eval_with(a0, b0, angle_diff(b0.theta, a0.theta), w_foot, P, tau).off).squared_norm();
+    }
+    S best = walk_d2;
     const S qn = q.norm();
-    const S reach = pi<S>() * (std::sqrt(best) + qn) + S(1e-9);
+    S R = qn + std::sqrt(best);  // chord_beyond's bound for the current best [m]
+    const S reach = pi<S>() * R + S(1e-9);
+    // The rotated-offset bound: with w_ref = R(th_ref) q at the walk's
+    // foot, |P - P'(tau)| >= |(P - w_ref) - p(tau)| - |R(theta(tau)) q -
+    // w_ref|, and |R(a) q - R(b) q| = 2 |q| |sin((a - b) / 2)| <= |q|
+    // min(|a - b|, 2); theta(tau) - th_ref is linear in tau on a segment,
+    // so its largest |.| is at an end. A segment is skipped when that bound
+    // exceeds sqrt(best) by tol (the rounding of the coordinates and of
+    // the solver's D), so no skipped segment could have won.
+    const S th_ref = offset_heading(a0, b0, angle_diff(b0.theta, a0.theta), tau);
+    const Vec2<S> P_ref = P - w_foot;
+    const S tol = S(64) * std::numeric_limits<S>::epsilon() *
+                  (std::abs(P.x) + std::abs(P.y) + S(4) * qn + S(2) * std::sqrt(best) + S(1));
+    S bound = std::sqrt(best) + tol;  // a segment farther than this cannot win [m]
     const S s0 = a0.s + tau * (b0.s - a0.s);
     Index lo = i, hi = i;
     while (lo > 0 && path.vertex(lo).s > s0 - reach && i - lo < max_segments) --lo;
     while (hi + 1 < nseg && path.vertex(hi + 1).s < s0 + reach && hi - i < max_segments) ++hi;
+    // Per vertex, carried along the scan: its position, arc length and
+    // heading, |P_ref - v|^2 and |angle_diff(theta, th_ref)|.
+    const Index walk_i = i;
+    // Rounding of an arc-length difference against its chord [m].
+    const S tol_s = S(16) * std::numeric_limits<S>::epsilon() * (path.length() + S(1));
+    S ax, ay, as, ath, ea2, au;
+    {
+      const PathPoint<S> v = path.vertex(lo);
+      ax = v.x;
+      ay = v.y;
+      as = v.s;
+      ath = v.theta;
+      ea2 = sq(P_ref.x - ax) + sq(P_ref.y - ay);
+      au = std::abs(angle_diff(ath, th_ref));
+    }
     for (Index j = lo; j <= hi; ++j) {
-      if (j == i) continue;
-      const PathPoint<S> a = path.vertex(j), b = path.vertex(j + 1);
-      // Lower bound: |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
-      const Vec2<S> ab{b.x - a.x, b.y - a.y}, ap{P.x - a.x, P.y - a.y};
-      const S t = clamp(ap.dot(ab) / std::max(ab.squared_norm(), tiny<S>()), S(0), S(1));
-      if (chord_beyond(ap - ab * t, qn, best)) continue;
-      int side = 0;
-      const S dth = angle_diff(b.theta, a.theta);
-      S dj = S(0);
-      const S tj = offset_min_on_segment(a, b, dth, q, P, side, dj);
-      if (dj < best) {
-        best = dj;
-        i = j;
-        tau = tj;
-        // A minimum at a segment end is a vertex foot when the neighbour
-        // agrees (its own minimum is at the shared vertex).
-        at_vertex = side != 0 && ((side < 0 && j > 0) || (side > 0 && j + 1 < nseg));
+      const PathPoint<S> b = path.vertex(j + 1);
+      const S eb2 = sq(P_ref.x - b.x) + sq(P_ref.y - b.y);
+      const S bu = std::abs(angle_diff(b.theta, th_ref));
+      if (j != walk_i) {
+        const S du = angle_diff(b.theta, ath);
+        // With |du| < 1 the wrapped end differences bound the unwrapped
+        // ones wherever the slack is below its cap of 2.
+        const S slack = qn * (std::abs(du) < S(1) ? std::min(std::max(au, bu), S(2)) : S(2));
+        const S far = bound + slack;
+        // Every point of the chord is within |ab| / 2 <= (b.s - a.s) / 2 +
+        // tol_s of an end.
+        bool skip = prune && std::min(ea2, eb2) > sq(far + S(0.5) * (b.s - as) + tol_s);
+        if (!skip) {
+          const Vec2<S> ab{b.x - ax, b.y - ay};
+          const S inv_ab2 = S(1) / std::max(ab.squared_norm(), tiny<S>());
+          const Vec2<S> ar{P_ref.x - ax, P_ref.y - ay};
+          const S tr = clamp(ar.dot(ab) * inv_ab2, S(0), S(1));
+          skip = prune && (ar - ab * tr).squared_norm() > sq(far);
+          if (!skip && prune) {
+            // Lower bound: |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
+            const Vec2<S> ap{P.x - ax, P.y - ay};
+            const S t = clamp(ap.dot(ab) * inv_ab2, S(0), S(1));
+            skip = chord_beyond(ap - ab * t, qn, best, R);
+          }
+        }
+        if (!skip) {
+          int side = 0;
+          S dj = S(0);
+          Vec2<S> wj;
+          const S tj = solve(j, path.vertex(j), b, side, dj, wj);
+          if (dj < best) {
+            best = dj;
+            R = qn + std::sqrt(best);
+            bound = std::sqrt(best) + tol;
+            i = j;
+            tau = tj;
+            w_foot = wj;
+            // A minimum at a segment end is a vertex foot when the neighbour
+            // agrees (its own minimum is at the shared vertex).
+            at_vertex = side != 0 && ((side < 0 && j > 0) || (side > 0 && j + 1 < nseg));
+          }
+        }
       }
+      ax = b.x;
+      ay = b.y;
+      as = b.s;
+      ath = b.theta;
+      ea2 = eb2;
+      au = bu;
     }
   }
   const PathPoint<S> a = path.vertex(i), b = path.vertex(i + 1);
   const S dth = angle_diff(b.theta, a.theta);
-  OffsetEval<S> e = offset_eval(a, b, dth, q, P, tau);
+  OffsetEval<S> e = offset_eval_with(a, b, dth, w_foot, P, tau);
   if (at_vertex) {
     // At the vertex the offset path has a kink: its tangent is the mean of
     // the two one-sided unit tangents (the neighbour is i - 1 when the walk
-    // came back from it, i + 1 otherwise).
+    // came back from it, i + 1 otherwise). The vertex's R(theta) q is the
+    // foot's.
     const Index j = tau < S(0.5) ? i - 1 : i + 1;
     const PathPoint<S> c = path.vertex(j), d = path.vertex(j + 1);
-    const OffsetEval<S> n = offset_eval(c, d, angle_diff(d.theta, c.theta), q, P, tau < S(0.5) ? S(1) : S(0));
+    const OffsetEval<S> n = offset_eval_with(c, d, angle_diff(d.theta, c.theta), w_foot, P, tau < S(0.5) ? S(1) : S(0));
     const S la = e.der.norm(), ln = n.der.norm();
     if (la > tiny<S>() && ln > tiny<S>()) e.der = e.der * (S(1) / la) + n.der * (S(1) / ln);
   }
@@ -235,7 +387,7 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
   f.segment = i;
   f.point = e.off;
   f.tangent = e.der;
-  f.theta = wrap_angle(a.theta + tau * dth);
+  f.theta = wrap_angle(offset_heading(a, b, dth, tau));
   f.kappa = a.kappa + tau * (b.kappa - a.kappa);
   return f;
 }
