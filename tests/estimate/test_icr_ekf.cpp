@@ -3,6 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <type_traits>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "pathctl/sim/sim.hpp"
 #include "test_support.hpp"
@@ -123,4 +127,126 @@ TEST_CASE("IcrEkf wraps the heading innovation", "[ekf]") {
   REQUIRE(std::abs(angle_diff(st.x(2), before)) < 0.084);
   REQUIRE(angle_diff(st.x(2), before) > 0.001);  // towards the measurement, across the wrap
   REQUIRE(std::abs(st.x(2)) <= 3.1416);
+}
+
+TEMPLATE_TEST_CASE("IcrEkf's structured predict and update equal the dense EKF equations", "[ekf][property]", float, double) {
+  // predict() and update() use the structure of F ([[A, B], [0, I]]) and
+  // of H ([I 0]) instead of dense 6 x 6 products. Here against the dense
+  // equations written out: P = F P F^T + Q with F from the transition's
+  // jets, K = P H^T (H P H^T + R)^-1, Joseph form; random covariances
+  // (positive definite, correlated, over six orders of magnitude), states,
+  // treads and poses; agreement to a relative 1e-11 (double), 2e-4 (float)
+  // of |P|, and P symmetric exactly.
+  using S = TestType;
+  using Mat6 = typename IcrEkf<S>::Mat6;
+  using Vec6 = typename IcrEkf<S>::Vec6;
+  const S tol = std::is_same<S, float>::value ? S(2e-4) : S(1e-11);
+  Rng rng(5601);
+  const IcrEkf<S> ekf;
+  const auto& p = ekf.params();
+  for (int k = 0; k < pathctl_test::count(2000); ++k) {
+    typename IcrEkf<S>::State st;
+    st.x << rng.uniform<S>(S(-20), S(20)), rng.uniform<S>(S(-20), S(20)), rng.uniform<S>(S(-3), S(3)),
+        rng.uniform<S>(S(-0.8), S(-0.2)), rng.uniform<S>(S(0.2), S(0.8)), rng.uniform<S>(S(-0.5), S(0.5));
+    Mat6 L = Mat6::Zero();
+    const S scale = std::pow(S(10), S(rng.integer(-4, 1)));
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c <= r; ++c) L(r, c) = rng.uniform<S>(S(-1), S(1)) * scale;
+      L(r, r) = std::abs(L(r, r)) + S(0.05) * scale;
+    }
+    st.P = L * L.transpose();
+    st.P = ((st.P + st.P.transpose()) * S(0.5)).eval();
+    st.initialized = true;
+    const TreadSpeeds<S> tr{rng.uniform<S>(S(-2), S(2)), rng.uniform<S>(S(-2), S(2))};
+    const S dt = rng.uniform<S>(S(0.005), S(0.1));
+    // Dense prediction.
+    using J = detail::Jet<S, 6>;
+    std::array<J, 6> xs;
+    for (std::size_t i = 0; i < 6; ++i) xs[i] = J::variable(st.x(static_cast<Eigen::Index>(i)), i);
+    const auto next = IcrEkf<S>::transition(xs, tr, dt);
+    Mat6 F = Mat6::Identity();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 6; ++c) F(r, c) = next[static_cast<std::size_t>(r)].d[static_cast<std::size_t>(c)];
+    }
+    Vec6 q;
+    q << sq(p.q_xy), sq(p.q_xy), sq(p.q_theta), sq(p.q_icr), sq(p.q_icr), sq(p.q_icr);
+    Mat6 P_ref = F * st.P * F.transpose();
+    P_ref = ((P_ref + P_ref.transpose()) * S(0.5)).eval();
+    P_ref.diagonal() += q * (dt / S(0.02));
+    auto pst = st;
+    REQUIRE(ekf.predict(pst, tr, dt) == Status::ok);
+    INFO("case " << k << " scale " << scale);
+    REQUIRE((pst.P - P_ref).cwiseAbs().maxCoeff() <= tol * P_ref.cwiseAbs().maxCoeff());
+    REQUIRE(pst.P == pst.P.transpose());
+    // Dense update from the predicted state.
+    const Pose2<S> z{pst.x(0) + rng.uniform<S>(S(-0.1), S(0.1)), pst.x(1) + rng.uniform<S>(S(-0.1), S(0.1)),
+                     wrap_angle(pst.x(2) + rng.uniform<S>(S(-0.2), S(0.2)))};
+    Eigen::Matrix<S, 3, 6> H = Eigen::Matrix<S, 3, 6>::Zero();
+    H.template leftCols<3>().setIdentity();
+    Eigen::Matrix<S, 3, 3> R = Eigen::Matrix<S, 3, 3>::Zero();
+    R.diagonal() << sq(p.r_xy), sq(p.r_xy), sq(p.r_theta);
+    const Eigen::Matrix<S, 3, 3> Sm = H * pst.P * H.transpose() + R;
+    const Eigen::Matrix<S, 6, 3> K = pst.P * H.transpose() * Sm.inverse();
+    const Mat6 IKH = Mat6::Identity() - K * H;
+    Mat6 P_upd = IKH * pst.P * IKH.transpose() + K * R * K.transpose();
+    P_upd = ((P_upd + P_upd.transpose()) * S(0.5)).eval();
+    Eigen::Matrix<S, 3, 1> innov;
+    innov << z.x - pst.x(0), z.y - pst.x(1), angle_diff(z.theta, pst.x(2));
+    Vec6 x_upd = pst.x + K * innov;
+    auto ust = pst;
+    REQUIRE(ekf.update(ust, z) == Status::ok);
+    // The bounds of enforce_bounds hold for these states (track >= 0.4 m,
+    // |x_icr| <= 0.5 m + the correction) unless the correction is large.
+    if (x_upd(4) - x_upd(3) < p.min_track || std::abs(x_upd(5)) > p.max_abs_x_icr) continue;
+    REQUIRE((ust.P - P_upd).cwiseAbs().maxCoeff() <= tol * P_upd.cwiseAbs().maxCoeff());
+    for (int i = 0; i < 6; ++i) {
+      if (i == 2) {
+        REQUIRE(std::abs(angle_diff(ust.x(2), x_upd(2))) <= tol * S(10));
+      } else {
+        REQUIRE(std::abs(ust.x(i) - x_upd(i)) <= tol * S(10) * (S(1) + std::abs(x_upd(i))));
+      }
+    }
+    REQUIRE(ust.P == ust.P.transpose());
+  }
+}
+
+TEMPLATE_TEST_CASE("detail::spd_inverse3 inverts symmetric positive definite matrices and rejects the others", "[ekf][property]", float, double) {
+  // The written-out Cholesky inverse of the EKF's innovation covariance:
+  // A A^-1 = I to a relative tolerance times the condition number (up to
+  // 1e4 here), over scales from 1e-6 to 1e3; false for indefinite,
+  // singular and non-finite matrices.
+  using S = TestType;
+  using Mat3 = Eigen::Matrix<S, 3, 3>;
+  const S eps = std::numeric_limits<S>::epsilon();
+  Rng rng(5602);
+  for (int k = 0; k < pathctl_test::count(20000); ++k) {
+    // A = Q diag(l) Q^T with eigenvalues l in [1, 1e4] times a scale.
+    Mat3 G;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) G(r, c) = rng.uniform<S>(S(-1), S(1));
+    const Eigen::HouseholderQR<Mat3> qr(G);
+    const Mat3 Q = qr.householderQ();
+    const S scale = std::pow(S(10), S(rng.integer(-6, 3)));
+    Eigen::Matrix<S, 3, 1> l;
+    l << S(1), std::pow(S(10), rng.uniform<S>(S(0), S(4))), std::pow(S(10), rng.uniform<S>(S(0), S(4)));
+    Mat3 A = Q * l.asDiagonal() * Q.transpose() * scale;
+    A = ((A + A.transpose()) * S(0.5)).eval();
+    Mat3 inv;
+    REQUIRE(detail::spd_inverse3(A, inv));
+    REQUIRE(inv == inv.transpose());
+    const S cond = l.maxCoeff() / l.minCoeff();
+    INFO("case " << k << " scale " << scale << " cond " << cond);
+    REQUIRE((A * inv - Mat3::Identity()).cwiseAbs().maxCoeff() <= S(64) * eps * cond);
+    // Indefinite: one eigenvalue negative; singular: one zero.
+    Eigen::Matrix<S, 3, 1> bad = l;
+    bad(rng.integer(0, 2)) = rng.integer(0, 1) == 0 ? -rng.uniform<S>(S(0.1), S(1)) : S(0);
+    Mat3 B = Q * bad.asDiagonal() * Q.transpose() * scale;
+    B = ((B + B.transpose()) * S(0.5)).eval();
+    if (bad.minCoeff() < S(0)) REQUIRE_FALSE(detail::spd_inverse3(B, inv));
+    // Not finite in the lower triangle (the one read).
+    Mat3 C = A;
+    const int r = rng.integer(0, 2), c = rng.integer(0, r);
+    C(r, c) = rng.integer(0, 1) == 0 ? std::numeric_limits<S>::quiet_NaN() : std::numeric_limits<S>::infinity();
+    REQUIRE_FALSE(detail::spd_inverse3(C, inv));
+  }
 }

@@ -22,8 +22,6 @@
 #include <cmath>
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/contract.hpp"
@@ -36,6 +34,44 @@
 #include "pathctl/model/skid_steer.hpp"
 
 namespace pathctl {
+
+namespace detail {
+
+/// The inverse of a symmetric positive definite 3 x 3 matrix A (its lower
+/// triangle is read) from its Cholesky factor L (A = L L^T, A^-1 = L^-T
+/// L^-1), written out: a fraction of the cost of Eigen's general
+/// triangular solves at this size. False (and `inv` unspecified) when a
+/// pivot is not positive or not finite: A is not positive definite.
+template <class S>
+inline bool spd_inverse3(const Eigen::Matrix<S, 3, 3>& A, Eigen::Matrix<S, 3, 3>& inv) noexcept {
+  const S d0 = A(0, 0);
+  if (!(d0 > S(0)) || !is_finite(d0)) return false;
+  const S l00 = std::sqrt(d0);
+  const S l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const S d1 = A(1, 1) - l10 * l10;
+  if (!(d1 > S(0)) || !is_finite(d1)) return false;
+  const S l11 = std::sqrt(d1);
+  const S l21 = (A(2, 1) - l20 * l10) / l11;
+  const S d2 = A(2, 2) - l20 * l20 - l21 * l21;
+  if (!(d2 > S(0)) || !is_finite(d2)) return false;
+  const S l22 = std::sqrt(d2);
+  // M = L^-1 (lower triangular).
+  const S m00 = S(1) / l00, m11 = S(1) / l11, m22 = S(1) / l22;
+  const S m10 = -l10 * m00 * m11;
+  const S m21 = -l21 * m11 * m22;
+  const S m20 = -(l20 * m00 + l21 * m10) * m22;
+  // A^-1 = M^T M.
+  inv(0, 0) = m00 * m00 + m10 * m10 + m20 * m20;
+  inv(1, 1) = m11 * m11 + m21 * m21;
+  inv(2, 2) = m22 * m22;
+  inv(0, 1) = inv(1, 0) = m10 * m11 + m20 * m21;
+  inv(0, 2) = inv(2, 0) = m20 * m22;
+  inv(1, 2) = inv(2, 1) = m21 * m22;
+  return is_finite(inv(0, 0)) && is_finite(inv(0, 1)) && is_finite(inv(0, 2)) && is_finite(inv(1, 1)) &&
+         is_finite(inv(1, 2)) && is_finite(inv(2, 2));
+}
+
+}  // namespace detail
 
 /// Extended Kalman filter of pose and ICR parameters (thesis eq. 4.56): prediction from tread speeds, correction from the measured pose.
 template <class S>
@@ -131,23 +167,30 @@ class IcrEkf {
     std::array<J, 6> xs;
     for (std::size_t i = 0; i < 6; ++i) xs[i] = J::variable(st.x(static_cast<Eigen::Index>(i)), i);
     const std::array<J, 3> next = transition(xs, treads, dt);
-    Mat6 F = Mat6::Identity();
+    // F = [[A, B], [0, I]]: only the pose rows (Ft = F's top three rows)
+    // depend on the state. With Ft P = [M, N] (3 x 6),
+    //   F P F^T = [[Ft P Ft^T, N], [N^T, P22]],
+    // so only the pose rows and columns change: 162 products instead of
+    // the 432 of two dense 6 x 6 products.
+    Eigen::Matrix<S, 3, 6> Ft;
     for (int r = 0; r < 3; ++r) {
       st.x(r) = next[static_cast<std::size_t>(r)].v;
-      for (int c = 0; c < 6; ++c) F(r, c) = next[static_cast<std::size_t>(r)].d[static_cast<std::size_t>(c)];
+      for (int c = 0; c < 6; ++c) Ft(r, c) = next[static_cast<std::size_t>(r)].d[static_cast<std::size_t>(c)];
     }
     st.x(2) = wrap_angle(st.x(2));
     const S k = dt / S(0.02);
-    Vec6 q;
-    q << sq(p_.q_xy), sq(p_.q_xy), sq(p_.q_theta), sq(p_.q_icr), sq(p_.q_icr), sq(p_.q_icr);
     // Coefficient-based products (lazyProduct): what Eigen picks at run
     // time for these sizes anyway, without instantiating its blocked GEMM,
     // whose AVX-512 code draws -Wmaybe-uninitialized from GCC 12 at -O3
     // -march=native in every file that includes this header.
-    const Mat6 FP = F.lazyProduct(st.P);
-    st.P = FP.lazyProduct(F.transpose());
+    const Eigen::Matrix<S, 3, 6> FtP = Ft.lazyProduct(st.P);
+    const Mat3 top = FtP.lazyProduct(Ft.transpose());
+    st.P.template topRightCorner<3, 3>() = FtP.template rightCols<3>();
+    st.P.template bottomLeftCorner<3, 3>() = FtP.template rightCols<3>().transpose();
+    st.P.template topLeftCorner<3, 3>() = (top + top.transpose()) * S(0.5);
+    Vec6 q;
+    q << sq(p_.q_xy), sq(p_.q_xy), sq(p_.q_theta), sq(p_.q_icr), sq(p_.q_icr), sq(p_.q_icr);
     st.P.diagonal() += q * k;
-    symmetrize(st.P);
     return Status::ok;
   }
 
@@ -159,24 +202,24 @@ class IcrEkf {
     Mat3 R = Mat3::Zero();
     R.diagonal() << sq(p_.r_xy), sq(p_.r_xy), sq(p_.r_theta);
     const Mat3 Sm = st.P.template topLeftCorner<3, 3>() + R;
-    const Eigen::LDLT<Mat3> ldlt(Sm);
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return Status::numerical_error;
+    // S is symmetric positive definite for a valid filter (P positive
+    // semi-definite, R positive); its inverse from a Cholesky factor, whose
+    // failure is the singular case.
+    Mat3 Sinv;
+    if (!detail::spd_inverse3(Sm, Sinv)) return Status::numerical_error;
     // K = P H^T S^-1 with H = [I 0]: P H^T is the first three columns of P.
     const Eigen::Matrix<S, 6, 3> PHt = st.P.template leftCols<3>();
-    // S^-1 one column at a time (a matrix right-hand side would instantiate
-    // Eigen's blocked triangular solve, see predict()), then K = P H^T S^-1.
-    Mat3 Sinv;
-    for (int c = 0; c < 3; ++c) Sinv.col(c) = ldlt.solve(Vec3::Unit(c));
     const Eigen::Matrix<S, 6, 3> K = PHt.lazyProduct(Sinv);
     if (!K.allFinite()) return Status::numerical_error;
     st.x += K * innov;
     st.x(2) = wrap_angle(st.x(2));
-    // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
-    Mat6 IKH = Mat6::Identity();
-    IKH.template leftCols<3>() -= K;
-    const Mat6 IKHP = IKH.lazyProduct(st.P);
-    const Eigen::Matrix<S, 6, 3> KR = K.lazyProduct(R);
-    st.P = IKHP.lazyProduct(IKH.transpose()) + KR.lazyProduct(K.transpose());
+    // Joseph form, P = (I - K H) P (I - K H)^T + K R K^T, from H's
+    // structure: (I - K H) P = P - K P_top (P_top = H P, the first three
+    // rows), and X (I - K H)^T = X - X_left K^T (X_left = X H^T, the first
+    // three columns); R is diagonal. 324 products instead of 594.
+    const Mat6 IKHP = st.P - K.lazyProduct(st.P.template topRows<3>());
+    const Eigen::Matrix<S, 6, 3> KR = K * R.diagonal().asDiagonal();
+    st.P = IKHP - IKHP.template leftCols<3>().lazyProduct(K.transpose()) + KR.lazyProduct(K.transpose());
     symmetrize(st.P);
     enforce_bounds(st);
     return Status::ok;
@@ -196,7 +239,10 @@ class IcrEkf {
   }
 
  private:
-  static void symmetrize(Mat6& P) noexcept { P = (P + P.transpose()) * S(0.5); }
+  // Exactly symmetric: the sum is evaluated before P is written (assigned
+  // lazily, P(j, i) would be read after P(i, j) had been overwritten, and
+  // the result was only nearly symmetric).
+  static void symmetrize(Mat6& P) noexcept { P = ((P + P.transpose()) * S(0.5)).eval(); }
 
   void enforce_bounds(State& st) const noexcept {
     S& yr = st.x(3);
