@@ -215,7 +215,8 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solvi
   }
   int moved = 0, checked = 0;
   for (int k = 0; k < pathctl_test::count(20000); ++k) {
-    const Polyline<S>& path = paths[static_cast<std::size_t>(k) % paths.size()];
+    const std::size_t which = static_cast<std::size_t>(k) % paths.size();
+    const Polyline<S>& path = paths[which];
     const S s = rng.uniform<S>(S(0), path.length());
     const PathPoint<S> on = path.at(s);
     // A third of the points near the centre of curvature (inside a curve,
@@ -229,7 +230,7 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solvi
     const S s_start = clamp(s + rng.uniform<S>(S(-0.3), S(0.3)), S(0), path.length());
     const auto f = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096));
     const auto g = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096), false);
-    INFO("case " << k << " path " << k % paths.size() << " s " << s << " lat " << lat << " q " << q.x << " " << q.y);
+    INFO("case " << k << " path " << which << " s " << s << " lat " << lat << " q " << q.x << " " << q.y);
     REQUIRE(f.segment == g.segment);
     REQUIRE(f.s == g.s);
     REQUIRE(f.point.x == g.point.x);
