@@ -302,7 +302,8 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
     while (lo > 0 && path.vertex(lo).s > s0 - reach && i - lo < max_segments) --lo;
     while (hi + 1 < nseg && path.vertex(hi + 1).s < s0 + reach && hi - i < max_segments) ++hi;
     // Per vertex, carried along the scan: its position, arc length and
-    // heading, |P_ref - v|^2 and |angle_diff(theta, th_ref)|.
+    // heading, |P_ref - v|^2 and |angle_diff(theta, th_ref)| (-1 until
+    // needed).
     const Index walk_i = i;
     // Rounding of an arc-length difference against its chord [m].
     const S tol_s = S(16) * std::numeric_limits<S>::epsilon() * (path.length() + S(1));
@@ -314,13 +315,21 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
       as = v.s;
       ath = v.theta;
       ea2 = sq(P_ref.x - ax) + sq(P_ref.y - ay);
-      au = std::abs(angle_diff(ath, th_ref));
+      au = S(-1);  // not yet computed
     }
+    // The slack's cap: a segment farther than this from P_ref is skipped
+    // without its headings [m].
+    const S cap = S(2) * qn;
     for (Index j = lo; j <= hi; ++j) {
       const PathPoint<S> b = path.vertex(j + 1);
       const S eb2 = sq(P_ref.x - b.x) + sq(P_ref.y - b.y);
-      const S bu = std::abs(angle_diff(b.theta, th_ref));
-      if (j != walk_i) {
+      const S half = S(0.5) * (b.s - as) + tol_s;
+      const bool far_anyway = prune && std::min(ea2, eb2) > sq(bound + cap + half);
+      // |angle_diff(theta, th_ref)| at b, and at a when the last segment
+      // did not compute it.
+      const S bu = far_anyway ? S(-1) : std::abs(angle_diff(b.theta, th_ref));
+      if (!far_anyway && au < S(0)) au = std::abs(angle_diff(ath, th_ref));
+      if (j != walk_i && !far_anyway) {
         const S du = angle_diff(b.theta, ath);
         // With |du| < 1 the wrapped end differences bound the unwrapped
         // ones wherever the slack is below its cap of 2.
@@ -328,7 +337,7 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
         const S far = bound + slack;
         // Every point of the chord is within |ab| / 2 <= (b.s - a.s) / 2 +
         // tol_s of an end.
-        bool skip = prune && std::min(ea2, eb2) > sq(far + S(0.5) * (b.s - as) + tol_s);
+        bool skip = prune && std::min(ea2, eb2) > sq(far + half);
         if (!skip) {
           const Vec2<S> ab{b.x - ax, b.y - ay};
           const S inv_ab2 = S(1) / std::max(ab.squared_norm(), tiny<S>());
@@ -503,7 +512,8 @@ class Pbr {
     const Vec2<S> tan = foot.tangent;
     const S th_t = tan.squared_norm() > tiny<S>() ? std::atan2(tan.y, tan.x) : foot.theta;
     const Vec2<S> r = P - foot.point;
-    const Vec2<S> tn = tan.norm() > tiny<S>() ? tan * (S(1) / tan.norm()) : Vec2<S>{std::cos(foot.theta), std::sin(foot.theta)};
+    const S tan_len = tan.norm();
+    const Vec2<S> tn = tan_len > tiny<S>() ? tan * (S(1) / tan_len) : Vec2<S>{std::cos(foot.theta), std::sin(foot.theta)};
     const S d = tn.cross(r);  // signed, positive left
     const S th_e = angle_diff(drive.theta, th_t);
 
