@@ -204,8 +204,7 @@ class VertexOffsets {
   /// R(v.theta) q for vertex k (v = path.vertex(k)) [m].
   const Vec2<S>& at(Index k, const PathPoint<S>& v, const Vec2<S>& q) noexcept {
     const std::size_t slot = static_cast<std::size_t>(k) % kSlots;
-    if (!filled_[slot] || key_[slot] != k) {
-      filled_[slot] = true;
+    if (key_[slot] != k) {
       key_[slot] = k;
       w_[slot] = rotated_offset(v.theta, q);
     }
@@ -214,8 +213,8 @@ class VertexOffsets {
 
  private:
   static constexpr std::size_t kSlots = 8;
-  Index key_[kSlots]{};
-  bool filled_[kSlots]{};
+  static constexpr Index kEmpty = std::numeric_limits<Index>::max();  // no vertex has this index
+  Index key_[kSlots]{kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty};
   Vec2<S> w_[kSlots]{};
 };
 
@@ -276,14 +275,17 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
   {
     // The other local minima near this one.
     const PathPoint<S> a0 = path.vertex(i), b0 = path.vertex(i + 1);
+    const S dth0 = angle_diff(b0.theta, a0.theta);
+    const S th_ref = offset_heading(a0, b0, dth0, tau);  // the walk's foot heading [rad]
     if (!walk_d2_of_i) {
       // The walk ran out of segments: the last segment's minimiser.
-      w_foot = rotated_offset(offset_heading(a0, b0, angle_diff(b0.theta, a0.theta), tau), q);
-      walk_d2 = (P - offset_eval_with(a0, b0, angle_diff(b0.theta, a0.theta), w_foot, P, tau).off).squared_norm();
+      w_foot = rotated_offset(th_ref, q);
+      walk_d2 = (P - offset_eval_with(a0, b0, dth0, w_foot, P, tau).off).squared_norm();
     }
     S best = walk_d2;
+    S d_best = std::sqrt(best);
     const S qn = q.norm();
-    S R = qn + std::sqrt(best);  // chord_beyond's bound for the current best [m]
+    S R = qn + d_best;  // chord_beyond's bound for the current best [m]
     const S reach = pi<S>() * R + S(1e-9);
     // The rotated-offset bound: with w_ref = R(th_ref) q at the walk's
     // foot, |P - P'(tau)| >= |(P - w_ref) - p(tau)| - |R(theta(tau)) q -
@@ -292,11 +294,10 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
     // so its largest |.| is at an end. A segment is skipped when that bound
     // exceeds sqrt(best) by tol (the rounding of the coordinates and of
     // the solver's D), so no skipped segment could have won.
-    const S th_ref = offset_heading(a0, b0, angle_diff(b0.theta, a0.theta), tau);
     const Vec2<S> P_ref = P - w_foot;
     const S tol = S(64) * std::numeric_limits<S>::epsilon() *
-                  (std::abs(P.x) + std::abs(P.y) + S(4) * qn + S(2) * std::sqrt(best) + S(1));
-    S bound = std::sqrt(best) + tol;  // a segment farther than this cannot win [m]
+                  (std::abs(P.x) + std::abs(P.y) + S(4) * qn + S(2) * d_best + S(1));
+    S bound = d_best + tol;  // a segment farther than this cannot win [m]
     const S s0 = a0.s + tau * (b0.s - a0.s);
     Index lo = i, hi = i;
     while (lo > 0 && path.vertex(lo).s > s0 - reach && i - lo < max_segments) --lo;
@@ -335,20 +336,24 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
         // ones wherever the slack is below its cap of 2.
         const S slack = qn * (std::abs(du) < S(1) ? std::min(std::max(au, bu), S(2)) : S(2));
         const S far = bound + slack;
-        // Every point of the chord is within |ab| / 2 <= (b.s - a.s) / 2 +
-        // tol_s of an end.
-        bool skip = prune && std::min(ea2, eb2) > sq(far + half);
-        if (!skip) {
-          const Vec2<S> ab{b.x - ax, b.y - ay};
-          const S inv_ab2 = S(1) / std::max(ab.squared_norm(), tiny<S>());
-          const Vec2<S> ar{P_ref.x - ax, P_ref.y - ay};
-          const S tr = clamp(ar.dot(ab) * inv_ab2, S(0), S(1));
-          skip = prune && (ar - ab * tr).squared_norm() > sq(far);
-          if (!skip && prune) {
-            // Lower bound: |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
-            const Vec2<S> ap{P.x - ax, P.y - ay};
-            const S t = clamp(ap.dot(ab) * inv_ab2, S(0), S(1));
-            skip = chord_beyond(ap - ab * t, qn, best, R);
+        bool skip = false;
+        if (prune) {
+          // Every point of the chord is within |ab| / 2 <= (b.s - a.s) / 2 +
+          // tol_s of an end.
+          skip = std::min(ea2, eb2) > sq(far + half);
+          if (!skip) {
+            const Vec2<S> ab{b.x - ax, b.y - ay};
+            const S inv_ab2 = S(1) / std::max(ab.squared_norm(), tiny<S>());
+            const Vec2<S> ar{P_ref.x - ax, P_ref.y - ay};
+            const S tr = clamp(ar.dot(ab) * inv_ab2, S(0), S(1));
+            // Then from the chord itself.
+            skip = (ar - ab * tr).squared_norm() > sq(far);
+            if (!skip) {
+              // Last, |P - P'| >= |P - p| - |q| >= dist(P, chord) - |q|.
+              const Vec2<S> ap{P.x - ax, P.y - ay};
+              const S t = clamp(ap.dot(ab) * inv_ab2, S(0), S(1));
+              skip = chord_beyond(ap - ab * t, qn, best, R);
+            }
           }
         }
         if (!skip) {
@@ -358,8 +363,9 @@ inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<
           const S tj = solve(j, path.vertex(j), b, side, dj, wj);
           if (dj < best) {
             best = dj;
-            R = qn + std::sqrt(best);
-            bound = std::sqrt(best) + tol;
+            d_best = std::sqrt(best);
+            R = qn + d_best;
+            bound = d_best + tol;
             i = j;
             tau = tj;
             w_foot = wj;
