@@ -2,8 +2,10 @@
 // Tests for control/pure_pursuit.hpp and the controller contract.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "test_support.hpp"
@@ -224,6 +226,59 @@ TEMPLATE_TEST_CASE("Pure pursuit commands are finite at exotic poses", "[control
     REQUIRE(std::isfinite(out.command.right));
     REQUIRE((is_operational(out.status) || out.status == Status::goal_reached));
   }
+}
+
+// Eq. 6.18 from the look-ahead point's bearing alpha = atan2(b_y, b_x):
+// kappa = 2 sin(alpha) / max(|b|, l_min / 2), a point behind the robot
+// steered to as if abeam (sin alpha = +-1). The look-ahead is fixed (gain 0,
+// l_min = l_max = 2 m) so that the point is known; poses near the end put
+// it at the path's end less than l_min / 2 away, poses facing away behind.
+TEMPLATE_TEST_CASE("Pure pursuit steers on eq. 6.18's circle: ahead, behind and near the end", "[control]", float,
+                   double) {
+  using S = TestType;
+  const auto path = shapes::lemniscate<S>(S(22.15), 1).value();
+  const Unicycle<S> m = presets::lab<Unicycle<S>>();
+  typename PurePursuit<Unicycle<S>>::Params p;
+  p.lookahead_gain = S(0);
+  p.lookahead_min = S(2);
+  p.lookahead_max = S(2);
+  const PurePursuit<Unicycle<S>> pp(m, p);
+  REQUIRE(pp.valid());
+  const S tol = std::is_same<S, float>::value ? S(1e-4) : S(1e-12);
+  Rng rng(618);
+  int ahead = 0, behind = 0, near_end = 0;
+  for (int i = 0; i < pathctl_test::count(3000); ++i) {
+    const S s0 = i % 4 == 0 ? path.length() - rng.uniform<S>(S(0.3), S(0.95)) : rng.uniform<S>(S(0), path.length());
+    const PathPoint<S> q = path.at(s0);
+    const S off = rng.uniform<S>(S(-0.2), S(0.2));
+    Observation<S> o;
+    o.dt = S(0.02);
+    o.pose = {q.x - std::sin(q.theta) * off, q.y + std::cos(q.theta) * off,
+              wrap_angle(q.theta + rng.uniform<S>(S(-3.1), S(3.1)))};
+    typename PurePursuit<Unicycle<S>>::State st;
+    const auto out = pp(o, path, st);
+    if (out.status != Status::ok || !(out.diag.v > S(0))) continue;
+    ProjectionHint<S> h;
+    const S s = path.project(o.pose.position(), h).s;
+    const PathPoint<S> t = path.at(std::min(s + S(2), path.length()));
+    const S c = std::cos(o.pose.theta), sn = std::sin(o.pose.theta);
+    const S dx = t.x - o.pose.x, dy = t.y - o.pose.y;
+    const S bx = c * dx + sn * dy, by = -sn * dx + c * dy;
+    const S alpha = std::atan2(by, bx);
+    const S r = std::sqrt(bx * bx + by * by);
+    const S sin_a = std::abs(alpha) > pi<S>() / S(2) ? (by < S(0) ? S(-1) : S(1)) : std::sin(alpha);
+    const S expected = S(2) * sin_a / std::max(r, S(1));
+    const S kappa = out.diag.omega / out.diag.v;
+    INFO("case " << i << " b = (" << bx << ", " << by << ") kappa " << kappa << " expected " << expected);
+    REQUIRE(std::abs(kappa - expected) <= tol * (S(1) + std::abs(expected)));
+    if (bx < S(0)) ++behind;
+    else if (r < S(1)) ++near_end;
+    else ++ahead;
+  }
+  INFO("ahead " << ahead << " behind " << behind << " near the end " << near_end);
+  REQUIRE(ahead > pathctl_test::count(3000) / 4);
+  REQUIRE(behind > pathctl_test::count(3000) / 10);
+  REQUIRE(near_end > pathctl_test::count(3000) / 40);
 }
 
 namespace {

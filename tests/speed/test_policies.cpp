@@ -4,6 +4,7 @@
 // WithSpeedPolicy wrapper.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -140,4 +141,70 @@ TEMPLATE_TEST_CASE("WithSpeedPolicy scales every model's command and keeps its c
   const auto r = broken(Observation<S>{}, path, st2);
   REQUIRE(r.status == Status::invalid_params);
   REQUIRE(r.command.v == S(0));
+}
+
+// GoalApproach::limit returns v_max without its sqrt when 2 a (r - tol) >=
+// v_max^2, and Cruise caps a first speed by the curve limit without a second
+// goal limit (pure pursuit): both must give the formulas' values bit for bit,
+// at random magnitudes (v_max down to where v_max^2 is subnormal) and at the
+// shortcut's threshold and its neighbours.
+TEMPLATE_TEST_CASE("Goal limit and cruise: the shortcuts give the formulas' speeds bit for bit", "[speed][policy]",
+                   float, double) {
+  using S = TestType;
+  Rng rng(1218);
+  auto formula = [](const GoalApproach<S>& g, S remaining, S v_max) {
+    if (!(remaining > g.tolerance) || !(v_max > S(0))) return S(0);
+    return clamp(std::sqrt(S(2) * g.max_decel * (remaining - g.tolerance)), std::min(g.min_speed, v_max), v_max);
+  };
+  // Exponents of v_max down to below the square root of the smallest normal.
+  const int lowest = std::numeric_limits<S>::min_exponent / 2 - 8;
+  int shortcut = 0, sqrt_taken = 0;
+  for (int i = 0; i < 20000; ++i) {
+    GoalApproach<S> g;
+    g.max_decel = std::exp2(rng.uniform<S>(S(-6), S(4)));
+    g.min_speed = i % 5 == 0 ? S(0) : std::exp2(rng.uniform<S>(S(-12), S(1)));
+    g.tolerance = std::exp2(rng.uniform<S>(S(-10), S(0)));
+    const S v_max = i % 7 == 0 ? std::ldexp(rng.uniform<S>(S(1), S(2)), rng.integer(lowest, -20))
+                               : std::exp2(rng.uniform<S>(S(-4), S(3)));
+    // Around the threshold remaining = tol + v_max^2 / (2 a), or anywhere.
+    S remaining = i % 2 == 0 ? g.tolerance + v_max * v_max / (S(2) * g.max_decel)
+                             : g.tolerance + std::exp2(rng.uniform<S>(S(-20), S(8)));
+    for (int k = rng.integer(-3, 3); k != 0; k += k > 0 ? -1 : 1) {
+      remaining = std::nextafter(remaining, k > 0 ? std::numeric_limits<S>::infinity() : S(0));
+    }
+    if (i % 13 == 0) {
+      // v_max^2 subnormal and 2 a (r - tol) at it: sqrt(fl(v_max^2)) may be
+      // below v_max there, so the shortcut must not be taken.
+      const int e = rng.integer(std::numeric_limits<S>::min_exponent - std::numeric_limits<S>::digits,
+                                std::numeric_limits<S>::min_exponent - 2);
+      const S v = std::ldexp(rng.uniform<S>(S(1), S(2)), e / 2);
+      const S d = g.tolerance * S(0x1p-20);
+      g.min_speed = S(0);
+      g.max_decel = v * v / (S(2) * d);
+      if (!(g.max_decel > S(0))) continue;
+      remaining = g.tolerance + d;
+      const S want = formula(g, remaining, v);
+      INFO("subnormal case " << i << " v_max " << v << " a " << g.max_decel);
+      REQUIRE(g.limit(remaining, v) == want);
+      continue;
+    }
+    const S want = formula(g, remaining, v_max);
+    const S got = g.limit(remaining, v_max);
+    INFO("case " << i << " v_max " << v_max << " remaining " << remaining << " a " << g.max_decel << " tol "
+                 << g.tolerance);
+    REQUIRE(got == want);
+    const S x = S(2) * g.max_decel * (remaining - g.tolerance);
+    (x >= v_max * v_max ? shortcut : sqrt_taken) += 1;
+
+    Cruise<S> c;
+    c.goal = g;
+    c.speed = std::exp2(rng.uniform<S>(S(-3), S(3)));
+    c.max_lateral_accel = i % 3 == 0 ? S(0) : std::exp2(rng.uniform<S>(S(-3), S(3)));
+    const S kappa = i % 11 == 0 ? S(0) : rng.uniform<S>(S(-5), S(5));
+    const S first = c(v_max, remaining, S(0));
+    REQUIRE(c.curve_limit(first, kappa) == c(v_max, remaining, kappa));
+    REQUIRE(std::min(first, c(v_max, remaining, kappa)) == c(v_max, remaining, kappa));
+  }
+  REQUIRE(shortcut > 2000);
+  REQUIRE(sqrt_taken > 2000);
 }

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/core/angles.hpp"
@@ -127,17 +128,27 @@ class PurePursuit {
     // Bearing of the look-ahead point from the (flipped when reversing) robot.
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const Vec2<S> b = to_body(drive, target.position());
-    // Distance guarded below by l_min / 2 so the curvature stays bounded when
-    // the point is the path end and the robot is almost there.
-    const S b_norm = b.norm();
-    const S l_ah = std::max(b_norm, p_.lookahead_min / S(2));
-    // A look-ahead point behind the robot (|alpha| > 90 degrees, a robot
-    // facing against the path) is steered to as if it were abeam: the
-    // tightest look-ahead circle towards it. Eq. 6.18 as written gives
-    // kappa -> 0 as alpha -> 180 degrees and the robot drives away from it.
-    const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
-    const S kappa = S(2) * sin_alpha / l_ah;  // eq. 6.18: r = l_ah / (2 sin alpha)
-    v = std::min(v, p_.cruise(model_.max_speed(), to_stop, kappa));
+    // eq. 6.18: r = l_ah / (2 sin alpha), so kappa = 2 sin(alpha) / l_ah. For
+    // a point ahead (b.x >= 0) at least l_min / 2 away that is 2 b.y / |b|^2:
+    // no square root (sin alpha = b.y / |b|, l_ah = |b|).
+    const S half_min = p_.lookahead_min / S(2);
+    const S b2 = b.x * b.x + b.y * b.y;
+    S kappa;
+    if (b.x >= S(0) && b2 >= half_min * half_min && b2 <= std::numeric_limits<S>::max()) {
+      kappa = S(2) * b.y / b2;
+    } else {
+      // Distance guarded below by l_min / 2 so the curvature stays bounded
+      // when the point is the path end and the robot is almost there.
+      const S b_norm = b.norm();
+      const S l_ah = std::max(b_norm, half_min);
+      // A look-ahead point behind the robot (|alpha| > 90 degrees, a robot
+      // facing against the path) is steered to as if it were abeam: the
+      // tightest look-ahead circle towards it. Eq. 6.18 as written gives
+      // kappa -> 0 as alpha -> 180 degrees and the robot drives away from it.
+      const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
+      kappa = S(2) * sin_alpha / l_ah;
+    }
+    v = p_.cruise.curve_limit(v, kappa);
     // Reverse: the real robot moves with -v; its curvature is -kappa.
     const S sgn = direction_sign<S>(dir);
     out.command = model_.from_curvature(sgn * v, sgn * kappa, x);

@@ -35,7 +35,14 @@ struct Cruise {
   /// and the curvature [1/m] the robot is driving.
   S operator()(S v_limit, S remaining, S kappa) const noexcept {
     const S v_max = std::min(speed, v_limit);
-    S v = std::min(v_max, goal.limit(remaining, v_max));
+    return curve_limit(std::min(v_max, goal.limit(remaining, v_max)), kappa);
+  }
+  /// `v` [m/s] capped by the lateral-acceleration limit sqrt(a / |kappa|)
+  /// for the curvature kappa [1/m] (unchanged when max_lateral_accel is 0):
+  /// operator()(l, r, kappa) == curve_limit(operator()(l, r, 0), kappa) bit
+  /// for bit, so a law that knows its curvature only after a first speed
+  /// (pure pursuit's look-ahead) caps that speed without a second goal limit.
+  S curve_limit(S v, S kappa) const noexcept {
     if (max_lateral_accel > S(0) && std::abs(kappa) > tiny<S>()) {
       v = std::min(v, std::sqrt(max_lateral_accel / std::abs(kappa)));
     }
