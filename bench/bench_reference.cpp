@@ -98,19 +98,50 @@ void point_at(const RefPath<S>& P, std::size_t& j, S s, S& x, S& y) {
   y = P.y[j] + t * (P.y[j + 1] - P.y[j]);
 }
 
+// What the reference gets of pathctl, to show what each part costs (the
+// rows "reference + ..." of docs/benchmarks.md): nothing; pathctl's
+// certified projection (Polyline::project_point: the window's nearest
+// point, proven, with re-acquisition) instead of its nearest-segment search;
+// or the contract's checks around its own step (detail::precheck of the
+// observation, detail::goal_status, detail::finalize: saturation and the
+// finiteness of command and diagnostics).
+enum class Part { none, projection, checks };
+
 // Hand-written pure pursuit (eqs. 6.18-6.19): look-ahead k_l |v| in
 // [l_min, l_max], curvature 2 y_b / l^2, the model's from_curvature.
-template <class Model>
+template <class Model, Part part = Part::none>
 struct RefPurePursuit {
   using S = typename Model::Scalar;
   const RefPath<S>& P;
   Model m;
+  const Polyline<S>* path{nullptr};  // for Part::projection and Part::checks
   S v{1}, k_l{S(0.8)}, l_min{S(0.4)}, l_max{6};
   std::size_t idx{0}, target{0};
   S e{0};
+  ProjectionHint<S> hint{};
+  GoalApproach<S> goal{};
 
   typename Model::Command step(const Pose2<S>& pose, S speed) {
-    const S s = nearest(P, idx, pose.x, pose.y, e);
+    const typename Model::State x = m.make_state(pose);
+    Observation<S> o;
+    if constexpr (part == Part::checks) {
+      o.dt = S(0.02);
+      o.pose = pose;
+      o.twist.vx = speed;
+      if (detail::precheck(true, o, *path, m) != Status::ok) return m.stop(x);
+    }
+    S s = 0;
+    if constexpr (part == Part::projection) {
+      const Projection<S> pr = path->project_point(pose.position(), hint);
+      s = pr.s;
+      idx = pr.segment;
+      e = pr.distance;
+    } else {
+      s = nearest(P, idx, pose.x, pose.y, e);
+    }
+    if constexpr (part == Part::checks) {
+      if (detail::goal_status(m, goal, std::max(P.length() - s, S(0)), *path, o) != Status::ok) return m.stop(x);
+    }
     const S l = std::clamp(k_l * std::abs(speed), l_min, l_max);
     if (target < idx) target = idx;
     S tx = 0, ty = 0;
@@ -119,12 +150,27 @@ struct RefPurePursuit {
     const S dx = tx - pose.x, dy = ty - pose.y;
     const S bx = c * dx + sn * dy, by = -sn * dx + c * dy;
     const S kappa = S(2) * by / std::max(bx * bx + by * by, l_min * l_min / S(4));
-    return m.from_curvature(v, kappa, m.make_state(pose));
+    if constexpr (part == Part::checks) {
+      Output<typename Model::Command, S> out;
+      out.command = m.from_curvature(v, kappa, x);
+      out.diag.v = v;
+      out.diag.omega = v * kappa;
+      detail::finalize(m, x, out);
+      return out.command;
+    } else {
+      return m.from_curvature(v, kappa, x);
+    }
   }
+  // Squared distances: a hypot here cost the reference ~17 ns a step
+  // (measured 2026-12-24), more than its whole nearest-segment search.
   bool at_end(const Pose2<S>& pose) const {
-    return P.s[idx] > P.length() - S(0.3) || std::hypot(pose.x - P.x.back(), pose.y - P.y.back()) < S(0.05);
+    const S ex = pose.x - P.x.back(), ey = pose.y - P.y.back();
+    return P.s[idx] > P.length() - S(0.3) || ex * ex + ey * ey < S(0.05 * 0.05);
   }
-  void restart() { idx = target = 0; }
+  void restart() {
+    idx = target = 0;
+    hint = {};
+  }
 };
 
 // Hand-written Stanley (eq. 6.21) on an Ackermann robot: the front axle's
@@ -246,6 +292,26 @@ static void BM_RefPurePursuit(benchmark::State& state) {
   drive_reference(state, m, pp, "mean_e_mm");
 }
 
+// The reference pure pursuit with pathctl's certified projection, or with
+// the contract's checks (Part).
+template <class Model, Part part>
+static void ref_pure_pursuit_with(benchmark::State& state) {
+  using S = typename Model::Scalar;
+  static const Polyline<S> path = lemniscate_path<S>();
+  static const RefPath<S> P(path);
+  const Model m = presets::lab<Model>();
+  RefPurePursuit<Model, part> pp{P, m, &path};
+  drive_reference(state, m, pp, "mean_e_mm");
+}
+template <class Model>
+static void BM_RefPurePursuitWithProjection(benchmark::State& state) {
+  ref_pure_pursuit_with<Model, Part::projection>(state);
+}
+template <class Model>
+static void BM_RefPurePursuitWithChecks(benchmark::State& state) {
+  ref_pure_pursuit_with<Model, Part::checks>(state);
+}
+
 // pathctl::PurePursuit on the same loop, its diagnostics on (the default)
 // or off (Params::diagnostics: no Frenet errors, the same commands; its
 // counter "quiet_e" is 0 by design).
@@ -298,9 +364,13 @@ static void BM_PathctlStanleyQuiet(benchmark::State& state) {
 }
 
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuitWithProjection, Unicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuitWithChecks, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuitWithProjection, Bicycle<double>);
+BENCHMARK_TEMPLATE(BM_RefPurePursuitWithChecks, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<float>);
