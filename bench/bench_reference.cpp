@@ -175,35 +175,71 @@ struct RefPurePursuit {
 
 // Hand-written Stanley (eq. 6.21) on an Ackermann robot: the front axle's
 // nearest point, heading error plus atan(k e / (k_soft + v)).
-template <class S>
+template <class S, Part part = Part::none>
 struct RefStanley {
   const RefPath<S>& P;
   Bicycle<S> m;
+  const Polyline<S>* path{nullptr};  // for Part::projection and Part::checks
   S v{1}, k{2}, k_soft{S(0.5)};
   std::size_t idx{0};
   S e{0};
+  ProjectionHint<S> hint{};
+  GoalApproach<S> goal{};
 
   SteerCommand<S> step(const Pose2<S>& pose, S speed) {
+    Observation<S> o;
+    if constexpr (part == Part::checks) {
+      o.dt = S(0.02);
+      o.pose = pose;
+      o.twist.vx = speed;
+      if (detail::precheck(true, o, *path, m) != Status::ok) return m.stop(m.make_state(pose));
+    }
     const S c = std::cos(pose.theta), sn = std::sin(pose.theta);
     const S L = m.params().wheelbase;
     const S fx = pose.x + L * c, fy = pose.y + L * sn;
-    S ef = 0;
-    nearest(P, idx, fx, fy, ef);
-    const std::size_t i = idx;
-    const S dx = P.x[i + 1] - P.x[i], dy = P.y[i + 1] - P.y[i];
-    // Heading error from the segment direction (cos/sin of the path heading
-    // from dx, dy: no second trigonometric call for the difference).
-    const S inv = S(1) / std::sqrt(dx * dx + dy * dy);
-    const S pc = dx * inv, ps = dy * inv;
-    const S heading_err = std::atan2(ps * c - pc * sn, pc * c + ps * sn);
+    S ef = 0, heading_err = 0;
+    if constexpr (part == Part::projection) {
+      // pathctl's projection with its Frenet errors: the lateral error and
+      // the path heading at the foot (interpolated between the vertices).
+      const Projection<S> pr = path->project({fx, fy}, hint);
+      idx = pr.segment;
+      ef = pr.lateral;
+      heading_err = angle_diff(pr.theta, pose.theta);
+    } else {
+      const S sf = nearest(P, idx, fx, fy, ef);
+      if constexpr (part == Part::checks) {
+        if (detail::goal_status(m, goal, std::max(P.length() - sf, S(0)), *path, o) != Status::ok) {
+          return m.stop(m.make_state(pose));
+        }
+      }
+      const std::size_t i = idx;
+      const S dx = P.x[i + 1] - P.x[i], dy = P.y[i + 1] - P.y[i];
+      // Heading error from the segment direction (cos/sin of the path heading
+      // from dx, dy: no second trigonometric call for the difference).
+      const S inv = S(1) / std::sqrt(dx * dx + dy * dy);
+      const S pc = dx * inv, ps = dy * inv;
+      heading_err = std::atan2(ps * c - pc * sn, pc * c + ps * sn);
+    }
     // e > 0: the axle is left of the path, steer right.
     const S steer = heading_err - std::atan(k * ef / (k_soft + std::abs(speed)));
     const S lim = m.limits().max_steer;
     e = ef;
-    return {v, std::clamp(steer, -lim, lim)};
+    if constexpr (part == Part::checks) {
+      const auto x = m.make_state(pose);
+      Output<SteerCommand<S>, S> out;
+      out.command = {v, steer};
+      out.diag.v = v;
+      detail::finalize(m, x, out);
+      return out.command;
+    } else {
+      return {v, std::clamp(steer, -lim, lim)};
+    }
   }
   bool at_end(const Pose2<S>&) const { return P.s[idx] > P.length() - S(0.5); }
-  void restart() { idx = 0; }
+  void restart() {
+    idx = 0;
+    hint = {};
+  }
 };
 
 template <class Model>
@@ -344,6 +380,25 @@ static void BM_RefStanley(benchmark::State& state) {
   drive_reference(state, m, law, "front_axle_e_mm");
 }
 
+// The reference Stanley with pathctl's projection (of its front axle, the
+// one point it projects), or with the contract's checks (Part).
+template <class S, Part part>
+static void ref_stanley_with(benchmark::State& state) {
+  static const Polyline<S> path = lemniscate_path<S>();
+  static const RefPath<S> P(path);
+  const Bicycle<S> m = presets::lab<Bicycle<S>>();
+  RefStanley<S, part> law{P, m, &path};
+  drive_reference(state, m, law, "front_axle_e_mm");
+}
+template <class S>
+static void BM_RefStanleyWithProjection(benchmark::State& state) {
+  ref_stanley_with<S, Part::projection>(state);
+}
+template <class S>
+static void BM_RefStanleyWithChecks(benchmark::State& state) {
+  ref_stanley_with<S, Part::checks>(state);
+}
+
 // pathctl::Stanley on the same loop, diagnostics on or off.
 template <class S>
 static void pathctl_stanley(benchmark::State& state, bool diagnostics) {
@@ -377,6 +432,8 @@ BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_RefStanley, double);
+BENCHMARK_TEMPLATE(BM_RefStanleyWithProjection, double);
+BENCHMARK_TEMPLATE(BM_RefStanleyWithChecks, double);
 BENCHMARK_TEMPLATE(BM_PathctlStanley, double);
 BENCHMARK_TEMPLATE(BM_PathctlStanleyQuiet, double);
 BENCHMARK_TEMPLATE(BM_RefStanley, float);
