@@ -8,6 +8,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
 
 #include "pathctl/pathctl.hpp"
 
@@ -58,6 +61,17 @@ double brute_force_foot(const Polyline<double>& path, const Vec2<double>& P, con
     if (slope(m) > 0.0) a = m; else b = m;
   }
   return 0.5 * (a + b);
+}
+
+// Two offset feet are the same bit for bit.
+template <class S>
+void require_same_foot(const detail::OffsetFoot<S>& f, const detail::OffsetFoot<S>& g) {
+  REQUIRE(f.segment == g.segment);
+  REQUIRE(f.s == g.s);
+  REQUIRE(f.point.x == g.point.x);
+  REQUIRE(f.point.y == g.point.y);
+  REQUIRE(f.tangent.x == g.tangent.x);
+  REQUIRE(f.tangent.y == g.tangent.y);
 }
 
 struct Case {
@@ -231,14 +245,82 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solvi
     const auto f = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096));
     const auto g = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096), false);
     INFO("case " << k << " path " << which << " s " << s << " lat " << lat << " q " << q.x << " " << q.y);
-    REQUIRE(f.segment == g.segment);
-    REQUIRE(f.s == g.s);
-    REQUIRE(f.point.x == g.point.x);
-    REQUIRE(f.point.y == g.point.y);
-    REQUIRE(f.tangent.x == g.tangent.x);
-    REQUIRE(f.tangent.y == g.tangent.y);
+    require_same_foot(f, g);
     moved += std::abs(f.s - s_start) > S(0.05) ? 1 : 0;
     ++checked;
   }
   CHECK(moved > checked / 10);
+}
+
+TEMPLATE_TEST_CASE("Pbr: the heading cache kept across steps gives offset_foot's answer without it, bit for bit",
+                   "[pbr][property]", float, double) {
+  // Pbr::State keeps the cos and sin of the vertex headings the offset foot
+  // rotated by (detail::HeadingCache), indexed by vertex; an entry may serve
+  // only the same heading. A walk along several paths shares one cache:
+  // two of them have the same vertices at other headings (a cache that
+  // matched the index alone would serve the other path's values), and now
+  // and then an entry is overwritten with a NaN (a state set from outside:
+  // it must be recomputed). Every foot must equal the one computed without
+  // the cache, bit for bit.
+  using S = TestType;
+  pathctl_test::Rng rng(1405);
+  std::vector<Polyline<S>> paths;
+  {
+    shapes::ShapeOptions<S> o;
+    o.spacing = S(0.05);
+    paths.push_back(shapes::lemniscate<S>(S(22.15), 1, o).value());
+    paths.push_back(shapes::arc<S>(S(0.8), S(-4.0)).value());
+    std::vector<PathSample<S>> a, b;
+    for (int k = 0; k < 200; ++k) {
+      PathSample<S> ps;
+      ps.x = S(0.05) * S(k);
+      ps.y = S(0.3) * std::sin(S(0.1) * S(k));
+      ps.theta = std::atan(S(0.6) * std::cos(S(0.1) * S(k)));
+      a.push_back(ps);
+      ps.theta += rng.uniform<S>(S(-0.3), S(0.3));
+      b.push_back(ps);
+    }
+    paths.push_back(Polyline<S>::create_from_samples(a).value());
+    paths.push_back(Polyline<S>::create_from_samples(b).value());
+  }
+  detail::HeadingCache<S> cache;
+  std::size_t which = 0;
+  S s = S(0);
+  Vec2<S> q{S(0.25), S(0.02)};
+  int checked = 0;
+  for (int k = 0; k < pathctl_test::count(20000); ++k) {
+    if (rng.integer(0, 60) == 0) {
+      // Another path; most often the twin with the same vertices.
+      which = rng.integer(0, 2) == 0 ? static_cast<std::size_t>(rng.integer(0, 3)) : (which == 2 ? 3 : (which == 3 ? 2 : which));
+      s = rng.uniform<S>(S(0), paths[which].length());
+    }
+    const Polyline<S>& path = paths[which];
+    s += rng.uniform<S>(S(-0.005), S(0.03));
+    if (!(s >= S(0) && s <= path.length())) s = rng.uniform<S>(S(0), path.length());
+    q = {clamp(q.x + rng.uniform<S>(S(-0.01), S(0.01)), S(-0.8), S(0.8)),
+         clamp(q.y + rng.uniform<S>(S(-0.01), S(0.01)), S(-0.8), S(0.8))};
+    const PathPoint<S> on = path.at(s);
+    const S lat = rng.uniform<S>(S(-0.4), S(0.4));
+    const Vec2<S> P{on.x - std::sin(on.theta) * lat + q.x, on.y + std::cos(on.theta) * lat + q.y};
+    if (rng.integer(0, 97) == 0) {
+      auto& e = cache.entry[static_cast<std::size_t>(rng.integer(0, 15))];
+      (rng.integer(0, 1) == 0 ? e.c : e.s) = std::numeric_limits<S>::quiet_NaN();
+    }
+    const auto f = detail::offset_foot(path, P, q, s, Polyline<S>::npos, Index(4096), true, &cache);
+    const auto g = detail::offset_foot(path, P, q, s, Polyline<S>::npos, Index(4096), true);
+    INFO("step " << k << " path " << which << " s " << s);
+    require_same_foot(f, g);
+    ++checked;
+  }
+  CHECK(checked > 1000);
+  // The table is consulted: an entry holding the heading serves it (here a
+  // value set by hand), another heading is computed; -0 is not +0.
+  detail::HeadingCache<S> h;
+  h.of(Index(5), S(0.7));
+  h.entry[5].c = S(0.5);
+  REQUIRE(h.of(Index(5), S(0.7)).c == S(0.5));
+  REQUIRE(h.of(Index(21), S(0.2)).c == std::cos(S(0.2)));
+  REQUIRE(h.of(Index(21), S(0.2)).s == std::sin(S(0.2)));
+  REQUIRE(std::signbit(h.of(Index(3), S(-0.0)).s));
+  REQUIRE(h.of(Index(3), S(-0.0)).c == S(1));
 }

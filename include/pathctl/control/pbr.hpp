@@ -58,11 +58,16 @@ struct OffsetFoot {
   S kappa{0};          ///< path curvature at s [1/m]
 };
 
+/// R q for the rotation with cosine c and sine sn [m].
+template <class S>
+inline Vec2<S> rotated_by(S c, S sn, const Vec2<S>& q) noexcept {
+  return {c * q.x - sn * q.y, sn * q.x + c * q.y};
+}
+
 /// R(th) q: the offset vector at path heading th [rad] (q in the path's frame) [m].
 template <class S>
 inline Vec2<S> rotated_offset(S th, const Vec2<S>& q) noexcept {
-  const S c = std::cos(th), sn = std::sin(th);
-  return {c * q.x - sn * q.y, sn * q.x + c * q.y};
+  return rotated_by(std::cos(th), std::sin(th), q);
 }
 
 /// The path heading on a segment at fraction tau [rad]: a.theta + tau dth
@@ -195,23 +200,64 @@ inline bool chord_beyond(const Vec2<S>& v, S qn, S best) noexcept {
   return chord_beyond(v, qn, best, qn + std::sqrt(best));
 }
 
+/// cos and sin of the vertex headings an offset_foot rotated by, kept
+/// across steps (Pbr::State): the scan moves by less than a vertex a step,
+/// so most of its headings are the previous step's. An entry serves only
+/// the same heading bit for bit (value and sign), so its values are exactly
+/// std::cos and std::sin of the heading whatever path it came from, and a
+/// non-finite entry (a state set from outside) is recomputed. A direct-mapped
+/// table by vertex index; a default entry holds heading 0 (cos 1, sin 0).
+template <class S>
+struct HeadingCache {
+  /// One heading [rad] and its cosine and sine.
+  struct Entry {
+    S theta{0};  ///< heading [rad]
+    S c{1};      ///< cos(theta)
+    S s{0};      ///< sin(theta)
+  };
+  static constexpr std::size_t kSlots = 16;  ///< entries (vertex index mod kSlots)
+  Entry entry[kSlots]{};                     ///< the entries
+
+  /// cos and sin of `theta` [rad], the heading of vertex k: from the
+  /// table when its entry holds this heading, else computed and stored.
+  const Entry& of(Index k, S theta) noexcept {
+    Entry& e = entry[static_cast<std::size_t>(k) % kSlots];
+    if (!(e.theta == theta && std::signbit(e.theta) == std::signbit(theta) && std::isfinite(e.c) &&
+          std::isfinite(e.s))) {
+      e.theta = theta;
+      e.c = std::cos(theta);
+      e.s = std::sin(theta);
+    }
+    return e;
+  }
+};
+
 /// R(theta) q at the vertices an offset_foot reads, each computed once (a
 /// small direct-mapped table by vertex index: the walk and the scan read
-/// runs of neighbouring vertices, each vertex shared by two segments).
+/// runs of neighbouring vertices, each vertex shared by two segments); the
+/// vertices' cos and sin from `headings` when given (kept across steps).
 template <class S>
 class VertexOffsets {
  public:
+  /// A table for one offset_foot call, with the headings' cache (or none).
+  explicit VertexOffsets(HeadingCache<S>* headings = nullptr) noexcept : headings_(headings) {}
   /// R(v.theta) q for vertex k (v = path.vertex(k)) [m].
   const Vec2<S>& at(Index k, const PathPoint<S>& v, const Vec2<S>& q) noexcept {
     const std::size_t slot = static_cast<std::size_t>(k) % kSlots;
     if (key_[slot] != k) {
       key_[slot] = k;
-      w_[slot] = rotated_offset(v.theta, q);
+      if (headings_ != nullptr) {
+        const typename HeadingCache<S>::Entry& e = headings_->of(k, v.theta);
+        w_[slot] = rotated_by(e.c, e.s, q);
+      } else {
+        w_[slot] = rotated_offset(v.theta, q);
+      }
     }
     return w_[slot];
   }
 
  private:
+  HeadingCache<S>* headings_;
   static constexpr std::size_t kSlots = 8;
   static constexpr Index kEmpty = std::numeric_limits<Index>::max();  // no vertex has this index
   Index key_[kSlots]{kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty};
@@ -233,14 +279,16 @@ class VertexOffsets {
 /// difference from th_f, first from its vertices, then from the chord
 /// itself; or the distance of P from the chord less |q|. `prune` (default
 /// true) false solves every segment of the scan, for tests: the same
-/// answer. R(theta) q is computed once per vertex (VertexOffsets).
+/// answer. R(theta) q is computed once per vertex (VertexOffsets), from
+/// the cos and sin in `headings` when given (the same answer bit for bit).
 template <class S, class Path>
 inline OffsetFoot<S> offset_foot(const Path& path, const Vec2<S>& P, const Vec2<S>& q, S s_start, Index hint,
-                                 Index max_segments, bool prune = true) noexcept {
+                                 Index max_segments, bool prune = true,
+                                 HeadingCache<S>* headings = nullptr) noexcept {
   const Index nseg = path.size() - 1;
   Index i = path.at(clamp(s_start, S(0), path.length()), hint).segment;
   if (i >= nseg) i = nseg - 1;
-  VertexOffsets<S> wv;  // R(theta) q at each vertex read, once
+  VertexOffsets<S> wv(headings);  // R(theta) q at each vertex read, once
   // The minimiser on segment j (vertices va, vb): tau, its side, D and
   // R(theta) q there.
   auto solve = [&](Index j, const PathPoint<S>& va, const PathPoint<S>& vb, int& side, S& d2, Vec2<S>& w) {
@@ -460,6 +508,7 @@ class Pbr {
     bool foot_valid{false};           ///< s_offset holds a foot point (warm start)
     std::uint64_t foot_path{0};       ///< identity of the path s_offset belongs to
     bool started{false};  ///< false until the first step
+    detail::HeadingCache<S> headings{};  ///< cos, sin of the vertex headings the offset foot read (kept across steps)
   };
 
   /// A law driving `model` with `params`; check valid() before use.
@@ -510,7 +559,7 @@ class Pbr {
     const bool warm = st.foot_valid && !detail::path_changed(st.foot_path, path) && !pr.reacquired &&
                       std::abs(st.s_offset - pr.s) < S(2) * (std::abs(q.x) + std::abs(q.y)) + S(1);
     const S s_start = warm ? st.s_offset : pr.s + q.x;
-    const detail::OffsetFoot<S> foot = detail::offset_foot(path, P, q, s_start, st.segment, Index(4096));
+    const detail::OffsetFoot<S> foot = detail::offset_foot(path, P, q, s_start, st.segment, Index(4096), true, &st.headings);
     st.segment = foot.segment;
     st.s_offset = foot.s;
     st.foot_valid = true;
