@@ -107,6 +107,29 @@ void point_at(const RefPath<S>& P, std::size_t& j, S s, S& x, S& y) {
 // finiteness of command and diagnostics).
 enum class Part { none, projection, checks };
 
+// Part::checks before the step: the observation a pathctl law gets (pose,
+// measured speed, 50 Hz) in `o`, and whether detail::precheck accepts it.
+template <class Model, class S>
+bool checked_input(const Model& m, const Polyline<S>& path, const Pose2<S>& pose, S speed, Observation<S>& o) {
+  o.dt = S(0.02);
+  o.pose = pose;
+  o.twist.vx = speed;
+  return detail::precheck(true, o, path, m) == Status::ok;
+}
+
+// Part::checks after the step: the command through detail::finalize
+// (saturated; the safe stop if anything is not finite).
+template <class Model, class S = typename Model::Scalar>
+typename Model::Command finalized(const Model& m, const typename Model::State& x, const typename Model::Command& cmd,
+                                  S v, S omega) {
+  Output<typename Model::Command, S> out;
+  out.command = cmd;
+  out.diag.v = v;
+  out.diag.omega = omega;
+  detail::finalize(m, x, out);
+  return out.command;
+}
+
 // Hand-written pure pursuit (eqs. 6.18-6.19): look-ahead k_l |v| in
 // [l_min, l_max], curvature 2 y_b / l^2, the model's from_curvature.
 template <class Model, Part part = Part::none>
@@ -125,10 +148,7 @@ struct RefPurePursuit {
     const typename Model::State x = m.make_state(pose);
     Observation<S> o;
     if constexpr (part == Part::checks) {
-      o.dt = S(0.02);
-      o.pose = pose;
-      o.twist.vx = speed;
-      if (detail::precheck(true, o, *path, m) != Status::ok) return m.stop(x);
+      if (!checked_input(m, *path, pose, speed, o)) return m.stop(x);
     }
     S s = 0;
     if constexpr (part == Part::projection) {
@@ -151,18 +171,13 @@ struct RefPurePursuit {
     const S bx = c * dx + sn * dy, by = -sn * dx + c * dy;
     const S kappa = S(2) * by / std::max(bx * bx + by * by, l_min * l_min / S(4));
     if constexpr (part == Part::checks) {
-      Output<typename Model::Command, S> out;
-      out.command = m.from_curvature(v, kappa, x);
-      out.diag.v = v;
-      out.diag.omega = v * kappa;
-      detail::finalize(m, x, out);
-      return out.command;
+      return finalized(m, x, m.from_curvature(v, kappa, x), v, v * kappa);
     } else {
       return m.from_curvature(v, kappa, x);
     }
   }
-  // Squared distances: a hypot here cost the reference ~17 ns a step
-  // (measured 2026-12-24), more than its whole nearest-segment search.
+  // Squared distances: a hypot here cost the reference about 9 ns a step
+  // (78 -> 69 ns, measured 2026-12-24), which flattered pathctl's ratio.
   bool at_end(const Pose2<S>& pose) const {
     const S ex = pose.x - P.x.back(), ey = pose.y - P.y.back();
     return P.s[idx] > P.length() - S(0.3) || ex * ex + ey * ey < S(0.05 * 0.05);
@@ -189,10 +204,7 @@ struct RefStanley {
   SteerCommand<S> step(const Pose2<S>& pose, S speed) {
     Observation<S> o;
     if constexpr (part == Part::checks) {
-      o.dt = S(0.02);
-      o.pose = pose;
-      o.twist.vx = speed;
-      if (detail::precheck(true, o, *path, m) != Status::ok) return m.stop(m.make_state(pose));
+      if (!checked_input(m, *path, pose, speed, o)) return m.stop(m.make_state(pose));
     }
     const S c = std::cos(pose.theta), sn = std::sin(pose.theta);
     const S L = m.params().wheelbase;
@@ -225,12 +237,7 @@ struct RefStanley {
     const S lim = m.limits().max_steer;
     e = ef;
     if constexpr (part == Part::checks) {
-      const auto x = m.make_state(pose);
-      Output<SteerCommand<S>, S> out;
-      out.command = {v, steer};
-      out.diag.v = v;
-      detail::finalize(m, x, out);
-      return out.command;
+      return finalized(m, m.make_state(pose), SteerCommand<S>{v, steer}, v, S(0));
     } else {
       return {v, std::clamp(steer, -lim, lim)};
     }
