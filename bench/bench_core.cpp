@@ -166,3 +166,41 @@ static void BM_PolylineBuild(benchmark::State& state) {
   state.counters["vertices"] = double(src.size());
 }
 BENCHMARK(BM_PolylineBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// Building a shape (issue 40): shapes::lemniscate(22.15, 5), the demo's
+// and the tests' reference path, 2,216 vertices.
+static void BM_ShapeLemniscateBuild(benchmark::State& state) {
+  for (auto _ : state) {
+    auto r = shapes::lemniscate<double>(22.15, 5);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_ShapeLemniscateBuild)->Unit(benchmark::kMicrosecond);
+
+// A short local path as a planner makes it 5-10 times a second (issue 40):
+// `range(0)` samples 5 cm apart with exact geometry (create_from_samples),
+// then `range(1)` = 10 projections driving along it (the follower's steps
+// until the next plan), one cold. Below detail::kIndexMinSegments segments
+// no projection index is built.
+static void BM_LocalPathBuildAndFollow(benchmark::State& state) {
+  const int n = int(state.range(0));
+  std::vector<PathSample<double>> samples;
+  for (int i = 0; i < n; ++i) {
+    const double s = 0.05 * i;
+    samples.push_back({s * std::cos(0.1 * s), s * std::sin(0.1 * s), 0.2 * s, 0.2, 0.0});
+  }
+  for (auto _ : state) {
+    auto r = Polyline<double>::create_from_samples(samples);
+    const Polyline<double>& path = r.value();
+    ProjectionHint<double> hint;
+    double acc = 0;
+    for (int k = 0; k < int(state.range(1)); ++k) {
+      const PathPoint<double> q = path.at(path.length() * k / double(state.range(1) + 1));
+      acc += path.project({q.x + 0.05, q.y - 0.05}, hint).s;
+    }
+    benchmark::DoNotOptimize(acc);
+  }
+  state.counters["vertices"] = double(n);
+}
+BENCHMARK(BM_LocalPathBuildAndFollow)->Args({16, 0})->Args({32, 0})->Args({64, 0})->Args({128, 0})
+    ->Args({16, 10})->Args({32, 10})->Args({64, 10})->Args({128, 10});

@@ -343,6 +343,41 @@ struct Settings {
   }
 };
 
+// The runs of a set on the tuning cases that break a constraint (not
+// completed, outside the smoothness limits, or touching an obstacle): each
+// costs Objective::penalty in J.
+inline int broken_runs(const tune::Evaluation& e) {
+  int n = 0;
+  for (const tune::RunFigures& r : e.detail) n += (!r.completed || !r.smooth || r.collisions > 0) ? 1 : 0;
+  return n;
+}
+
+// Why a tuned set tracks the evaluation paths worse than the defaults
+// (issue 40): the tuner never returns a set whose tuning J is worse than the
+// defaults' (they are its first point), so either the defaults break a
+// constraint on the tuning runs, or the tuned set fits the tuning paths
+// better than the evaluation paths.
+inline std::string worse_than_defaults(const std::string& law, const tune::Result& res, const tune::Evaluation& d,
+                                       const tune::Evaluation& t) {
+  char buf[640];
+  const int bd = broken_runs(res.at_defaults), bt = broken_runs(res.best);
+  if (bd > bt) {
+    std::snprintf(buf, sizeof buf,
+                  "Note: %s, tuned tracks the evaluation paths worse than its defaults (%.3f against %.3f m mean |e|): "
+                  "the defaults break a constraint (completion, smoothness or contact) on %d of the %d tuning runs, "
+                  "the tuned set on %d, so the defaults' tuning J is %.3f m against %.3f m.",
+                  law.c_str(), t.mean_abs_error, d.mean_abs_error, bd, res.at_defaults.runs, bt, res.at_defaults.cost,
+                  res.best.cost);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "Note: %s, tuned tracks the evaluation paths worse than its defaults (%.3f against %.3f m mean |e|) "
+                  "with a lower tuning J (%.3f against %.3f m) and no more broken tuning runs (%d against %d): the "
+                  "tuned set fits the tuning paths better than the evaluation paths.",
+                  law.c_str(), t.mean_abs_error, d.mean_abs_error, res.best.cost, res.at_defaults.cost, bt, bd);
+  }
+  return buf;
+}
+
 // Tunes every selected law of the model for `rb`, prints the robot's table
 // and returns the tuned gains by law key; false on a tuner error.
 template <class Model>
@@ -358,6 +393,7 @@ bool tune_robot(const Robot<Model>& rb, Settings& st, std::vector<std::pair<std:
   std::printf("| law | gains | tuning J [m] | evaluation mean / max \\|e\\| [m] | v / v_cmd | completed | %ssmooth | "
               "evaluations | wall [s] |\n|---|---|---|---|---|---|---|---|---|%s\n",
               rb.obstacles ? "no contact | " : "", rb.obstacles ? "---|" : "");
+  std::vector<std::string> worse;  // notes on tuned sets that track the evaluation paths worse than the defaults
   for (const KeyedLaw<Model>& k : laws) {
     if (!st.wants(k.key)) continue;
     const tune::Law<Model>& law = k.law;
@@ -378,6 +414,7 @@ bool tune_robot(const Robot<Model>& rb, Settings& st, std::vector<std::pair<std:
                 res.best.cost);
     print_figures(t, rb.obstacles);
     std::printf(" | %d | %.1f |\n", res.evaluations, res.wall_seconds);
+    if (t.mean_abs_error > d.mean_abs_error) worse.push_back(worse_than_defaults(law.name, res, d, t));
     if (st.check) {
       const std::vector<double> pinned = tuned_gains(rb.key, k.key);
       std::string a, b;
@@ -391,6 +428,7 @@ bool tune_robot(const Robot<Model>& rb, Settings& st, std::vector<std::pair<std:
     }
     std::fflush(stdout);
   }
+  for (const std::string& w : worse) std::printf("\n%s\n", w.c_str());
   return true;
 }
 

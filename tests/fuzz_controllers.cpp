@@ -19,8 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto r = pathctl_test::run_battery_case(data, size, allocs, 1.0, 64);
   g_counting = false;
   if (!r.ok()) {
-    std::fprintf(stderr, "fuzz_controllers: non_finite %ld, limits %ld, unflagged %ld, allocs %ld, slow %ld\n",
-                 r.non_finite, r.limit_violations, r.unflagged_invalid, r.allocations, r.slow_steps);
+    std::fprintf(stderr, "fuzz_controllers: non_finite %ld, limits %ld, unflagged %ld, allocs %ld, slow %ld, "
+                 "path query faults %ld\n",
+                 r.non_finite, r.limit_violations, r.unflagged_invalid, r.allocations, r.slow_steps, r.path_faults);
     std::abort();
   }
   return 0;

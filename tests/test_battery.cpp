@@ -39,8 +39,10 @@ TEST_CASE("Adversarial battery: every controller x model, 1e6 steps, no contract
     g_counting = false;
     per_pair[static_cast<std::size_t>(pair)] += r.steps;
     if (!r.ok()) {
-      std::printf("battery: case %ld (pair %d) failed: non_finite %ld, limits %ld, unflagged %ld, allocs %ld, slow %ld\n",
-                  cases, pair, r.non_finite, r.limit_violations, r.unflagged_invalid, r.allocations, r.slow_steps);
+      std::printf("battery: case %ld (pair %d) failed: non_finite %ld, limits %ld, unflagged %ld, allocs %ld, slow %ld, "
+                  "path query faults %ld\n",
+                  cases, pair, r.non_finite, r.limit_violations, r.unflagged_invalid, r.allocations, r.slow_steps,
+                  r.path_faults);
       std::printf("bytes:");
       for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 64); ++i) std::printf(" %d", bytes[i]);
       std::printf(" ...\n");
@@ -50,9 +52,10 @@ TEST_CASE("Adversarial battery: every controller x model, 1e6 steps, no contract
     if (cases > 20 * target_steps) break;  // cannot happen: every case runs >= 8 steps
   }
   std::printf("battery: %ld cases, %ld steps (%ld with invalid input, %ld operational); non-finite %ld, limit violations %ld, "
-              "unflagged invalid %ld, allocations %ld, slow steps %ld, slowest step %.3f ms\n",
+              "unflagged invalid %ld, allocations %ld, slow steps %ld, slowest step %.3f ms; path queries %ld, faults %ld\n",
               cases, total.steps, total.invalid_inputs, total.operational, total.non_finite, total.limit_violations,
-              total.unflagged_invalid, total.allocations, total.slow_steps, 1e3 * total.max_step_seconds);
+              total.unflagged_invalid, total.allocations, total.slow_steps, 1e3 * total.max_step_seconds,
+              total.path_queries, total.path_faults);
   if (std::getenv("PATHCTL_BATTERY_DEBUG")) {
     for (int i = 0; i < pathctl_test::kBatteryPairs; ++i) {
       std::printf("pair %2d: %8ld steps %8.3f s\n", i, per_pair[static_cast<std::size_t>(i)], seconds[static_cast<std::size_t>(i)]);
@@ -71,4 +74,6 @@ TEST_CASE("Adversarial battery: every controller x model, 1e6 steps, no contract
   CHECK(total.unflagged_invalid == 0);
   CHECK(total.allocations == 0);
   CHECK(total.slow_steps == 0);
+  CHECK(total.path_queries > total.steps / 4);  // the path queries are asked (issue 46) ...
+  CHECK(total.path_faults == 0);                // ... and every answer is defined
 }

@@ -13,6 +13,7 @@
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
 
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/path/shapes.hpp"
 #include "pathctl/path/spline.hpp"

@@ -269,6 +269,9 @@ void bind_path(py::module_& m) {
           },
           py::arg("point"), py::arg("hint"), py::arg("params") = ProjectionParams<S>{},
           "Windowed projection of one point [m]; the caller-owned hint is updated.")
+      .def("hint_at", [](const P& p, S s) { return p.hint_at(s); }, py::arg("s"),
+           "A ProjectionHint of this path at arc length s [m]: the next project() searches the window around s "
+           "(a hint built field by field lacks the path's identity and is discarded: Projection.hint_discarded).")
       .def(
           "project_many",
           [](const P& p, py::handle pts, const ProjectionParams<S>& prm) {

@@ -79,6 +79,20 @@ def test_projection_is_the_cpp_projection():
     np.testing.assert_array_equal(out["lateral"], ref["lateral"])
 
 
+def test_projection_hint_from_the_path():
+    """Issue 40: a hint built field by field is discarded and says so; hint_at(s) gives a warm hint."""
+    path = pc.shapes.lemniscate(22.15, laps=1)
+    q = path.at(0.0)  # the lemniscate crosses itself at its start, s = 0 and s = L / 2
+    crossing = pc.Vec2(q.x, q.y)
+    warm = path.hint_at(path.length / 2)
+    r = path.project(crossing, warm)
+    assert r.valid and not r.hint_discarded and abs(r.s - path.length / 2) < 0.05
+    by_hand = pc.ProjectionHint()
+    by_hand.s, by_hand.valid = path.length / 2, True
+    r = path.project(crossing, by_hand)
+    assert r.valid and r.hint_discarded and r.s < 0.05  # a cold start: the earliest pass
+
+
 @pytest.mark.skipif(not pc.have_tune, reason="the tuner needs NLopt (libnlopt-cxx-dev)")
 def test_tuner_is_the_cpp_tuner():
     ref = cpp_reference("tune")

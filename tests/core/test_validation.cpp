@@ -17,6 +17,28 @@
 
 using namespace pathctl;
 
+// Issue 40: a law cannot be built without its robot. Not default
+// constructible means that neither `Law c;` nor `Law{}` compiles; a law
+// from a model (and from a model and Params) does.
+template <class Law, class Model>
+constexpr bool needs_robot() {
+  return !std::is_default_constructible<Law>::value && std::is_constructible<Law, Model>::value &&
+         std::is_constructible<Law, Model, typename Law::Params>::value;
+}
+template <class S>
+constexpr bool every_law_needs_robot() {
+  return needs_robot<Hbz<SkidSteer<S>>, SkidSteer<S>>() && needs_robot<HbzDynamic<SkidSteer<S>>, SkidSteer<S>>() &&
+         needs_robot<HbzFollow<SkidSteer<S>>, SkidSteer<S>>() && needs_robot<Pbr<SkidSteer<S>>, SkidSteer<S>>() &&
+         needs_robot<Slpinl<SkidSteer<S>>, SkidSteer<S>>() && needs_robot<Slpinl<Unicycle<S>>, Unicycle<S>>() &&
+         needs_robot<Stanley<Bicycle<S>>, Bicycle<S>>() && needs_robot<Stanley<BiSteer<S>>, BiSteer<S>>() &&
+         needs_robot<PurePursuit<Omni<S>>, Omni<S>>() && needs_robot<PurePursuit<Bicycle<S>>, Bicycle<S>>() &&
+         needs_robot<InputScaling<Unicycle<S>>, Unicycle<S>>() && needs_robot<OrthExp<Omni<S>>, Omni<S>>() &&
+         needs_robot<AckermannPid<Bicycle<S>>, Bicycle<S>>() && needs_robot<Ofc<Unicycle<S>>, Unicycle<S>>() &&
+         needs_robot<Dwa<Unicycle<S>>, Unicycle<S>>() && needs_robot<PotentialField<Omni<S>>, Omni<S>>();
+}
+static_assert(every_law_needs_robot<double>(), "a law is default constructible: it must need its robot (issue 40)");
+static_assert(every_law_needs_robot<float>(), "a law is default constructible: it must need its robot (issue 40)");
+
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -186,7 +208,7 @@ TEST_CASE("No default robot: a default-constructed model is refused everywhere, 
   Observation<double> o;
   o.dt = 0.02;
   {
-    const Hbz<SkidSteer<double>> law{};
+    const Hbz<SkidSteer<double>> law{SkidSteer<double>{}};  // the "no robot" placeholder, passed explicitly
     Hbz<SkidSteer<double>>::State st;
     const auto out = law(o, path, st);
     CHECK(out.status == Status::invalid_params);
@@ -196,13 +218,13 @@ TEST_CASE("No default robot: a default-constructed model is refused everywhere, 
     CHECK(std::string(law.validation().field) == "robot");
   }
   {
-    const Stanley<Bicycle<double>> law{};
+    const Stanley<Bicycle<double>> law{Bicycle<double>{}};
     Stanley<Bicycle<double>>::State st;
     CHECK(law(o, path, st).status == Status::invalid_params);
     CHECK(std::string(law.validation().field) == "robot");
   }
   {
-    const PurePursuit<Omni<double>> law{};
+    const PurePursuit<Omni<double>> law{Omni<double>{}};
     PurePursuit<Omni<double>>::State st;
     CHECK(law(o, path, st).status == Status::invalid_params);
   }

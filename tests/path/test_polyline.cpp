@@ -490,3 +490,47 @@ TEMPLATE_TEST_CASE("Warm projection equals the window's nearest point on dense, 
   }
   REQUIRE(checked > 9000);
 }
+
+TEMPLATE_TEST_CASE("Issue 40: a hint that is not the path's is reported; hint_at gives a warm one", "[path][hint]",
+                   float, double) {
+  // A benchmark client built hints by hand (without the path's identity):
+  // each was silently discarded, so every call was a cold acquisition that
+  // took the earliest near-tie (at a crossing: the other pass).
+  using S = TestType;
+  const auto path = shapes::lemniscate<S>(S(22.15), 1).value();
+  const S half = path.length() / 2;
+  const Vec2<S> crossing = path.at(half).position();  // the lemniscate passes here at s = 0 and s = L / 2
+  REQUIRE(path.at(S(0)).position().x == Approx(crossing.x).margin(S(1e-3)));
+  // From the path: warm at L / 2, the second pass.
+  ProjectionHint<S> warm = path.hint_at(half);
+  REQUIRE(warm.valid);
+  REQUIRE(warm.path == path.id());
+  const Projection<S> a = path.project(crossing, warm);
+  CHECK_FALSE(a.hint_discarded);
+  CHECK(a.s == Approx(half).margin(S(0.01)));
+  // By hand: reported, and a cold start (the first pass).
+  ProjectionHint<S> by_hand;
+  by_hand.s = half;
+  by_hand.segment = path.at(half).segment;
+  by_hand.position = crossing;
+  by_hand.valid = true;
+  const Projection<S> b = path.project(crossing, by_hand);
+  CHECK(b.hint_discarded);
+  CHECK(b.s < S(0.05));
+  // The hint is now the path's: the next call is warm and quiet.
+  const Projection<S> c = path.project(crossing, by_hand);
+  CHECK_FALSE(c.hint_discarded);
+  // Another path's hint, and a non-finite one: reported too.
+  const auto other = shapes::oval<S>(S(10), S(3), 1).value();
+  ProjectionHint<S> foreign = other.hint_at(S(2));
+  CHECK(path.project(crossing, foreign).hint_discarded);
+  ProjectionHint<S> broken = path.hint_at(S(3));
+  broken.position.x = std::numeric_limits<S>::quiet_NaN();
+  CHECK(path.project(crossing, broken).hint_discarded);
+  // A cold hint is not a discarded one; hint_at on bad input is cold.
+  ProjectionHint<S> cold;
+  CHECK_FALSE(path.project(crossing, cold).hint_discarded);
+  CHECK_FALSE(path.hint_at(std::numeric_limits<S>::quiet_NaN()).valid);
+  CHECK_FALSE(Polyline<S>{}.hint_at(S(1)).valid);
+  CHECK(path.hint_at(S(1e9)).s == path.length());
+}

@@ -40,10 +40,12 @@ struct BatteryCounts {
   long unflagged_invalid{0};    ///< invalid input answered with an operational status or a non-stop command
   long allocations{0};          ///< allocations inside steps
   long slow_steps{0};           ///< steps longer than the time bound
+  long path_queries{0};         ///< path queries asked (issue 46)
+  long path_faults{0};          ///< path queries answered with a non-finite field, a wrong flag or a moved hint
   double max_step_seconds{0};   ///< slowest step [s]
   bool ok() const {
     return non_finite == 0 && limit_violations == 0 && unflagged_invalid == 0 && allocations == 0 &&
-           slow_steps == 0;
+           slow_steps == 0 && path_faults == 0;
   }
   void add(const BatteryCounts& o) {
     steps += o.steps;
@@ -54,6 +56,8 @@ struct BatteryCounts {
     unflagged_invalid += o.unflagged_invalid;
     allocations += o.allocations;
     slow_steps += o.slow_steps;
+    path_queries += o.path_queries;
+    path_faults += o.path_faults;
     max_step_seconds = std::max(max_step_seconds, o.max_step_seconds);
   }
 };
@@ -320,22 +324,82 @@ BatteryCounts drive(ByteSource& in, const C& c, const Model& m, const Polyline<t
   return r;
 }
 
+/// Issue 46: the public path queries are total. Asks `count` queries of
+/// every kind with values from `in` (NaN, infinities, huge numbers, indices
+/// past the end) and counts the answers that break the promise: a
+/// non-finite field, a projection of a non-finite point flagged valid, a
+/// hint moved by a query that was not answered.
+template <class Path>
+BatteryCounts path_query_faults(ByteSource& in, const Path& path, int count) {
+  using S = std::remove_cv_t<decltype(path.length())>;
+  BatteryCounts r;
+  auto point_ok = [](const PathPoint<S>& q) { return all_finite(q.s, q.x, q.y, q.theta, q.kappa, q.dkappa); };
+  auto projection_ok = [](const Projection<S>& q) {
+    return all_finite(q.s, q.point.x, q.point.y, q.theta, q.kappa, q.dkappa, q.lateral, q.along, q.distance);
+  };
+  ProjectionHint<S> hint;
+  for (int k = 0; k < count && !in.exhausted(); ++k) {
+    const Vec2<S> p{S(in.value(-40.0, 40.0)), S(in.value(-40.0, 40.0))};
+    const S s = S(in.value(-5.0, 80.0));
+    const Index i = in.chance(20) ? static_cast<Index>(-1) - Index(in.byte()) : Index(in.byte()) * Index(in.byte());
+    const ProjectionHint<S> before = hint;
+    const Projection<S> a = in.chance(50) ? path.project(p, hint) : path.project_point(p, hint);
+    const Projection<S> g = path.project_global(p);
+    const bool answerable = !path.empty() && all_finite(p.x, p.y);
+    bool ok = projection_ok(a) && projection_ok(g) && all_finite(hint.s, hint.position.x, hint.position.y);
+    if (!answerable) {
+      ok = ok && !a.valid && !g.valid && hint.s == before.s && hint.segment == before.segment &&
+           hint.valid == before.valid && hint.path == before.path;
+    }
+    Index seg = in.chance(50) ? Path::npos : i;
+    const bool points = point_ok(path.at(s, seg)) && point_ok(path.vertex(i)) && point_ok(path.front()) &&
+                        point_ok(path.back());
+    const bool curvatures = is_finite(path.curvature_at(s, seg)) && is_finite(path.curvature_rate_at(s, seg));
+    const S sum = path.curvature_sum(s, S(in.value(0.0, 20.0)), S(in.value(0.001, 1.0)), seg);
+    const bool rest = is_finite(path.length()) && (path.size() == 0 || path.vertex(i).segment + 1 < path.size());
+    if (std::getenv("PATHCTL_BATTERY_DEBUG") && !(points && curvatures && is_finite(sum) && rest)) {
+      std::fprintf(stderr, "  points %d curvatures %d sum %g rest %d\n", int(points), int(curvatures), double(sum),
+                   int(rest));
+    }
+    ok = ok && points && curvatures && is_finite(sum) && rest;
+    r.path_queries += 7;
+    if (!ok) {
+      ++r.path_faults;
+      if (std::getenv("PATHCTL_BATTERY_DEBUG")) {
+        std::fprintf(stderr,
+                     "path query fault: size %zu, p (%g %g), s %g, i %zu; a valid %d s %g lat %g d %g; g valid %d s %g "
+                     "d %g; hint s %g (was %g) valid %d\n",
+                     std::size_t(path.size()), double(p.x), double(p.y), double(s), std::size_t(i), int(a.valid),
+                     double(a.s), double(a.lateral), double(a.distance), int(g.valid), double(g.s), double(g.distance),
+                     double(hint.s), double(before.s), int(hint.valid));
+      }
+    }
+  }
+  return r;
+}
+
 }  // namespace battery_detail
 
 /// Number of (model, controller) pairs the battery covers.
 constexpr int kBatteryPairs = 38;
 
-/// Run one battery case decoded from bytes: model, controller, parameters,
-/// path and observation sequence. `allocs()` returns the allocation count.
+/// The laws' part of a battery case (see run_battery_case); `queries` gets
+/// the path queries' counts.
 template <class AllocCount>
-BatteryCounts run_battery_case(const std::uint8_t* data, std::size_t size, AllocCount allocs,
-                               double step_time_bound = 2.0, int max_steps = 64) {
+BatteryCounts run_battery_laws(const std::uint8_t* data, std::size_t size, AllocCount allocs,
+                               double step_time_bound, int max_steps, BatteryCounts& queries) {
   using namespace pathctl;
   using namespace battery_detail;
   using S = double;
   ByteSource in(data, size);
   const int pair = in.pick(kBatteryPairs);
   const Polyline<S> path = make_path<S>(in);
+  {
+    // The path's own queries (issue 46), read from the bytes after the
+    // path's by a second reader, so the laws' decoding is the same.
+    ByteSource q = in;
+    queries = path_query_faults(q, path, 12);
+  }
   // Obstacle points for the laws that use them.
   static thread_local ObstacleSet<S> obstacles;
   static thread_local bool reserved = false;
@@ -506,6 +570,19 @@ BatteryCounts run_battery_case(const std::uint8_t* data, std::size_t size, Alloc
       return go(PF(LocalPlanner<Bicycle<S>>(lp, m), Stanley<Bicycle<S>>(m, {})), m);
     }
   }
+}
+
+/// Run one battery case decoded from bytes: model, controller, parameters,
+/// path and observation sequence, and the path's own queries (issue 46).
+/// `allocs()` returns the allocation count.
+template <class AllocCount>
+BatteryCounts run_battery_case(const std::uint8_t* data, std::size_t size, AllocCount allocs,
+                               double step_time_bound = 2.0, int max_steps = 64) {
+  BatteryCounts queries;
+  BatteryCounts r = run_battery_laws(data, size, allocs, step_time_bound, max_steps, queries);
+  r.path_queries += queries.path_queries;
+  r.path_faults += queries.path_faults;
+  return r;
 }
 
 }  // namespace pathctl_test

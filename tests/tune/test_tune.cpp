@@ -205,3 +205,47 @@ TEST_CASE("OrthExp's tunable heading gains are the ones the model uses", "[tune]
   CHECK(uni.gains[1].name == "kp");
   CHECK(uni.gains[2].name == "kd");
 }
+
+TEST_CASE("the tuner never returns a set worse than its defaults (issue 40)", "[tune][defaults]") {
+  // A tuned set worse than the defaults was reported; the defaults are the
+  // tuner's first point and the best point is kept, so on the tuning
+  // objective the result is never worse. Checked where the defaults are
+  // the optimum of a synthetic objective (the search must come back to
+  // them exactly), and on closed-loop cases with small budgets, where the
+  // search has little chance to improve on the defaults.
+  const std::vector<tune::Gain> vars = {{"a", 0.01, 100, true, 2.0}, {"b", -1, 1, false, 0.25}};
+  auto bowl = [](const std::vector<double>& x) { return std::pow(std::log(x[0] / 2.0), 2) + std::pow(x[1] - 0.25, 2); };
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    for (int budget : {2, 3, 10}) {
+      const tune::Minimum m = tune::minimize(bowl, vars, {budget, 0.6, seed, 1});
+      INFO("seed " << seed << " budget " << budget);
+      REQUIRE(m.message.empty());
+      CHECK(m.value == 0.0);
+      CHECK(m.x == std::vector<double>{2.0, 0.25});
+    }
+  }
+  // Closed loop: the reported set's J is at most the defaults', for the
+  // library's laws with their published defaults, two seeds, budget 4.
+  const std::vector<tune::Case<SkidSteer<double>>> cases = {small_case(1.5)};
+  int equal = 0;
+  for (const auto& law : {tune::laws::pbr(false), tune::laws::pbr(true), tune::laws::slpinl<SkidSteer<double>>(),
+                          tune::laws::pure_pursuit<SkidSteer<double>>()}) {
+    for (unsigned seed : {1u, 7u}) {
+      tune::Options o;
+      o.max_evaluations = 4;
+      o.seed = seed;
+      o.threads = 1;
+      const tune::Result r = tune::tune(law, cases, {}, o);
+      INFO(law.name << " seed " << seed << ": defaults J " << r.at_defaults.cost << ", returned J " << r.best.cost);
+      REQUIRE(r.ok());
+      CHECK(r.best.cost <= r.at_defaults.cost);
+      CHECK(tune::evaluate(law, r.gains, cases, {}, 1).cost == r.best.cost);
+      if (r.gains == r.defaults) {
+        ++equal;
+        CHECK(r.best.cost == r.at_defaults.cost);
+      }
+    }
+  }
+  INFO("runs that kept the defaults: " << equal);
+  CHECK(equal < 8);  // the search does move somewhere: the check above is not vacuous
+}

@@ -24,6 +24,7 @@
 #include "pathctl/core/contract.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"
 
@@ -98,8 +99,10 @@ class AckermannPid {
     S line_heading{0};       ///< heading of the kept line [rad]
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit AckermannPid(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit AckermannPid(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), pid_(steering_pid(model, params.pid)), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -116,6 +119,7 @@ class AckermannPid {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.

@@ -29,6 +29,7 @@
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/detail/virtual_target.hpp"
 #include "pathctl/model/skid_steer.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/goal.hpp"
 #include "pathctl/speed/hbz_speed.hpp"
@@ -70,6 +71,22 @@ inline bool solve_affine_omega(F f, S w0, S& w_out) noexcept {
     w = solution;  // on the other piece: its equation next
   }
   return false;
+}
+
+/// The implicit yaw rate of the HBZ law f (OmegaSource::implicit; Hbz and
+/// HbzFollow) [rad/s]: the fixed point w = f(w) of solve_affine_omega, and
+/// where it is ill-conditioned or none exists, f at the previous command
+/// w_prev [rad/s]. Near 1 - df/dw = 0 the fixed point (f - df/dw w) /
+/// (1 - df/dw) passes through infinity, so its sign flips with the smallest
+/// change of the state: commanding it (at the yaw-rate limit) makes the
+/// loop chatter between +-max_omega step by step and leave the path (seen in
+/// the test "HBZ converges on the nominal model from random starts" when
+/// issue 40 asked for it; the closing note has the run).
+template <class S, class F>
+inline S implicit_omega(F f, S w_prev) noexcept {
+  S w = S(0);
+  if (solve_affine_omega<S>(f, w_prev, w)) return w;
+  return f(w_prev).omega;
 }
 
 }  // namespace detail
@@ -134,8 +151,10 @@ class Hbz {
     S v_prev{0};                ///< previous speed command [m/s] (driving frame)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit Hbz(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit Hbz(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -159,6 +178,7 @@ class Hbz {
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
@@ -240,11 +260,9 @@ class Hbz {
  private:
   template <class Law>
   S omega_for(Law law, const Observation<S>& obs, const State& st, S sgn) const noexcept {
-    S w = S(0);
     switch (p_.omega_source) {
       case OmegaSource::implicit:
-        if (detail::solve_affine_omega<S>(law, st.omega_prev, w)) return w;
-        return law(st.omega_prev).omega;
+        return detail::implicit_omega<S>(law, st.omega_prev);
       case OmegaSource::previous_command:
         return law(st.omega_prev).omega;
       case OmegaSource::measured:

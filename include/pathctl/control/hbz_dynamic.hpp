@@ -33,6 +33,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/detail/hbz_law.hpp"
@@ -111,8 +112,10 @@ class HbzDynamic {
     bool started{false};  ///< false until the first step
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit HbzDynamic(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit HbzDynamic(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -136,6 +139,7 @@ class HbzDynamic {
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.

@@ -29,6 +29,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/detail/hbz_law.hpp"
@@ -86,8 +87,10 @@ class HbzFollow {
     bool started{false};  ///< false until the first step
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit HbzFollow(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit HbzFollow(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -124,6 +127,7 @@ class HbzFollow {
   /// from the change since the previous step).
   template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
   Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
     if (detail::check_observation(obs) != Status::ok || detail::check_magnitudes(obs, model_) != Status::ok ||
@@ -191,9 +195,7 @@ class HbzFollow {
       return detail::hbz_terms<T, S>(hp.gains, icr.x_icr, geo.template get<T>(), T(e.x_e), T(e.y_e), T(c), T(dc),
                                      T(v), w);
     };
-    S w = S(0);
-    if (!detail::solve_affine_omega<S>(law, wp, w)) w = law(wp).omega;
-    w = clamp(w, -hp.max_omega, hp.max_omega);
+    S w = clamp(detail::implicit_omega<S>(law, wp), -hp.max_omega, hp.max_omega);
     if (!(v > S(1e-3))) w = S(0);  // waiting: no turning on the spot
     st.target.advance(path, law(w).s_dot, obs.dt);
     st.omega_prev = w;

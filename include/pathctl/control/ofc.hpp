@@ -22,6 +22,7 @@
 #include "pathctl/core/contract.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"
 
@@ -102,8 +103,10 @@ class Ofc {
     TurnCheck<S> turn{};  ///< path mode: how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit Ofc(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit Ofc(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -119,6 +122,7 @@ class Ofc {
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     if (!valid_) return detail::safe_output(model_, x, Status::invalid_params);
     if (detail::check_observation(obs) != Status::ok || detail::check_magnitudes(obs, model_) != Status::ok)

@@ -31,6 +31,7 @@
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"
 
@@ -109,8 +110,10 @@ class OrthExp {
     TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit OrthExp(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit OrthExp(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), pid_(limited(model, params.steer_pid)), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -127,6 +130,7 @@ class OrthExp {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.

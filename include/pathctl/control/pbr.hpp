@@ -39,6 +39,7 @@
 #include "pathctl/core/contract.hpp"
 #include "pathctl/estimate/icr_ekf.hpp"
 #include "pathctl/model/skid_steer.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/goal.hpp"
 #include "pathctl/speed/hbz_speed.hpp"
@@ -511,8 +512,10 @@ class Pbr {
     detail::HeadingCache<S> headings{};  ///< cos, sin of the vertex headings the offset foot read (kept across steps)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit Pbr(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit Pbr(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), ekf_(params.ekf), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -529,6 +532,7 @@ class Pbr {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S, true>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.

@@ -22,6 +22,7 @@
 #include "pathctl/world/clearance.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/world/footprint.hpp"
 #include "pathctl/world/obstacle_set.hpp"
@@ -89,8 +90,10 @@ class PotentialField {
     S last_dist{0};  ///< free arc length of the command [m]
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit PotentialField(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit PotentialField(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -107,6 +110,7 @@ class PotentialField {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);

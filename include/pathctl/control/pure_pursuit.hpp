@@ -23,6 +23,7 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"
 
@@ -78,8 +79,10 @@ class PurePursuit {
     TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit PurePursuit(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit PurePursuit(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -97,6 +100,7 @@ class PurePursuit {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
 

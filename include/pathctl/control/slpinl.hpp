@@ -23,6 +23,7 @@
 #include "pathctl/core/contract.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/core/scalar.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/goal.hpp"
 
@@ -82,8 +83,10 @@ class Slpinl {
     detail::VirtualTarget<S> target{};  ///< virtual target s
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit Slpinl(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit Slpinl(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -100,6 +103,7 @@ class Slpinl {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.

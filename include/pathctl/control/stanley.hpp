@@ -22,6 +22,7 @@
 
 #include "pathctl/core/contract.hpp"
 #include "pathctl/model/bicycle.hpp"
+#include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/speed/cruise.hpp"
 
@@ -76,8 +77,10 @@ class Stanley {
     TurnCheck<S> turn{};  ///< how far the path was checked for turns tighter than the robot can (car-like models)
   };
 
-  /// A law driving `model` with `params`; check valid() before use.
-  explicit Stanley(Model model = Model{}, Params params = Params{}) noexcept
+  /// A law driving `model` (required: a law without a robot does not
+  /// compile) with `params` (default: the documented gains); check valid()
+  /// before use.
+  explicit Stanley(Model model, Params params = Params{}) noexcept
       : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
 
   /// The parameters.
@@ -94,6 +97,7 @@ class Stanley {
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
+    static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const Status pre = detail::precheck(valid_, obs, path, model_);
     if (pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();

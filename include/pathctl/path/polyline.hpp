@@ -9,7 +9,10 @@
 // The path interface that controllers use (any path type offering the same
 // members works with every controller):
 //   length(), direction(), size(), at(s, hint), project(point, hint, params),
-//   front(), back(), vertex(i).
+//   front(), back(), vertex(i) (which of them each law needs: docs/concepts.md,
+//   "The path interface"; each law checks its own with a static_assert).
+// Every query is total (issue 46): an empty path, a non-finite point or an
+// index past the end gives a defined, finite answer (Projection::valid).
 //
 // BasicPolyline<S, Storage> holds the geometry and the queries; the storage
 // decides where the arrays live:
@@ -107,7 +110,9 @@ struct ProjectionHint {
   Vec2<S> position{};  ///< the point projected last time [m]
   bool valid{false};   ///< false until the first projection
   /// Identity (Polyline::id()) of the path the hint was made on; a hint
-  /// used on another path is discarded and the projection starts afresh.
+  /// used on another path is discarded, the projection starts afresh and
+  /// says so (Projection::hint_discarded). A hint for a chosen arc length
+  /// comes from the path: Polyline::hint_at(s).
   std::uint64_t path{0};
 };
 
@@ -124,6 +129,19 @@ struct Projection {
   S distance{0};     ///< Euclidean distance to the closest point [m]
   Index segment{0};  ///< segment holding the closest point
   bool reacquired{false};  ///< true when the global search supplied the result
+  /// True when the call was given a hint marked valid that does not belong
+  /// to this path (made on another path, or by hand without the path's
+  /// identity: use Polyline::hint_at) or that is not finite: the hint was
+  /// dropped and this answer is a cold acquisition (global search, earliest
+  /// near-tie along the path).
+  bool hint_discarded{false};
+  /// True when the fields describe the closest point of a non-empty path to
+  /// the queried point. False for an empty path, a non-finite query point, or
+  /// one so far away that its squared distance overflows: every field is then
+  /// still finite (the point, heading and curvature of the hint's arc length,
+  /// or of the path's start; lateral, along and distance 0) and the hint is
+  /// left as it was.
+  bool valid{false};
 };
 
 namespace detail {
@@ -131,7 +149,8 @@ namespace detail {
 /// Most samples a curvature sum evaluates. Beyond it the samples are spread
 /// evenly over the look-ahead and the sum is scaled by (samples wanted /
 /// samples taken), so the cost is bounded whatever the look-ahead and the
-/// spacing (a 1e17 m path, a 1e-9 m spacing).
+/// spacing (a 1e17 m path, a 1e-9 m spacing); a scaled sum beyond the
+/// scalar's range is its largest finite value.
 constexpr Index kMaxCurvatureSamples = 4096;
 
 /// Most samples a generated path (shapes::, smooth_path) may have; a larger
@@ -177,15 +196,23 @@ inline S curvature_sum(const Path& path, S s0, S lookahead, S spacing, Index hin
   // scalar's precision (0.5 / 0.1 is 4.99999992 in float).
   const double eps = 64.0 * static_cast<double>(std::numeric_limits<S>::epsilon());
   const double wanted = std::floor(span + eps * (span + 1.0)) + 1.0;
-  const Index n = wanted >= static_cast<double>(kMaxCurvatureSamples) ? kMaxCurvatureSamples
-                                                                        : static_cast<Index>(wanted);
-  const S step = n == static_cast<Index>(wanted) ? spacing : (n > 1 ? (b - a) / S(n - 1) : S(0));
+  // Every sample wanted, or kMaxCurvatureSamples spread evenly (wanted may
+  // be inf for a denormal spacing: never converted to an integer then).
+  const bool all_samples = wanted <= static_cast<double>(kMaxCurvatureSamples);
+  const Index n = all_samples ? static_cast<Index>(wanted) : kMaxCurvatureSamples;
+  const S step = all_samples ? spacing : (b - a) / S(n - 1);
   S sum = S(0);
   Index h = hint;
   for (Index k = 0; k < n; ++k) {
     sum += std::abs(path_curvature<CurvatureField::kappa>(path, a + S(k) * step, h, 0));
   }
-  return n == static_cast<Index>(wanted) ? sum : sum * static_cast<S>(wanted / static_cast<double>(n));
+  if (all_samples || sum == S(0)) {
+    return sum;
+  }
+  // Scaled to the samples wanted; a count beyond any scalar (a denormal
+  // spacing) gives the largest finite sum, never inf or 0 x inf.
+  const double scaled = static_cast<double>(sum) * (wanted / static_cast<double>(n));
+  return static_cast<S>(std::min(scaled, static_cast<double>(std::numeric_limits<S>::max())));
 }
 
 }  // namespace detail
@@ -206,6 +233,10 @@ namespace detail {
 
 /// Segments held by a leaf node of a path's projection index.
 constexpr Index kIndexChunk = 16;
+/// Fewest segments for which a heap path builds its projection index
+/// (build_index): below it every search scans the path, which costs less
+/// than building the index (docs/benchmarks.md, "Path construction").
+constexpr Index kIndexMinSegments = 32;
 /// Children of an inner node of the projection index.
 constexpr Index kIndexFan = 8;
 
@@ -363,30 +394,45 @@ class BasicPolyline {
   template <class Generator>
   BuildStatus generate(Generator&& gen, const PolylineOptions<S>& options = {}) noexcept(capacity != 0) {
     clear_all();
-    Index count = 0;
-    bool overflow = false, bad = false;
-    Index bad_index = npos;
-    auto sink = [&](const PathSample<S>& w) noexcept(capacity != 0) {
-      if (capacity != 0 && v_.size() >= capacity) {
-        overflow = true;
-        return false;
+    // The generator's sink: sink(sample) appends one sample (false when the
+    // storage is full: stop); sink.repeat(first, n) appends again the n
+    // samples emitted from index `first` on (a closed shape's next lap: the
+    // values a second sampling would give, without computing them).
+    struct Sink {
+      BasicPolyline& path;
+      Index count{0};
+      bool overflow{false}, bad{false};
+      Index bad_index{npos};
+      bool operator()(const PathSample<S>& w) noexcept(capacity != 0) {
+        if (capacity != 0 && path.v_.size() >= capacity) {
+          overflow = true;
+          return false;
+        }
+        if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
+          if (!bad) bad_index = count;
+          bad = true;
+        }
+        ++count;
+        path.v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
+        return true;
       }
-      if (!all_finite(w.x, w.y, w.theta, w.kappa, w.dkappa)) {
-        if (!bad) bad_index = count;
-        bad = true;
+      bool repeat(Index first, Index n) noexcept(capacity != 0) {
+        if (first > count || n > count - first) return false;  // only samples already emitted
+        for (Index i = 0; i < n; ++i) {
+          const Vertex a = path.v_[first + i];  // a copy: the push may move the array
+          if (!(*this)(PathSample<S>{a.x, a.y, a.theta, a.kappa, a.dkappa})) return false;
+        }
+        return true;
       }
-      ++count;
-      v_.push_back({w.x, w.y, S(0), w.theta, w.kappa, w.dkappa});
-      return true;
-    };
+    } sink{*this};
     const BuildStatus g = gen(sink);
     if (!g.ok()) {
       clear_all();
       return g;
     }
-    if (overflow) return fail(Status::capacity_exceeded);
-    if (bad) return fail(Status::invalid_input, "a sample is not finite", bad_index);
-    return fail(finalize(count, options, /*exact_geometry=*/true));
+    if (sink.overflow) return fail(Status::capacity_exceeded);
+    if (sink.bad) return fail(Status::invalid_input, "a sample is not finite", sink.bad_index);
+    return fail(finalize(sink.count, options, /*exact_geometry=*/true));
   }
 
   /// Rebuild this path in place from samples with exact geometry (as
@@ -432,15 +478,21 @@ class BasicPolyline {
   /// Largest |kappa| over the vertices [1/m].
   S max_abs_curvature() const noexcept { return max_abs_kappa_; }
 
-  /// Vertex i with its geometry. Requires i < size().
+  /// Vertex i with its geometry; an index past the end gives the last
+  /// vertex, and an empty path a zero PathPoint (s, position, geometry and
+  /// segment 0).
   PathPoint<S> vertex(Index i) const noexcept {
+    if (v_.empty()) {
+      return {};
+    }
+    i = std::min(i, v_.size() - 1);
     const Vertex& a = v_[i];
     return {a.s, a.x, a.y, a.theta, a.kappa, a.dkappa, i + 1 < v_.size() ? i : (i > 0 ? i - 1 : 0)};
   }
-  /// First vertex. Requires !empty().
+  /// First vertex (a zero PathPoint for an empty path).
   PathPoint<S> front() const noexcept { return vertex(0); }
-  /// Last vertex. Requires !empty().
-  PathPoint<S> back() const noexcept { return vertex(v_.size() - 1); }
+  /// Last vertex (a zero PathPoint for an empty path).
+  PathPoint<S> back() const noexcept { return v_.empty() ? PathPoint<S>{} : vertex(v_.size() - 1); }
 
   /// The point at arc length s [m], clamped to [0, length()]. Position is
   /// linear between vertices; heading and curvature are interpolated. The
@@ -472,10 +524,32 @@ class BasicPolyline {
   /// the far side of a U-turn) and falls back to a global search, pruned by
   /// the hierarchy of bounding capsules, when the robot is farther than
   /// params.reacquire_distance from the windowed match or the hint is not yet
-  /// valid. The hint is updated. Requires !empty() and finite p.
+  /// valid. The hint is updated. On an empty path, for a non-finite p, or
+  /// for a p so far away that its squared distance overflows, the result is
+  /// flagged `valid == false` (finite fields, see Projection::valid) and the
+  /// hint is left unchanged.
   Projection<S> project(const Vec2<S>& p, ProjectionHint<S>& hint,
                         const ProjectionParams<S>& params = {}) const noexcept {
     return project_impl(p, hint, params, true);
+  }
+
+  /// A hint of this path at arc length s [m] (clamped to [0, length()]), as
+  /// if the point at s had just been projected: the next project() searches
+  /// the window around s. The way to start a projection from a known place
+  /// (a hint built field by field lacks the path's identity and is
+  /// discarded). An empty path or a non-finite s gives a cold hint.
+  ProjectionHint<S> hint_at(S s) const noexcept {
+    ProjectionHint<S> h;
+    if (empty() || !is_finite(s)) {
+      return h;
+    }
+    const PathPoint<S> q = at(s);
+    h.s = q.s;
+    h.segment = q.segment;
+    h.position = q.position();
+    h.valid = true;
+    h.path = id_;
+    return h;
   }
 
   /// project() without the Frenet errors: `lateral` and `along` are left 0
@@ -490,14 +564,16 @@ class BasicPolyline {
  private:
   Projection<S> project_impl(const Vec2<S>& p, ProjectionHint<S>& hint, const ProjectionParams<S>& params,
                              bool errors) const noexcept {
-    Projection<S> best;
-    if (empty()) {
-      return best;
+    if (empty() || !all_finite(p.x, p.y)) {
+      return unanswered(hint);
     }
     Candidate c;
     bool reacquired = false;
-    // A hint made on another path, or one that is not finite, is discarded.
-    if (hint.valid && (hint.path != id_ || !all_finite(hint.s, hint.position.x, hint.position.y))) {
+    // A hint made on another path, or one that is not finite, is discarded
+    // (and reported: Projection::hint_discarded).
+    const bool discarded =
+        hint.valid && (hint.path != id_ || !all_finite(hint.s, hint.position.x, hint.position.y));
+    if (discarded) {
       hint = ProjectionHint<S>{};
     }
     if (hint.valid) {
@@ -515,8 +591,14 @@ class BasicPolyline {
       const Candidate g = global_search(p, Candidate{});
       c = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, S(0), g), params);
     }
-    best = finish(p, c, errors);
+    if (!found(c)) {
+      Projection<S> none = unanswered(hint);  // every squared distance overflowed
+      none.hint_discarded = discarded;
+      return none;
+    }
+    Projection<S> best = finish(p, c, errors);
     best.reacquired = reacquired;
+    best.hint_discarded = discarded;
     hint.s = best.s;
     hint.segment = best.segment;
     hint.position = p;
@@ -528,12 +610,15 @@ class BasicPolyline {
  public:
 
   /// The globally closest point (no hint, no tie-breaking): a scan of every
-  /// segment, pruned by the hierarchy of bounding capsules. Requires !empty().
+  /// segment, pruned by the hierarchy of bounding capsules. Flagged
+  /// `valid == false` as project() is (empty path, non-finite or overflowing p).
   Projection<S> project_global(const Vec2<S>& p) const noexcept {
-    if (empty()) {
-      return {};
+    const ProjectionHint<S> none{};
+    if (empty() || !all_finite(p.x, p.y)) {
+      return unanswered(none);
     }
-    return finish(p, global_search(p, Candidate{}));
+    const Candidate c = global_search(p, Candidate{});
+    return found(c) ? finish(p, c) : unanswered(none);
   }
 
   /// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead],
@@ -818,7 +903,14 @@ class BasicPolyline {
     const Index nseg = seg_.size();
     nodes_.clear();
     levels_ = 0;
-    if constexpr (capacity != 0) return;  // fixed storage has no index (see global_search)
+    blocks_.clear();
+    block_len_ = inv_block_len_ = S(0);
+    // Fixed storage has no index (its paths are small, and flash is saved);
+    // a heap path below kIndexMinSegments segments neither: scanning all of
+    // it costs less than building the index (docs/benchmarks.md, "Path
+    // construction"), so the planners' short local paths stay cheap.
+    if constexpr (capacity != 0) return;
+    if (nseg < detail::kIndexMinSegments) return;
     nodes_.reserve(detail::index_nodes(v_.size()));
     level_begin_[0] = 0;
     for (Index c = 0; c * kChunk < nseg; ++c) {
@@ -1237,7 +1329,7 @@ class BasicPolyline {
     const S moved = m2 < std::numeric_limits<S>::max() ? std::sqrt(m2) : std::hypot(mx, my);
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
-    if constexpr (capacity == 0) {
+    if (indexed()) {
       // A window of more than kLocalMin segments (estimated from the hint's
       // segment) is worth the certified local search; a shorter one is
       // scanned at once.
@@ -1253,9 +1345,10 @@ class BasicPolyline {
     // up to kLinearWindow segments each way is scanned in path order (the
     // common case at centimetre spacing); a longer one (dense paths, large
     // motions) is searched through the index.
-    // Fixed storage (firmware) always scans: its paths are small, and one
-    // search routine less is flash saved.
-    const Index cap = capacity != 0 ? nseg : kLinearWindow;
+    // A path without an index (fixed storage, short heap paths) always
+    // scans: its paths are small (and for firmware one search routine less
+    // is flash saved).
+    const Index cap = indexed() ? kLinearWindow : nseg;
     Index lo = start, hi = start;
     Index count = 0;
     while (lo > 0 && v_[lo].s > s_lo && count < cap) {
@@ -1276,7 +1369,7 @@ class BasicPolyline {
         // does not skip ahead at vertices.
         if (c.d2 < best.d2) best = c;
       }
-    } else if constexpr (capacity == 0) {
+    } else if (indexed()) {
       best = nearest(p, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), on_segment(p, start));
     }
     return best;
@@ -1287,7 +1380,7 @@ class BasicPolyline {
   // segment and keeps no index: less flash and RAM, and a bounded cost
   // that is paid on the first call and on re-acquisition only.
   Candidate global_search(const Vec2<S>& p, Candidate best) const noexcept {
-    if constexpr (capacity != 0) {
+    if (!indexed()) {
       for (Index i = 0; i < seg_.size(); ++i) {
         const Candidate c = on_segment(p, i);
         if (c.d2 < best.d2 || (c.d2 == best.d2 && c.seg < best.seg)) best = c;
@@ -1330,8 +1423,8 @@ class BasicPolyline {
         }
       }
     };
-    if constexpr (capacity != 0) {
-      leaf(0, seg_.size() - 1);  // fixed storage: one scan of a small path (first call, re-acquisition)
+    if (!indexed()) {
+      leaf(0, seg_.size() - 1);  // no index: one scan of a small path (first call, re-acquisition)
     } else {
       descend(key, open, leaf);
     }
@@ -1349,6 +1442,41 @@ class BasicPolyline {
     ProjectionParams<S> local = params;
     local.window_back = local.window_ahead = S(2) * params.tie_margin;
     return window_search(p, h, local);
+  }
+
+  // True when the projection index (capsule hierarchy and turning blocks)
+  // was built: heap storage with at least detail::kIndexMinSegments
+  // segments. Constant false for fixed storage, so its searches compile to
+  // the scans alone.
+  bool indexed() const noexcept {
+    if constexpr (capacity != 0) {
+      return false;
+    } else {
+      return levels_ > 0;
+    }
+  }
+
+  // True when a search found a segment at a representable squared distance
+  // (false when every one overflowed and the start value was kept).
+  static bool found(const Candidate& c) noexcept { return c.d2 < std::numeric_limits<S>::max(); }
+
+  // The answer to a query that has none (empty path, non-finite or
+  // overflowing point): flagged invalid, finite, at the arc length of a hint
+  // that belongs to this path (else at the start), errors and distance 0.
+  Projection<S> unanswered(const ProjectionHint<S>& hint) const noexcept {
+    Projection<S> r;
+    if (v_.empty()) {
+      return r;
+    }
+    const bool own = hint.valid && hint.path == id_ && is_finite(hint.s);
+    const PathPoint<S> q = at(own ? hint.s : S(0), own ? hint.segment : npos);
+    r.s = q.s;
+    r.point = q.position();
+    r.theta = q.theta;
+    r.kappa = q.kappa;
+    r.dkappa = q.dkappa;
+    r.segment = q.segment;
+    return r;
   }
 
   Projection<S> finish(const Vec2<S>& p, const Candidate& c, bool errors = true) const noexcept {
@@ -1369,6 +1497,7 @@ class BasicPolyline {
       r.lateral = -st * ex + ct * ey;
     }
     r.distance = std::sqrt(c.d2);
+    r.valid = true;
     return r;
   }
 

@@ -79,17 +79,17 @@ using shape_math_t = double;
 
 /// Sample a smooth parametric curve uniformly in arc length and pass each
 /// sample to `emit(const PathSample<S>&)` (which returns false to stop; then
-/// this returns false). `eval(t, out, speed)` fills the exact sample at
-/// parameter t (type T) and returns |dp/dt| in `speed`. The arc length s(t)
+/// this returns false). `eval(t, out)` returns |dp/dt| at parameter t (type
+/// T) and, when `out` is not null, fills the exact sample there: the arc
+/// length integration asks for the speed alone (no heading or curvature:
+/// their atan2 and trigonometry were 9/10 of a shape's build, issue 40). The arc length s(t)
 /// is integrated with Simpson's rule on a grid `oversample` times finer than
 /// the output spacing and inverted by linear interpolation in t plus one
 /// Newton step, which places samples within about 1e-9 of uniform (in
 /// double). Two passes over the grid (the total length, then the samples)
-/// and no array: it allocates nothing. `skip_first` drops the sample at t0
-/// (to join laps).
+/// and no array: it allocates nothing.
 template <class S, class T, class Eval, class Emit>
-inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double approx_length, Emit&& emit,
-                              bool skip_first = false) {
+inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double approx_length, Emit&& emit) {
   // Callers check approx_length / spacing <= kMaxGeneratedSamples first. The
   // integration grid is 16 times finer up to 1e5 samples and then keeps
   // about 1.6e6 points (at least 4 per sample).
@@ -97,7 +97,6 @@ inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double appr
   const int oversample = n_out_approx <= 1e5 ? 16 : std::max(4, static_cast<int>(1.6e6 / n_out_approx));
   const auto n_grid = static_cast<std::size_t>(n_out_approx) * static_cast<std::size_t>(oversample) + 2;
   const T h = (t1 - t0) / static_cast<T>(n_grid);
-  PathSample<T> tmp;
   // The grid s_i = s(t0 + i h), advanced one cell at a time (Simpson's rule).
   struct Cursor {
     std::size_t j{0};   // cell [t_j, t_j+1]
@@ -106,15 +105,13 @@ inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double appr
   };
   auto cell = [&](std::size_t i, double s_prev, T sp_prev, T& sp_i) {
     const T t_i = t0 + h * static_cast<T>(i);
-    T spm = 0;
-    eval(t_i - T(0.5) * h, tmp, spm);
-    eval(t_i, tmp, sp_i);
+    const T spm = eval(t_i - T(0.5) * h, nullptr);
+    sp_i = eval(t_i, nullptr);
     return s_prev + static_cast<double>(h * (sp_prev + T(4) * spm + sp_i) / T(6));
   };
   auto start = [&]() {
     Cursor c;
-    T sp0 = 0;
-    eval(t0, tmp, sp0);
+    const T sp0 = eval(t0, nullptr);
     c.s_j1 = cell(1, 0.0, sp0, c.sp_j1);
     return c;
   };
@@ -132,7 +129,7 @@ inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double appr
   const auto n_out = static_cast<std::size_t>(std::max(1.0, std::round(total / spacing)));
   // Pass 2: the samples.
   c = start();
-  for (std::size_t k = skip_first ? 1 : 0; k <= n_out; ++k) {
+  for (std::size_t k = 0; k <= n_out; ++k) {
     const double target = total * static_cast<double>(k) / static_cast<double>(n_out);
     while (c.j + 1 < n_grid && c.s_j1 < target) advance(c);
     const T t_j = t0 + h * static_cast<T>(c.j);
@@ -140,17 +137,15 @@ inline bool sample_parametric(Eval eval, T t0, T t1, double spacing, double appr
     T tk = t_j + static_cast<T>(std::min(1.0, std::max(0.0, f))) * h;
     // One Newton step on s(tk) = target, with s(tk) from Simpson's rule on
     // [t_j, tk] and the exact speed as the derivative.
-    T sa = 0, sm = 0, sb = 0;
-    eval(t_j, tmp, sa);
-    eval(T(0.5) * (t_j + tk), tmp, sm);
-    eval(tk, tmp, sb);
+    const T sa = eval(t_j, nullptr);
+    const T sm = eval(T(0.5) * (t_j + tk), nullptr);
+    const T sb = eval(tk, nullptr);
     const double s_tk = c.s_j + static_cast<double>((tk - t_j) * (sa + T(4) * sm + sb) / T(6));
     if (sb > 0) {
       tk -= static_cast<T>(s_tk - target) / sb;
     }
     PathSample<T> q;
-    T sp = 0;
-    eval(tk, q, sp);
+    (void)eval(tk, &q);
     if (!emit(PathSample<S>{static_cast<S>(q.x), static_cast<S>(q.y), static_cast<S>(q.theta),
                             static_cast<S>(q.kappa), static_cast<S>(q.dkappa)})) {
       return false;
@@ -453,28 +448,36 @@ inline auto lemniscate_gen(S lap_length, int laps, const ShapeOptions<S>& opt) {
     }
     using T = shape_math_t<S>;
     const T a = static_cast<T>(static_cast<double>(lap_length) / 5.24411510858423962);
-    auto eval = [a](T t, PathSample<T>& out, T& speed) {
-      const T st = std::sin(t), ct = std::cos(t);
+    auto eval = [a](T t, PathSample<T>* out) {
+      const T st = std::sin(t);
       const T d = T(1) + st * st;
-      out.x = a * ct / d;
-      out.y = a * st * ct / d;
-      const T dx = -a * st * (T(3) - st * st) / (d * d);
-      const T dy = a * (std::cos(T(2) * t) * d - T(0.5) * std::sin(T(2) * t) * std::sin(T(2) * t)) / (d * d);
-      out.theta = std::atan2(dy, dx);
-      out.kappa = T(3) * ct / (a * std::sqrt(d));
-      out.dkappa = T(-6) * st / (a * a * d);
-      speed = a / std::sqrt(d);
+      if (out != nullptr) {
+        const T ct = std::cos(t);
+        out->x = a * ct / d;
+        out->y = a * st * ct / d;
+        const T dx = -a * st * (T(3) - st * st) / (d * d);
+        const T dy = a * (std::cos(T(2) * t) * d - T(0.5) * std::sin(T(2) * t) * std::sin(T(2) * t)) / (d * d);
+        out->theta = std::atan2(dy, dx);
+        out->kappa = T(3) * ct / (a * std::sqrt(d));
+        out->dkappa = T(-6) * st / (a * a * d);
+      }
+      return a / std::sqrt(d);  // ds/dt
     };
     const T half_pi = T(1.5707963267948966);
-    auto placed = [&](const PathSample<S>& q) { return sink(place(q, opt.origin)); };
-    // Every lap repeats the same samples (the first one of later laps is the
-    // previous lap's last): sampled again rather than stored.
-    for (int k = 0; k < laps; ++k) {
-      if (!sample_parametric<S, T>(eval, -half_pi, -half_pi + T(2.0 * 3.14159265358979323846),
-                                static_cast<double>(opt.spacing), static_cast<double>(lap_length), placed,
-                                /*skip_first=*/k > 0)) {
-        break;  // the sink is full: generate() reports it
-      }
+    Index lap_samples = 0;
+    auto placed = [&](const PathSample<S>& q) {
+      ++lap_samples;
+      return sink(place(q, opt.origin));
+    };
+    // Every lap repeats the first one's samples (the first sample of a later
+    // lap is the previous lap's last): the first lap is sampled, the others
+    // are copied from the path (the values a new sampling gives, bit for bit).
+    if (!sample_parametric<S, T>(eval, -half_pi, -half_pi + T(2.0 * 3.14159265358979323846),
+                                 static_cast<double>(opt.spacing), static_cast<double>(lap_length), placed)) {
+      return BuildStatus{};  // the sink is full: generate() reports it
+    }
+    for (int k = 1; k < laps && lap_samples > 1; ++k) {
+      if (!sink.repeat(1, lap_samples - 1)) break;  // the sink is full: generate() reports it
     }
     return BuildStatus{};
   };
@@ -510,17 +513,19 @@ inline auto sine_gen(S amplitude, S wavelength, S x_length, const ShapeOptions<S
     using T = shape_math_t<S>;
     const double A = static_cast<double>(amplitude);
     const double k = 2.0 * 3.14159265358979323846 / static_cast<double>(wavelength);
-    auto eval = [A_ = static_cast<T>(A), k_ = static_cast<T>(k)](T x, PathSample<T>& out, T& speed) {
+    auto eval = [A_ = static_cast<T>(A), k_ = static_cast<T>(k)](T x, PathSample<T>* out) {
       const T y1 = A_ * k_ * std::cos(k_ * x);
-      const T y2 = -A_ * k_ * k_ * std::sin(k_ * x);
-      const T y3 = -A_ * k_ * k_ * k_ * std::cos(k_ * x);
       const T g = T(1) + y1 * y1;
-      out.x = x;
-      out.y = A_ * std::sin(k_ * x);
-      out.theta = std::atan2(y1, T(1));
-      out.kappa = y2 / std::pow(g, T(1.5));
-      out.dkappa = (y3 * g - T(3) * y1 * y2 * y2) / (g * g * g);
-      speed = std::sqrt(g);
+      if (out != nullptr) {
+        const T y2 = -A_ * k_ * k_ * std::sin(k_ * x);
+        const T y3 = -A_ * k_ * k_ * k_ * std::cos(k_ * x);
+        out->x = x;
+        out->y = A_ * std::sin(k_ * x);
+        out->theta = std::atan2(y1, T(1));
+        out->kappa = y2 / std::pow(g, T(1.5));
+        out->dkappa = (y3 * g - T(3) * y1 * y2 * y2) / (g * g * g);
+      }
+      return std::sqrt(g);  // ds/dx
     };
     const double approx = static_cast<double>(x_length) * std::sqrt(1.0 + 0.5 * A * A * k * k);
     if (!sample_count_ok(approx, static_cast<double>(opt.spacing))) {

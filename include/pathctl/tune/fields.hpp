@@ -148,7 +148,7 @@ void fields_ProjectionHint(B& b) {
   b.field("segment", &P::segment, "segment of the last projection");
   b.field("position", &P::position, "the point projected last time [m]");
   b.field("valid", &P::valid, "false until the first projection");
-  b.field("path", &P::path, "Identity (Polyline::id()) of the path the hint was made on; a hint used on another path is discarded and the projection starts afresh.");
+  b.field("path", &P::path, "Identity (Polyline::id()) of the path the hint was made on; a hint used on another path is discarded, the projection starts afresh and says so (Projection::hint_discarded). A hint for a chosen arc length comes from the path: Polyline::hint_at(s).");
 }
 
 /// The fields of Projection (path/polyline.hpp).
@@ -165,6 +165,8 @@ void fields_Projection(B& b) {
   b.field("distance", &P::distance, "Euclidean distance to the closest point [m]");
   b.field("segment", &P::segment, "segment holding the closest point");
   b.field("reacquired", &P::reacquired, "true when the global search supplied the result");
+  b.field("hint_discarded", &P::hint_discarded, "True when the call was given a hint marked valid that does not belong to this path (made on another path, or by hand without the path's identity: use Polyline::hint_at) or that is not finite: the hint was dropped and this answer is a cold acquisition (global search, earliest near-tie along the path).");
+  b.field("valid", &P::valid, "True when the fields describe the closest point of a non-empty path to the queried point. False for an empty path, a non-finite query point, or one so far away that its squared distance overflows: every field is then still finite (the point, heading and curvature of the hint's arc length, or of the path's start; lateral, along and distance 0) and the hint is left as it was.");
 }
 
 /// The fields of ShapeOptions (path/shapes.hpp).

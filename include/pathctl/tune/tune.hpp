@@ -236,9 +236,14 @@ inline Minimum minimize(const std::function<double(const std::vector<double>&)>&
     return m;
   }
   // Unit coordinates u in [0, 1] per variable (Gain::unit / Gain::value).
-  auto to_value = [&vars](const double* u) {
+  // A coordinate at the start's gives the start's value exactly: value(unit(x))
+  // is x only up to rounding on a log scale, and the first point evaluated
+  // must be the published default itself (issue 40).
+  std::vector<double> u0(n);
+  for (std::size_t i = 0; i < n; ++i) u0[i] = vars[i].unit(vars[i].initial);
+  auto to_value = [&vars, &u0](const double* u) {
     std::vector<double> x(vars.size());
-    for (std::size_t i = 0; i < vars.size(); ++i) x[i] = vars[i].value(u[i]);
+    for (std::size_t i = 0; i < vars.size(); ++i) x[i] = u[i] == u0[i] ? vars[i].initial : vars[i].value(u[i]);
     return x;
   };
   struct Ctx {
@@ -260,8 +265,6 @@ inline Minimum minimize(const std::function<double(const std::vector<double>&)>&
     }
     return v;
   };
-  std::vector<double> u0(n);
-  for (std::size_t i = 0; i < n; ++i) u0[i] = vars[i].unit(vars[i].initial);
   call(unsigned(n), u0.data(), nullptr, &ctx);  // the published default first
   const std::vector<double> lo(n, 0.0), hi(n, 1.0);
   nlopt_srand(opt.seed);
