@@ -18,7 +18,7 @@ pathctl_add_test(test_goal test_goal.cpp)
 # The parameter defaults that docs/ tables state, against the code.
 pathctl_add_test(test_doc_defaults test_doc_defaults.cpp)
 target_compile_definitions(test_doc_defaults PRIVATE PATHCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp path/test_path_queries_total.cpp)
+pathctl_add_test(test_path path/test_polyline.cpp path/test_shapes.cpp path/test_path_queries_total.cpp path/test_reacquisition.cpp)
 pathctl_add_test(test_static_polyline path/test_static_polyline.cpp)
 pathctl_add_test(test_float_shape_math path/test_float_shape_math.cpp)
 pathctl_add_test(test_model model/test_models.cpp)

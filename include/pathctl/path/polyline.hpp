@@ -96,6 +96,30 @@ struct ProjectionParams {
   /// The global match replaces the windowed one only when it is closer by at
   /// least this margin [m] (hysteresis against flicker near crossings).
   S reacquire_margin{S(0.5)};
+  /// Keep the place through a loss (issue 39): with true, a global match
+  /// beyond the window (a jump of the progress) is never taken backwards,
+  /// and one farther ahead than jump_reach only as jump_distance and
+  /// jump_travel say. false (the default for now) takes any match nearer by
+  /// reacquire_margin at once, as before: turning it on changes the scores
+  /// of oscillating and lost runs in the comparison tables
+  /// (docs/concepts.md, "Projection").
+  bool keep_place{false};
+  /// With keep_place: a global match at most this far ahead of the hint in
+  /// arc length [m] is reachable from the last progress (the robot cut a
+  /// turn) and taken at once. A match farther ahead skips path the robot has
+  /// not driven.
+  S jump_reach{S(20.0)};
+  /// With keep_place: a match beyond jump_reach is taken at once only when the windowed match
+  /// is farther than this [m]: the robot has really left its part of the
+  /// path (a localisation jump).
+  S jump_distance{S(3.0)};
+  /// With keep_place: otherwise the far part must stay nearer (by reacquire_margin, with the
+  /// windowed match beyond reacquire_distance) while the queried point moves
+  /// this far [m], the step aside included, before the progress jumps to it:
+  /// a robot pushed towards another pass of its path (the end of a
+  /// near-closed loop beside its start, the next turn of a spiral) steers
+  /// back to its own progress instead of skipping the path between.
+  S jump_travel{S(3.0)};
   /// Global searches treat matches within this distance of the best one as
   /// ties and take the one nearest in arc length to the hint (to s = 0 on the
   /// first call), so overlaid laps and crossings resolve to progress [m].
@@ -114,6 +138,10 @@ struct ProjectionHint {
   /// says so (Projection::hint_discarded). A hint for a chosen arc length
   /// comes from the path: Polyline::hint_at(s).
   std::uint64_t path{0};
+  /// How far the queried point has moved [m] while a part of the path
+  /// beyond the window has been nearer than the windowed match (see
+  /// ProjectionParams::jump_travel); 0 otherwise.
+  S far_travel{0};
 };
 
 /// Result of projecting a point onto a path.
@@ -576,13 +604,31 @@ class BasicPolyline {
     if (discarded) {
       hint = ProjectionHint<S>{};
     }
+    S far_travel = S(0);
     if (hint.valid) {
       c = window_search(p, hint, params);
-      if (std::sqrt(c.d2) > params.reacquire_distance) {
-        Candidate g = global_search(p, c);
-        if (std::sqrt(g.d2) + params.reacquire_margin < std::sqrt(c.d2)) {
-          c = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, hint.s, g), params);
-          reacquired = true;
+      const S d_window = std::sqrt(c.d2);
+      if (d_window > params.reacquire_distance) {
+        const Candidate g = global_search(p, c);
+        if (std::sqrt(g.d2) + params.reacquire_margin < d_window) {
+          // A nearer part beyond the window: a jump of the progress. Never
+          // backwards; within jump_reach ahead at once (a cut turn); farther
+          // ahead at once when the window's match is farther than
+          // jump_distance, else once the far part has stayed nearer for
+          // jump_travel of motion (issue 39).
+          const Candidate j = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, hint.s, g), params);
+          const S s_j = arc_length_of(j);
+          const bool behind = params.keep_place && s_j < hint.s - std::max(params.window_back, S(0));
+          const bool reachable = !params.keep_place || (!behind && s_j <= hint.s + std::max(params.jump_reach, S(0)));
+          if (!behind && !reachable) {
+            const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
+            far_travel = (is_finite(hint.far_travel) ? hint.far_travel : S(0)) + (is_finite(moved) ? moved : S(0));
+          }
+          if (reachable || (!behind && (d_window > params.jump_distance || far_travel >= params.jump_travel))) {
+            c = j;
+            reacquired = true;
+            far_travel = S(0);
+          }
         }
       }
     } else {
@@ -604,6 +650,7 @@ class BasicPolyline {
     hint.position = p;
     hint.valid = true;
     hint.path = id_;
+    hint.far_travel = far_travel;
     return best;
   }
 
@@ -1455,6 +1502,9 @@ class BasicPolyline {
       return levels_ > 0;
     }
   }
+
+  // Arc length of a candidate [m].
+  S arc_length_of(const Candidate& c) const noexcept { return v_[c.seg].s + c.t * seg_[c.seg].len; }
 
   // True when a search found a segment at a representable squared distance
   // (false when every one overflowed and the start value was kept).

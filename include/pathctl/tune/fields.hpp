@@ -137,6 +137,10 @@ void fields_ProjectionParams(B& b) {
   b.field("motion_gain", &P::motion_gain, "Growth of the forward window per metre of motion since the last call [-]. The window is searched through the path's hierarchy of bounding capsules, so its cost does not grow with the vertices it spans.");
   b.field("reacquire_distance", &P::reacquire_distance, "When the windowed match is farther than this from the robot, a global search runs [m].");
   b.field("reacquire_margin", &P::reacquire_margin, "The global match replaces the windowed one only when it is closer by at least this margin [m] (hysteresis against flicker near crossings).");
+  b.field("keep_place", &P::keep_place, "Keep the place through a loss (issue 39): with true, a global match beyond the window (a jump of the progress) is never taken backwards, and one farther ahead than jump_reach only as jump_distance and jump_travel say. false (the default for now) takes any match nearer by reacquire_margin at once, as before: turning it on changes the scores of oscillating and lost runs in the comparison tables (docs/concepts.md, \"Projection\").");
+  b.field("jump_reach", &P::jump_reach, "With keep_place: a global match at most this far ahead of the hint in arc length [m] is reachable from the last progress (the robot cut a turn) and taken at once. A match farther ahead skips path the robot has not driven.");
+  b.field("jump_distance", &P::jump_distance, "With keep_place: a match beyond jump_reach is taken at once only when the windowed match is farther than this [m]: the robot has really left its part of the path (a localisation jump).");
+  b.field("jump_travel", &P::jump_travel, "With keep_place: otherwise the far part must stay nearer (by reacquire_margin, with the windowed match beyond reacquire_distance) while the queried point moves this far [m], the step aside included, before the progress jumps to it: a robot pushed towards another pass of its path (the end of a near-closed loop beside its start, the next turn of a spiral) steers back to its own progress instead of skipping the path between.");
   b.field("tie_margin", &P::tie_margin, "Global searches treat matches within this distance of the best one as ties and take the one nearest in arc length to the hint (to s = 0 on the first call), so overlaid laps and crossings resolve to progress [m].");
 }
 
@@ -149,6 +153,7 @@ void fields_ProjectionHint(B& b) {
   b.field("position", &P::position, "the point projected last time [m]");
   b.field("valid", &P::valid, "false until the first projection");
   b.field("path", &P::path, "Identity (Polyline::id()) of the path the hint was made on; a hint used on another path is discarded, the projection starts afresh and says so (Projection::hint_discarded). A hint for a chosen arc length comes from the path: Polyline::hint_at(s).");
+  b.field("far_travel", &P::far_travel, "How far the queried point has moved [m] while a part of the path beyond the window has been nearer than the windowed match (see ProjectionParams::jump_travel); 0 otherwise.");
 }
 
 /// The fields of Projection (path/polyline.hpp).
