@@ -109,13 +109,14 @@ struct ProjectionParams {
   /// turn) and taken at once. A match farther ahead skips path the robot has
   /// not driven.
   S jump_reach{S(20.0)};
-  /// With keep_place: a match beyond jump_reach is taken at once only when the windowed match
-  /// is farther than this [m]: the robot has really left its part of the
-  /// path (a localisation jump).
+  /// With keep_place: a match beyond jump_reach is taken at once only when
+  /// the windowed match is farther than this [m]: the robot has really left
+  /// its part of the path (a localisation jump).
   S jump_distance{S(3.0)};
-  /// With keep_place: otherwise the far part must stay nearer (by reacquire_margin, with the
-  /// windowed match beyond reacquire_distance) while the queried point moves
-  /// this far [m], the step aside included, before the progress jumps to it:
+  /// With keep_place: otherwise the far part must stay nearer (by
+  /// reacquire_margin, with the windowed match beyond reacquire_distance)
+  /// while the queried point moves this far [m], the step aside included,
+  /// before the progress jumps to it:
   /// a robot pushed towards another pass of its path (the end of a
   /// near-closed loop beside its start, the next turn of a spiral) steers
   /// back to its own progress instead of skipping the path between.
@@ -520,7 +521,7 @@ class BasicPolyline {
   /// First vertex (a zero PathPoint for an empty path).
   PathPoint<S> front() const noexcept { return vertex(0); }
   /// Last vertex (a zero PathPoint for an empty path).
-  PathPoint<S> back() const noexcept { return v_.empty() ? PathPoint<S>{} : vertex(v_.size() - 1); }
+  PathPoint<S> back() const noexcept { return vertex(v_.size() - 1); }
 
   /// The point at arc length s [m], clamped to [0, length()]. Position is
   /// linear between vertices; heading and curvature are interpolated. The
@@ -617,14 +618,18 @@ class BasicPolyline {
           // jump_distance, else once the far part has stayed nearer for
           // jump_travel of motion (issue 39).
           const Candidate j = refine(p, nearest_in_s(p, std::sqrt(g.d2) + params.tie_margin, hint.s, g), params);
-          const S s_j = arc_length_of(j);
-          const bool behind = params.keep_place && s_j < hint.s - std::max(params.window_back, S(0));
-          const bool reachable = !params.keep_place || (!behind && s_j <= hint.s + std::max(params.jump_reach, S(0)));
-          if (!behind && !reachable) {
-            const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
-            far_travel = (is_finite(hint.far_travel) ? hint.far_travel : S(0)) + (is_finite(moved) ? moved : S(0));
+          bool take = true;
+          if (params.keep_place) {
+            const S s_j = arc_length_of(j);
+            if (s_j < hint.s - std::max(params.window_back, S(0))) {
+              take = false;  // never backwards
+            } else if (s_j > hint.s + std::max(params.jump_reach, S(0)) && !(d_window > params.jump_distance)) {
+              const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
+              far_travel = (is_finite(hint.far_travel) ? hint.far_travel : S(0)) + (is_finite(moved) ? moved : S(0));
+              take = far_travel >= params.jump_travel;
+            }
           }
-          if (reachable || (!behind && (d_window > params.jump_distance || far_travel >= params.jump_travel))) {
+          if (take) {
             c = j;
             reacquired = true;
             far_travel = S(0);

@@ -81,9 +81,9 @@ using shape_math_t = double;
 /// sample to `emit(const PathSample<S>&)` (which returns false to stop; then
 /// this returns false). `eval(t, out)` returns |dp/dt| at parameter t (type
 /// T) and, when `out` is not null, fills the exact sample there: the arc
-/// length integration asks for the speed alone (no heading or curvature:
-/// their atan2 and trigonometry were 9/10 of a shape's build, issue 40). The arc length s(t)
-/// is integrated with Simpson's rule on a grid `oversample` times finer than
+/// length integration asks for the speed alone, without the heading's and
+/// curvature's trigonometry (docs/benchmarks.md, "Path construction"). The
+/// arc length s(t) is integrated with Simpson's rule on a grid `oversample` times finer than
 /// the output spacing and inverted by linear interpolation in t plus one
 /// Newton step, which places samples within about 1e-9 of uniform (in
 /// double). Two passes over the grid (the total length, then the samples)
