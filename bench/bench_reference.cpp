@@ -355,26 +355,15 @@ static void BM_RefPurePursuitWithChecks(benchmark::State& state) {
   ref_pure_pursuit_with<Model, Part::checks>(state);
 }
 
-// pathctl::PurePursuit on the same loop, its diagnostics on (the default)
-// or off (Params::diagnostics: no Frenet errors, the same commands; its
-// counter "quiet_e" is 0 by design).
+// pathctl::PurePursuit on the same loop.
 template <class Model>
-static void pathctl_pure_pursuit(benchmark::State& state, bool diagnostics) {
+static void BM_PathctlPurePursuit(benchmark::State& state) {
   using S = typename Model::Scalar;
   static const Polyline<S> path = lemniscate_path<S>();
   const Model m = presets::lab<Model>();
   typename PurePursuit<Model>::Params p;
   p.cruise.speed = S(1);
-  p.diagnostics = diagnostics;
-  drive_pathctl(state, m, PurePursuit<Model>(m, p), path, diagnostics ? "mean_e_mm" : "quiet_e");
-}
-template <class Model>
-static void BM_PathctlPurePursuit(benchmark::State& state) {
-  pathctl_pure_pursuit<Model>(state, true);
-}
-template <class Model>
-static void BM_PathctlPurePursuitQuiet(benchmark::State& state) {
-  pathctl_pure_pursuit<Model>(state, false);
+  drive_pathctl(state, m, PurePursuit<Model>(m, p), path, "mean_e_mm");
 }
 
 // The reference Stanley on an Ackermann robot.
@@ -406,43 +395,29 @@ static void BM_RefStanleyWithChecks(benchmark::State& state) {
   ref_stanley_with<S, Part::checks>(state);
 }
 
-// pathctl::Stanley on the same loop, diagnostics on or off.
+// pathctl::Stanley on the same loop.
 template <class S>
-static void pathctl_stanley(benchmark::State& state, bool diagnostics) {
+static void BM_PathctlStanley(benchmark::State& state) {
   static const Polyline<S> path = lemniscate_path<S>();
   const Bicycle<S> m = presets::lab<Bicycle<S>>();
   typename Stanley<Bicycle<S>>::Params p;
   p.cruise.speed = S(1);
-  p.diagnostics = diagnostics;
-  drive_pathctl(state, m, Stanley<Bicycle<S>>(m, p), path, diagnostics ? "mean_e_mm" : "quiet_e");
-}
-template <class S>
-static void BM_PathctlStanley(benchmark::State& state) {
-  pathctl_stanley<S>(state, true);
-}
-template <class S>
-static void BM_PathctlStanleyQuiet(benchmark::State& state) {
-  pathctl_stanley<S>(state, false);
+  drive_pathctl(state, m, Stanley<Bicycle<S>>(m, p), path, "mean_e_mm");
 }
 
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuitWithProjection, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuitWithChecks, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Unicycle<double>);
-BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Unicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuitWithProjection, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuitWithChecks, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<double>);
-BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<double>);
 BENCHMARK_TEMPLATE(BM_RefPurePursuit, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_PathctlPurePursuit, Bicycle<float>);
-BENCHMARK_TEMPLATE(BM_PathctlPurePursuitQuiet, Bicycle<float>);
 BENCHMARK_TEMPLATE(BM_RefStanley, double);
 BENCHMARK_TEMPLATE(BM_RefStanleyWithProjection, double);
 BENCHMARK_TEMPLATE(BM_RefStanleyWithChecks, double);
 BENCHMARK_TEMPLATE(BM_PathctlStanley, double);
-BENCHMARK_TEMPLATE(BM_PathctlStanleyQuiet, double);
 BENCHMARK_TEMPLATE(BM_RefStanley, float);
 BENCHMARK_TEMPLATE(BM_PathctlStanley, float);
-BENCHMARK_TEMPLATE(BM_PathctlStanleyQuiet, float);

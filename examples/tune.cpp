@@ -319,7 +319,7 @@ struct Record {
 
 struct Settings {
   tune::Objective obj;
-  tune::Options opt;
+  tune::TuneOptions opt;
   std::vector<std::string> laws;  // empty: every law
   bool check{false};
   int mismatches{0};
@@ -357,7 +357,7 @@ inline int broken_runs(const tune::Evaluation& e) {
 // defaults' (they are its first point), so either the defaults break a
 // constraint on the tuning runs, or the tuned set fits the tuning paths
 // better than the evaluation paths.
-inline std::string worse_than_defaults(const std::string& law, const tune::Result& res, const tune::Evaluation& d,
+inline std::string worse_than_defaults(const std::string& law, const tune::TuneResult& res, const tune::Evaluation& d,
                                        const tune::Evaluation& t) {
   char buf[640];
   const int bd = broken_runs(res.at_defaults), bt = broken_runs(res.best);
@@ -397,7 +397,7 @@ bool tune_robot(const Robot<Model>& rb, Settings& st, std::vector<std::pair<std:
   for (const KeyedLaw<Model>& k : laws) {
     if (!st.wants(k.key)) continue;
     const tune::Law<Model>& law = k.law;
-    const tune::Result res = tune::tune(law, rb.tuning, obj, st.opt);
+    const tune::TuneResult res = tune::tune(law, rb.tuning, obj, st.opt);
     if (!res.ok()) {
       std::fprintf(stderr, "%s: %s\n", law.name.c_str(), res.message.c_str());
       return false;

@@ -86,10 +86,10 @@ STRUCTS = [
     ("ManoeuvreStep", "sim/calibration.hpp", None, "ManoeuvreStep"),
     ("TuneGain", "tune/law.hpp", None, "Gain"),
     ("TuneObjective", "tune/tune.hpp", None, "Objective"),
-    ("TuneOptions", "tune/tune.hpp", None, "Options"),
+    ("TuneOptions", "tune/tune.hpp", None, "TuneOptions"),
     ("TuneRunFigures", "tune/tune.hpp", None, "RunFigures"),
     ("TuneEvaluation", "tune/tune.hpp", None, "Evaluation"),
-    ("TuneResult", "tune/tune.hpp", None, "Result"),
+    ("TuneResult", "tune/tune.hpp", None, "TuneResult"),
 ]
 
 MEMBER = re.compile(

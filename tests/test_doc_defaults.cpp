@@ -87,7 +87,6 @@ std::vector<Entry> entries() {
       {"car-like.md", S, "`k_heading`", {st.k_heading}, "", true},
       {"car-like.md", S, "`speed_source`", {}, "`measured`", st.speed_source == SpeedSource::measured},
       {"car-like.md", S, "`cruise.*`", {}, "see pure-pursuit.md", true},
-      {"car-like.md", S, "`diagnostics`", {}, "`true`", st.diagnostics},
       {"car-like.md", I, "`k` (pole)", {is.k}, "", true},
       {"car-like.md", I, "`cruise.*`", {}, "see pure-pursuit.md", true},
       {"car-like.md", I, "`turn_heading`", {is.turn_heading}, "", true},
@@ -158,7 +157,6 @@ std::vector<Entry> entries() {
       {"pure-pursuit.md", U, "`lookahead_max`", {pp.lookahead_max}, "", true},
       {"pure-pursuit.md", U, "`speed_source`", {}, "`measured`", pp.speed_source == SpeedSource::measured},
       {"pure-pursuit.md", U, "`projection`", {}, "see concepts", true},
-      {"pure-pursuit.md", U, "`diagnostics`", {}, "`true`", pp.diagnostics},
 
       {"simulation.md", X, "`truth`", {}, "none", !plant.truth.valid()},
       {"simulation.md", X, "`tau[channel]`", {plant.tau[0]}, "", plant.tau[1] == plant.tau[0]},

@@ -87,8 +87,8 @@ void bind_tune_model(py::module_& m) {
       .def_readwrite("speed", &C::speed);
   m.def(
       "tune",
-      [](const L& law, const std::vector<C>& cases, const tune::Objective& obj, const tune::Options& opt) {
-        tune::Result r;
+      [](const L& law, const std::vector<C>& cases, const tune::Objective& obj, const tune::TuneOptions& opt) {
+        tune::TuneResult r;
         {
           py::gil_scoped_release release;
           r = tune::tune(law, cases, obj, opt);
@@ -96,7 +96,7 @@ void bind_tune_model(py::module_& m) {
         if (!r.ok()) throw py::value_error("tune: " + r.message);
         return r;
       },
-      py::arg("law"), py::arg("cases"), py::arg("objective") = tune::Objective{}, py::arg("options") = tune::Options{},
+      py::arg("law"), py::arg("cases"), py::arg("objective") = tune::Objective{}, py::arg("options") = tune::TuneOptions{},
       "Search the law's gains on the cases (NLopt: defaults, CRS2-LM, BOBYQA), cases in parallel, without the GIL.");
   m.def(
       "evaluate",
@@ -161,14 +161,14 @@ void bind_tune(py::module_& parent) {
                           [](auto& b) { fields_TuneGain(b); });
   bind_struct<tune::Objective>(m, "Objective", "How runs are scored; the same for every law.",
                                [](auto& b) { fields_TuneObjective(b); });
-  bind_struct<tune::Options>(m, "Options", "Settings of the search (budget, seed, threads).",
+  bind_struct<tune::TuneOptions>(m, "Options", "Settings of the search (budget, seed, threads).",
                              [](auto& b) { fields_TuneOptions(b); });
   bind_struct<tune::RunFigures>(m, "RunFigures", "Figures of one run.", [](auto& b) { fields_TuneRunFigures(b); });
   bind_struct<tune::Evaluation>(m, "Evaluation", "Figures of one gain set over a set of cases.",
                                 [](auto& b) { fields_TuneEvaluation(b); });
   py::reinterpret_borrow<py::class_<tune::Evaluation>>(class_of<tune::Evaluation>())
       .def("feasible", &tune::Evaluation::feasible, "Every run completed within the smoothness limits.");
-  bind_struct<tune::Result>(m, "Result", "What the tuner found.", [](auto& b) { fields_TuneResult(b); });
+  bind_struct<tune::TuneResult>(m, "Result", "What the tuner found.", [](auto& b) { fields_TuneResult(b); });
   bind_tune_model<SkidSteer<S>>(m);
   bind_tune_model<Bicycle<S>>(m);
   bind_tune_model<Unicycle<S>>(m);

@@ -129,7 +129,7 @@ int tune_case() {
   using Car = Bicycle<double>;
   const auto sc = sim::scenarios::u_curve(presets::gloin<Car>(), sim::robots::gloin_footprint<double>(true));
   const auto law = tune::laws::stanley<Car>();
-  tune::Options opt;
+  tune::TuneOptions opt;
   opt.max_evaluations = 6;
   opt.seed = 3;
   opt.threads = 1;

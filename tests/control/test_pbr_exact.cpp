@@ -136,36 +136,6 @@ TEST_CASE("Pbr: the foot point on the offset path and w are exact (brute force)"
   CHECK(checked > 0);
 }
 
-TEMPLATE_TEST_CASE("Pbr: the offset foot's chord skip from squares is the hypot test", "[pbr][property]", float, double) {
-  // detail::chord_beyond decides `|v| - qn > 0 && (|v| - qn)^2 >= best`
-  // from |v|^2 away from the boundary; here against the test as written,
-  // with |v| placed on, just inside and just outside the boundary, and at
-  // random, over many magnitudes.
-  using S = TestType;
-  pathctl_test::Rng rng(1402);
-  int near = 0;
-  for (int k = 0; k < 50000; ++k) {
-    const S scale = std::pow(S(10), S(rng.integer(-12, 12)));
-    const S qn = rng.uniform<S>(S(0), S(2)) * scale * (rng.integer(0, 5) == 0 ? S(0) : S(1));
-    const S best = sq(rng.uniform<S>(S(0), S(3)) * scale) * (rng.integer(0, 7) == 0 ? S(0) : S(1));
-    const S a = rng.uniform<S>(S(-3.2), S(3.2));
-    S len = rng.uniform<S>(S(0), S(6)) * scale;
-    if (rng.integer(0, 1) == 0) {
-      // On the boundary, give or take a few ulps.
-      len = qn + std::sqrt(best);
-      for (int u = rng.integer(-4, 4); u != 0; u += u > 0 ? -1 : 1) {
-        len = std::nextafter(len, u > 0 ? std::numeric_limits<S>::max() : S(0));
-      }
-      ++near;
-    }
-    const Vec2<S> v{len * std::cos(a), len * std::sin(a)};
-    const S chord = v.norm();
-    const bool want = chord - qn > S(0) && sq(chord - qn) >= best;
-    REQUIRE(detail::chord_beyond(v, qn, best) == want);
-  }
-  REQUIRE(near > 10000);
-}
-
 TEMPLATE_TEST_CASE("Pbr: offset_min_on_segment's D is that of an evaluation at its tau", "[pbr][property]", float, double) {
   // The minimiser keeps its end evaluations and reports D at the tau it
   // returns; offset_foot uses that D instead of evaluating again, so it
@@ -195,10 +165,32 @@ TEMPLATE_TEST_CASE("Pbr: offset_min_on_segment's D is that of an evaluation at i
   REQUIRE(inside > 1000);
 }
 
+// offset_foot without its pruning: the walk, then every segment of the
+// scan's range solved (the slow reference of the pruned scan).
+template <class S>
+detail::OffsetFoot<S> offset_foot_unpruned(const Polyline<S>& path, const Vec2<S>& P, const Vec2<S>& q, S s_start,
+                                           Index max_segments) {
+  detail::VertexOffsets<S> wv;
+  detail::OffsetCandidate<S> best = detail::offset_walk(path, P, q, s_start, Polyline<S>::npos, max_segments, wv);
+  const Index walk_i = best.segment, nseg = path.size() - 1;
+  Index lo = 0, hi = 0;
+  detail::offset_scan_range(path, best, q, max_segments, lo, hi);
+  for (Index j = lo; j <= hi; ++j) {
+    if (j == walk_i) continue;
+    int side = 0;
+    const detail::OffsetCandidate<S> c = detail::offset_solve(path, j, P, q, wv, side);
+    if (c.d2 < best.d2) {
+      best = c;
+      best.at_vertex = side != 0 && ((side < 0 && j > 0) || (side > 0 && j + 1 < nseg));
+    }
+  }
+  return detail::offset_foot_at(path, P, best);
+}
+
 TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solving every segment", "[pbr][property]", float, double) {
   // offset_foot skips a scanned segment only when a lower bound proves it
   // cannot win (the rotated-offset bound from the vertices and from the
-  // chord, the chord bound); with pruning off it solves every segment of
+  // chord, the chord bound); offset_foot_unpruned solves every segment of
   // the scan. The two must agree exactly: on a lemniscate, a tight arc,
   // arcs, zigzags with sharp corners and a hairpin, and on samples whose headings
   // are not the chords' (random, with jumps of up to pi at vertices), for
@@ -243,7 +235,7 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solvi
     const Vec2<S> q{rng.uniform<S>(-qs, qs), rng.uniform<S>(-qs, qs)};
     const S s_start = clamp(s + rng.uniform<S>(S(-0.3), S(0.3)), S(0), path.length());
     const auto f = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096));
-    const auto g = detail::offset_foot(path, P, q, s_start, Polyline<S>::npos, Index(4096), false);
+    const auto g = offset_foot_unpruned(path, P, q, s_start, Index(4096));
     INFO("case " << k << " path " << which << " s " << s << " lat " << lat << " q " << q.x << " " << q.y);
     require_same_foot(f, g);
     moved += std::abs(f.s - s_start) > S(0.05) ? 1 : 0;
@@ -252,75 +244,3 @@ TEMPLATE_TEST_CASE("Pbr: the offset foot's pruned scan gives the answer of solvi
   CHECK(moved > checked / 10);
 }
 
-TEMPLATE_TEST_CASE("Pbr: the heading cache kept across steps gives offset_foot's answer without it, bit for bit",
-                   "[pbr][property]", float, double) {
-  // Pbr::State keeps the cos and sin of the vertex headings the offset foot
-  // rotated by (detail::HeadingCache), indexed by vertex; an entry may serve
-  // only the same heading. A walk along several paths shares one cache:
-  // two of them have the same vertices at other headings (a cache that
-  // matched the index alone would serve the other path's values), and now
-  // and then an entry is overwritten with a NaN (a state set from outside:
-  // it must be recomputed). Every foot must equal the one computed without
-  // the cache, bit for bit.
-  using S = TestType;
-  pathctl_test::Rng rng(1405);
-  std::vector<Polyline<S>> paths;
-  {
-    shapes::ShapeOptions<S> o;
-    o.spacing = S(0.05);
-    paths.push_back(shapes::lemniscate<S>(S(22.15), 1, o).value());
-    paths.push_back(shapes::arc<S>(S(0.8), S(-4.0)).value());
-    std::vector<PathSample<S>> a, b;
-    for (int k = 0; k < 200; ++k) {
-      PathSample<S> ps;
-      ps.x = S(0.05) * S(k);
-      ps.y = S(0.3) * std::sin(S(0.1) * S(k));
-      ps.theta = std::atan(S(0.6) * std::cos(S(0.1) * S(k)));
-      a.push_back(ps);
-      ps.theta += rng.uniform<S>(S(-0.3), S(0.3));
-      b.push_back(ps);
-    }
-    paths.push_back(Polyline<S>::create_from_samples(a).value());
-    paths.push_back(Polyline<S>::create_from_samples(b).value());
-  }
-  detail::HeadingCache<S> cache;
-  std::size_t which = 0;
-  S s = S(0);
-  Vec2<S> q{S(0.25), S(0.02)};
-  int checked = 0;
-  for (int k = 0; k < pathctl_test::count(20000); ++k) {
-    if (rng.integer(0, 60) == 0) {
-      // Another path; most often the twin with the same vertices.
-      which = rng.integer(0, 2) == 0 ? static_cast<std::size_t>(rng.integer(0, 3)) : (which == 2 ? 3 : (which == 3 ? 2 : which));
-      s = rng.uniform<S>(S(0), paths[which].length());
-    }
-    const Polyline<S>& path = paths[which];
-    s += rng.uniform<S>(S(-0.005), S(0.03));
-    if (!(s >= S(0) && s <= path.length())) s = rng.uniform<S>(S(0), path.length());
-    q = {clamp(q.x + rng.uniform<S>(S(-0.01), S(0.01)), S(-0.8), S(0.8)),
-         clamp(q.y + rng.uniform<S>(S(-0.01), S(0.01)), S(-0.8), S(0.8))};
-    const PathPoint<S> on = path.at(s);
-    const S lat = rng.uniform<S>(S(-0.4), S(0.4));
-    const Vec2<S> P{on.x - std::sin(on.theta) * lat + q.x, on.y + std::cos(on.theta) * lat + q.y};
-    if (rng.integer(0, 97) == 0) {
-      auto& e = cache.entry[static_cast<std::size_t>(rng.integer(0, 15))];
-      (rng.integer(0, 1) == 0 ? e.c : e.s) = std::numeric_limits<S>::quiet_NaN();
-    }
-    const auto f = detail::offset_foot(path, P, q, s, Polyline<S>::npos, Index(4096), true, &cache);
-    const auto g = detail::offset_foot(path, P, q, s, Polyline<S>::npos, Index(4096), true);
-    INFO("step " << k << " path " << which << " s " << s);
-    require_same_foot(f, g);
-    ++checked;
-  }
-  CHECK(checked > 1000);
-  // The table is consulted: an entry holding the heading serves it (here a
-  // value set by hand), another heading is computed; -0 is not +0.
-  detail::HeadingCache<S> h;
-  h.of(Index(5), S(0.7));
-  h.entry[5].c = S(0.5);
-  REQUIRE(h.of(Index(5), S(0.7)).c == S(0.5));
-  REQUIRE(h.of(Index(21), S(0.2)).c == std::cos(S(0.2)));
-  REQUIRE(h.of(Index(21), S(0.2)).s == std::sin(S(0.2)));
-  REQUIRE(std::signbit(h.of(Index(3), S(-0.0)).s));
-  REQUIRE(h.of(Index(3), S(-0.0)).c == S(1));
-}

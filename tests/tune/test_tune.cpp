@@ -43,7 +43,7 @@ TEST_CASE("minimize finds the known minimum of a synthetic objective", "[tune]")
   };
   const std::vector<tune::Gain> vars = {
       {"a", 0.01, 100, true, 1.0}, {"b", 0.1, 1000, true, 1.0}, {"c", 0.1, 100, true, 50.0}, {"d", -1, 1, false, 0.9}};
-  tune::Options o;
+  tune::TuneOptions o;
   o.max_evaluations = 300;
   const tune::Minimum m = tune::minimize(f, vars, o);
   REQUIRE(m.message.empty());
@@ -61,7 +61,7 @@ TEST_CASE("minimize finds the known minimum of a synthetic objective", "[tune]")
 TEST_CASE("minimize on one variable and a multimodal function", "[tune]") {
   // One variable: Nelder-Mead only (BOBYQA needs two).
   auto f1 = [](const std::vector<double>& x) { return std::pow(x[0] - 2.5, 2); };
-  tune::Options o;
+  tune::TuneOptions o;
   o.max_evaluations = 80;
   const tune::Minimum m1 = tune::minimize(f1, {{"x", 0, 10, false, 9.0}}, o);
   REQUIRE(m1.message.empty());
@@ -82,7 +82,7 @@ TEST_CASE("minimize on one variable and a multimodal function", "[tune]") {
 
 TEST_CASE("bad tuner settings are rejected with a message", "[tune]") {
   auto f = [](const std::vector<double>& x) { return x[0]; };
-  tune::Options o;
+  tune::TuneOptions o;
   CHECK(tune::minimize(f, {}, o).message == "no variables");
   const std::string bounds = tune::minimize(f, {{"k", 2, 1, false, 1.5}}, o).message;
   CHECK(bounds.find("gain k") != std::string::npos);
@@ -105,9 +105,9 @@ TEST_CASE("the tuner improves deliberately bad gains in closed loop, reproducibl
   law.gains[0].initial = 0.12;  // k1 far too low: the robot drifts wide
   law.gains[1].initial = 0.12;
   const std::vector<tune::Case<SkidSteer<double>>> cases = {small_case(0.8), small_case(1.2)};
-  tune::Options o;
+  tune::TuneOptions o;
   o.max_evaluations = 40;
-  const tune::Result r = tune::tune(law, cases, {}, o);
+  const tune::TuneResult r = tune::tune(law, cases, {}, o);
   REQUIRE(r.ok());
   INFO("defaults: cost " << r.at_defaults.cost << " mean " << r.at_defaults.mean_abs_error << "; tuned k1 "
                          << r.gains[0] << " k2 " << r.gains[1] << " cost " << r.best.cost << " mean "
@@ -122,7 +122,7 @@ TEST_CASE("the tuner improves deliberately bad gains in closed loop, reproducibl
   CHECK(check.cost == r.best.cost);
   // Same seed: same gains, one thread or several.
   o.threads = 1;
-  const tune::Result one = tune::tune(law, cases, {}, o);
+  const tune::TuneResult one = tune::tune(law, cases, {}, o);
   CHECK(one.gains == r.gains);
   CHECK(one.best.cost == r.best.cost);
 }
@@ -231,11 +231,11 @@ TEST_CASE("the tuner never returns a set worse than its defaults (issue 40)", "[
   for (const auto& law : {tune::laws::pbr(false), tune::laws::pbr(true), tune::laws::slpinl<SkidSteer<double>>(),
                           tune::laws::pure_pursuit<SkidSteer<double>>()}) {
     for (unsigned seed : {1u, 7u}) {
-      tune::Options o;
+      tune::TuneOptions o;
       o.max_evaluations = 4;
       o.seed = seed;
       o.threads = 1;
-      const tune::Result r = tune::tune(law, cases, {}, o);
+      const tune::TuneResult r = tune::tune(law, cases, {}, o);
       INFO(law.name << " seed " << seed << ": defaults J " << r.at_defaults.cost << ", returned J " << r.best.cost);
       REQUIRE(r.ok());
       CHECK(r.best.cost <= r.at_defaults.cost);

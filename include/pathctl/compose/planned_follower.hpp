@@ -48,7 +48,6 @@ class PlannedFollower {
     /// short of it (target following, where the goal is a person).
     bool stop_at_blocked_goal{true};
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -55,7 +55,6 @@ class TargetFollower {
     typename Inner::Params planned{};            ///< local replanning and goal handling
     std::size_t max_points{20000}; ///< capacity of the filtered scan
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

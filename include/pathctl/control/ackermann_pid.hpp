@@ -54,7 +54,6 @@ class AckermannPid {
     Cruise<S> cruise{};  ///< desired speed, lateral-acceleration limit, goal approach
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

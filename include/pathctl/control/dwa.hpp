@@ -101,7 +101,6 @@ class Dwa {
     GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -91,7 +91,9 @@ inline S implicit_omega(F f, S w_prev) noexcept {
 
 }  // namespace detail
 
-/// HBZ path following for SkidSteer (the law needs the ICR model).
+/// HBZ path following (Huskić, Buck and Zell 2017; thesis section 4.4, eqs.
+/// 4.12-4.16, with the speed scheme of eq. 4.33) for SkidSteer (the law
+/// needs the ICR model).
 template <class Model>
 class Hbz {
  public:
@@ -125,7 +127,6 @@ class Hbz {
     S reset_distance{S(3.0)};        ///< re-project the virtual target when the robot is farther [m]
     ProjectionParams<S> projection{};  ///< initial projection settings
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
@@ -167,15 +168,8 @@ class Hbz {
   /// parameters, as static strings (firmware-safe); ok when valid.
   Validation validation() const noexcept { return detail::law_validation("Hbz", model_, p_); }
 
-  /// Unsupported models: the static_assert above names the supported ones;
-  /// this overload only keeps its message the single error.
-  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
-  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
-    return {};
-  }
-
   /// One control step.
-  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
+  template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
@@ -217,16 +211,16 @@ class Hbz {
     }
     // The law's transcendental terms depend on the errors only: once per
     // step, for the up to seven evaluations below.
-    const detail::HbzGeometries<S> geo(p_.gains, icr.x_icr, e.y_e, e.th_e, c);
+    const detail::HbzGeometry<S> geo = detail::hbz_geometry<S, S>(p_.gains, icr.x_icr, e.y_e, e.th_e, c);
     auto law_at = [&](S v) {
       return [&, v](auto w) {
         using T = decltype(w);
-        return detail::hbz_terms<T, S>(p_.gains, icr.x_icr, geo.template get<T>(), T(e.x_e), T(e.y_e), T(c), T(dc),
+        return detail::hbz_terms<T, S>(p_.gains, icr.x_icr, geo, T(e.x_e), T(e.y_e), T(c), T(dc),
                                        T(v), w);
       };
     };
     // V (eq. 4.13 as corrected in detail/hbz_law.hpp) depends on u, not on w.
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar, p_.gains.sigma);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo, p_.gains.sigma);
     S v = S(0), w = S(0);
     for (int pass = 0; pass < 2; ++pass) {
       const S turn = pass == 0 ? st.omega_prev : w;

@@ -52,7 +52,7 @@ struct DynamicOutput : Output<Command, S> {
   S omega_dot{0};  ///< commanded yaw acceleration [rad/s^2]
 };
 
-/// HBZ on the dynamic extension (thesis eqs. 4.44-4.50): integrated speed and yaw-rate commands by backstepping, with acceleration limits; SkidSteer.
+/// HBZ (Huskić, Buck and Zell) on the dynamic extension (thesis eqs. 4.44-4.50): integrated speed and yaw-rate commands by backstepping, with acceleration limits; SkidSteer.
 template <class Model>
 class HbzDynamic {
  public:
@@ -81,7 +81,6 @@ class HbzDynamic {
     S reset_distance{S(3.0)};  ///< re-project the virtual target when the robot is farther [m]
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
@@ -128,15 +127,8 @@ class HbzDynamic {
   /// parameters, as static strings (firmware-safe); ok when valid.
   Validation validation() const noexcept { return detail::law_validation("HbzDynamic", model_, p_); }
 
-  /// Unsupported models: the static_assert above names the supported ones;
-  /// this overload only keeps its message the single error.
-  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
-  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
-    return {};
-  }
-
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
-  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
+  template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");

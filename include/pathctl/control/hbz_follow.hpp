@@ -38,7 +38,7 @@
 
 namespace pathctl {
 
-/// HBZ following a moving target along a path at a desired distance (thesis eqs. 5.2-5.4); SkidSteer.
+/// HBZ (Huskić, Buck and Zell) following a moving target along a path at a desired distance (thesis eqs. 5.2-5.4); SkidSteer.
 template <class Model>
 class HbzFollow {
  public:
@@ -60,7 +60,6 @@ class HbzFollow {
     S min_gap{S(1.0)};    ///< stop when the robot is this close behind the target along the path [m]
     ObstacleFactor<S> obstacle{};  ///< eq. 5.2
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
@@ -103,29 +102,15 @@ class HbzFollow {
   /// parameters, as static strings (firmware-safe); ok when valid.
   Validation validation() const noexcept { return detail::law_validation("HbzFollow", model_, p_); }
 
-  /// Unsupported models: the static_assert above names the supported ones;
-  /// this overload only keeps its message the single error.
-  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
-  Output operator()(const Observation<S>&, const Path&, State&) const noexcept {
-    return {};
-  }
-
   /// One step with the desired distance of the parameters.
-  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
+  template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     return step(obs, path, st, p_.distance);
   }
 
-  /// Unsupported models: the static_assert above names the supported ones;
-  /// this overload only keeps its message the single error.
-  template <class Path, class M = Model, std::enable_if_t<!detail::is_skid_steer<M>::value, int> = 0>
-  Output step(const Observation<S>&, const Path&, State&, S) const noexcept {
-    return {};
-  }
-
   /// One step with a time-varying desired distance l(t) [m] (l' is taken
   /// from the change since the previous step).
-  template <class Path, class M = Model, std::enable_if_t<detail::is_skid_steer<M>::value, int> = 0>
+  template <class Path>
   Output step(const Observation<S>& obs, const Path& path, State& st, S desired) const noexcept {
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
@@ -170,18 +155,18 @@ class HbzFollow {
     const S gap = s_p - (st.target.s + e.x_e);  // robot's own arc length behind the target
     // The law's transcendental terms depend on the errors only: once per
     // step (sin and cos th_e for eq. 5.4 too).
-    const detail::HbzGeometries<S> geo(hp.gains, icr.x_icr, e.y_e, e.th_e, c);
+    const detail::HbzGeometry<S> geo = detail::hbz_geometry<S, S>(hp.gains, icr.x_icr, e.y_e, e.th_e, c);
     // Eq. 5.4 with the previous yaw rate and a guarded cos th_e.
     const S wp = st.omega_prev;
-    const S cos_g = std::max(geo.scalar.ct, p_.cos_min);
-    S v_x = (obs.target.speed - icr.x_icr * wp * geo.scalar.st - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
+    const S cos_g = std::max(geo.ct, p_.cos_min);
+    S v_x = (obs.target.speed - icr.x_icr * wp * geo.st - hp.gains.gamma * e.x_e - l_dot + p_.k_e * e_p) /
             cos_g;
     const S v_cap = detail::model_capped(hp.v_max, model_.max_speed(), out.diag);
     v_x = clamp(v_x, S(0), v_cap);
     if (gap < p_.min_gap) v_x = S(0);
     // V_m for eq. 4.33 such that its small-error branch returns v_x.
     const S tread_limit = model_.limits().max_tread_speed;
-    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo.scalar, hp.gains.sigma);
+    const S lyap = detail::hbz_lyapunov(e.x_e, e.y_e, geo, hp.gains.sigma);
     out.diag.lyapunov = lyap;
     const bool left = wp >= S(0);
     const S alpha = left ? icr.alpha_r : icr.alpha_l;
@@ -192,7 +177,7 @@ class HbzFollow {
     // Lateral law (eq. 4.15) at this speed; implicit w as in Hbz.
     auto law = [&, v](auto w) {
       using T = decltype(w);
-      return detail::hbz_terms<T, S>(hp.gains, icr.x_icr, geo.template get<T>(), T(e.x_e), T(e.y_e), T(c), T(dc),
+      return detail::hbz_terms<T, S>(hp.gains, icr.x_icr, geo, T(e.x_e), T(e.y_e), T(c), T(dc),
                                      T(v), w);
     };
     S w = clamp(detail::implicit_omega<S>(law, wp), -hp.max_omega, hp.max_omega);

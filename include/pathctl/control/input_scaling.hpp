@@ -192,7 +192,6 @@ class InputScaling {
     /// by the model's limit and the cruise speed).
     S turn_speed{S(0.3)};
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -28,7 +28,7 @@
 
 namespace pathctl {
 
-/// Object-following control (thesis sec. 6.4.5): keeps an object (target mode) or a point ahead on the path (path mode) at a goal position in the body frame.
+/// OFC, object-following control (thesis section 6.4.5): keeps an object (target mode) or a point ahead on the path (path mode) at a goal position in the body frame.
 template <class Model>
 class Ofc {
  public:
@@ -74,7 +74,6 @@ class Ofc {
       p.i_max = S(2);
       return p;
     }
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -80,7 +80,6 @@ class OrthExp {
       p.kp = S(1);
       return p;
     }
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -43,7 +43,6 @@ class Pid {
     S i_max{S(1e9)};     ///< integral (of e) upper limit
     bool derivative_on_measurement{true};  ///< D from the measurement (else from the error)
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

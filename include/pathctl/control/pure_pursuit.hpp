@@ -51,12 +51,7 @@ class PurePursuit {
     /// (measured) or the commanded one.
     SpeedSource speed_source{SpeedSource::measured};
     ProjectionParams<S> projection{};  ///< windowed projection settings
-    /// Fill the Frenet errors of the diagnostics (x_e, y_e, theta_e):
-    /// the projection's sincos of the path heading and an angle difference per step. false leaves them 0 for a loop that does not read
-    /// them; the command, the status and every other field are the same.
-    bool diagnostics{true};
 
-    /// True when every parameter is in range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
@@ -106,9 +101,9 @@ class PurePursuit {
 
     const Direction dir = path.direction();
     // The law needs the projection's arc length only; its Frenet errors are diagnostics.
-    const Projection<S> proj = detail::project_for(path, obs.pose.position(), st.hint, p_.projection, p_.diagnostics);
+    const Projection<S> proj = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
-    detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir, p_.diagnostics);
+    detail::fill_errors(out.diag, proj, obs.pose, path.length(), dir);
     const S remaining = out.diag.remaining;
     // Goal (GoalApproach::at_end): within the tolerance of the end along the
     // path (past the end counts as remaining = 0) and near the end point;
@@ -132,26 +127,17 @@ class PurePursuit {
     // Bearing of the look-ahead point from the (flipped when reversing) robot.
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const Vec2<S> b = to_body(drive, target.position());
-    // eq. 6.18: r = l_ah / (2 sin alpha), so kappa = 2 sin(alpha) / l_ah. For
-    // a point ahead (b.x >= 0) at least l_min / 2 away that is 2 b.y / |b|^2:
-    // no square root (sin alpha = b.y / |b|, l_ah = |b|).
-    const S half_min = p_.lookahead_min / S(2);
-    const S b2 = b.x * b.x + b.y * b.y;
-    S kappa;
-    if (b.x >= S(0) && b2 >= half_min * half_min && b2 <= std::numeric_limits<S>::max()) {
-      kappa = S(2) * b.y / b2;
-    } else {
-      // Distance guarded below by l_min / 2 so the curvature stays bounded
-      // when the point is the path end and the robot is almost there.
-      const S b_norm = b.norm();
-      const S l_ah = std::max(b_norm, half_min);
-      // A look-ahead point behind the robot (|alpha| > 90 degrees, a robot
-      // facing against the path) is steered to as if it were abeam: the
-      // tightest look-ahead circle towards it. Eq. 6.18 as written gives
-      // kappa -> 0 as alpha -> 180 degrees and the robot drives away from it.
-      const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
-      kappa = S(2) * sin_alpha / l_ah;
-    }
+    // eq. 6.18: kappa = 2 sin(alpha) / l_ah with sin alpha = b.y / |b| and
+    // l_ah = |b|, guarded below by l_min / 2 so that the curvature stays
+    // bounded when the point is the path end and the robot is almost there.
+    // A point behind the robot (|alpha| > 90 degrees, a robot facing against
+    // the path) is steered to as if it were abeam: the tightest look-ahead
+    // circle towards it (eq. 6.18 as written gives kappa -> 0 as alpha -> 180
+    // degrees, and the robot drives away from it).
+    const S b_norm = b.norm();
+    const S l_ah = std::max(b_norm, p_.lookahead_min / S(2));
+    const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
+    const S kappa = S(2) * sin_alpha / l_ah;
     v = p_.cruise.curve_limit(v, kappa);
     // Reverse: the real robot moves with -v; its curvature is -kappa.
     const S sgn = direction_sign<S>(dir);

@@ -29,7 +29,8 @@
 
 namespace pathctl {
 
-/// SLPINL path following (thesis eqs. 4.51-4.54) with a virtual target; Unicycle and SkidSteer.
+/// SLPINL path following (Soetanto, Lapierre and Pascoal 2003, extended by
+/// Indiveri, Nüchter and Lingemann 2007; thesis section 4.7, eqs. 4.51-4.54) with a virtual target; Unicycle and SkidSteer.
 template <class Model>
 class Slpinl {
  public:
@@ -56,7 +57,6 @@ class Slpinl {
     S reset_distance{S(3.0)};  ///< re-project the virtual target when farther [m]
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -50,12 +50,7 @@ class Stanley {
     /// equation means) or the commanded one.
     SpeedSource speed_source{SpeedSource::measured};
     ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-    /// Fill the Frenet errors of the diagnostics (x_e, y_e, theta_e of the reference point, and omega):
-    /// the reference point's projection's sincos, an angle difference and the tan of the steering angle per step. false leaves them 0 for a loop that does not read
-    /// them; the command, the status and every other field are the same.
-    bool diagnostics{true};
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {
@@ -107,9 +102,9 @@ class Stanley {
     const Projection<S> pa = path.project(axle, st.axle, p_.projection);
     // The reference point's projection gives progress (goal, turn limit);
     // its Frenet errors are diagnostics.
-    const Projection<S> pr = detail::project_for(path, obs.pose.position(), st.robot, p_.projection, p_.diagnostics);
+    const Projection<S> pr = path.project(obs.pose.position(), st.robot, p_.projection);
     Output out;
-    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir, p_.diagnostics);
+    detail::fill_errors(out.diag, pr, obs.pose, path.length(), dir);
     if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
       return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
     }
@@ -127,9 +122,7 @@ class Stanley {
     const S phi = fwd ? phi_drive : -phi_drive;
     out.command = {fwd ? v : -v, phi};
     out.diag.v = out.command.v;
-    if (p_.diagnostics) {
-      out.diag.omega = out.command.v * model_.curvature(clamp(phi, -model_.limits().max_steer, model_.limits().max_steer));
-    }
+    out.diag.omega = out.command.v * model_.curvature(clamp(phi, -model_.limits().max_steer, model_.limits().max_steer));
     out.status = (pa.reacquired || pr.reacquired) ? Status::lost : Status::ok;
     detail::finalize(model_, x, out);
     return out;

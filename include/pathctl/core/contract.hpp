@@ -189,9 +189,7 @@ inline Status check_magnitudes(const Observation<S>& o, const Model& model) noex
 /// measured body velocity, or the commanded speed (its magnitude).
 template <class S>
 inline S law_speed(SpeedSource source, const Observation<S>& obs, S commanded) noexcept {
-  if (source != SpeedSource::measured) return std::abs(commanded);
-  // hypot(vx, 0) is |vx| exactly: no call for a robot without lateral velocity.
-  return obs.twist.vy == S(0) ? std::abs(obs.twist.vx) : std::hypot(obs.twist.vx, obs.twist.vy);
+  return source == SpeedSource::measured ? std::hypot(obs.twist.vx, obs.twist.vy) : std::abs(commanded);
 }
 
 /// The safe output: the model's stop command and the given status.
@@ -461,18 +459,14 @@ inline Status goal_status(const Model& model, const Goal& goal, S remaining, con
 /// Frenet errors of a pose against a projection (heading error against the
 /// direction of travel: the path heading, or its opposite when reversing).
 /// `Proj` is the path's projection type (Projection<S> for Polyline).
-/// `errors` false (a law's diagnostics switched off) leaves x_e, y_e and
-/// theta_e at 0; s, kappa, remaining and reacquired are always filled.
 template <class S, class Proj>
 inline void fill_errors(Diagnostics<S>& d, const Proj& p, const Pose2<S>& pose,
-                        S path_length, Direction dir, bool errors = true) noexcept {
+                        S path_length, Direction dir) noexcept {
   d.s = p.s;
-  if (errors) {
-    d.x_e = p.along;
-    d.y_e = p.lateral;
-    const S ref = dir == Direction::forward ? p.theta : p.theta + pi<S>();
-    d.theta_e = angle_diff(pose.theta, ref);
-  }
+  d.x_e = p.along;
+  d.y_e = p.lateral;
+  const S ref = dir == Direction::forward ? p.theta : p.theta + pi<S>();
+  d.theta_e = angle_diff(pose.theta, ref);
   d.kappa = p.kappa;
   d.remaining = std::max(path_length - p.s, S(0));
   d.reacquired = p.reacquired;

@@ -83,25 +83,14 @@ inline S sin_difference_quotient(S a, S b) noexcept {
   return std::cos((a + b) / S(2)) * sinc((a - b) / S(2));
 }
 
-/// Ask the compiler to inline a small hot function into its caller (GCC
-/// and Clang; plain inline elsewhere).
+/// Ask the compiler to inline a hot function into its caller (GCC and
+/// Clang; plain inline elsewhere). Used only where docs/benchmarks.md shows
+/// it pays (the certified local search of the projection).
 #if defined(__GNUC__) || defined(__clang__)
 #define PATHCTL_ALWAYS_INLINE inline __attribute__((always_inline))
-#define PATHCTL_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define PATHCTL_ALWAYS_INLINE inline
-#define PATHCTL_LAMBDA_INLINE
 #endif
-
-/// Hint that the cache line at address p will be read soon (no effect
-/// where the compiler has no prefetch builtin).
-inline void prefetch(const void* p) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
 
 /// A tiny positive number for guards in S: 1e-9 (double) or 1e-5 (float).
 template <class S>

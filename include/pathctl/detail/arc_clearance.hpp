@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// pathctl - DEPRECATED forwarding header (pathctl 0.2): world/clearance.hpp is the
-// new place; this one goes away in 0.3 (see CHANGELOG.md).
+// pathctl - DEPRECATED forwarding header (pathctl 0.1.0): world/clearance.hpp is the
+// new place; this one goes away in 0.2.0 (see CHANGELOG.md).
 // pathctl-forwarding-header
 #pragma once
 

@@ -40,7 +40,6 @@
 #pragma once
 
 #include <cmath>
-#include <type_traits>
 
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
@@ -147,56 +146,27 @@ inline HbzGeometry<T> hbz_geometry(const HbzGains<S>& g, S x_icr, const T& y_e, 
   return k;
 }
 
-/// The geometry of the same errors in scalars and in jets (Jet<S, 1>, the
-/// type solve_affine_omega evaluates the law in), from one evaluation of
-/// the transcendental functions: each evaluation of the law takes the one
-/// of its own type, with the values hbz_law computes in that type (the
-/// errors are constants of the jet, whose every value is the scalar one,
-/// except for F(u): a jet divides through the reciprocal).
-template <class S>
-struct HbzGeometries {
-  HbzGeometry<S> scalar;       ///< for evaluations in S
-  HbzGeometry<Jet<S, 1>> jet;  ///< for evaluations in Jet<S, 1>
-
-  /// Both geometries of errors y_e [m], th_e [rad] and curvature c [1/m].
-  HbzGeometries(const HbzGains<S>& g, S x_icr, S y_e, S th_e, S c) noexcept
-      : scalar(hbz_geometry<S, S>(g, x_icr, y_e, th_e, c)) {
-    using J = Jet<S, 1>;
-    const HbzGeometry<S>& k = scalar;
-    jet = {J(k.st), J(k.ct), J(k.psi), J(k.psi_gain), J(k.crab_den), J(k.u),
-           J(k.factor_num * (S(1) / k.factor_den)), J(k.factor_num), J(k.factor_den), J(k.sin_u)};
-  }
-
-  /// The geometry for evaluations in T (S or Jet<S, 1>).
-  template <class T>
-  const HbzGeometry<T>& get() const noexcept {
-    if constexpr (std::is_same<T, S>::value) {
-      return scalar;
-    } else {
-      return jet;
-    }
-  }
-};
-
 /// The HBZ law from its geometry k (hbz_geometry of the same y_e, th_e and
-/// c), errors x_e, y_e [m], curvature c [1/m] and its derivative dc
-/// [1/m^2], speed v [m/s] and yaw rate w [rad/s]: no transcendental call.
-template <class T, class S>
-inline HbzTerms<T> hbz_terms(const HbzGains<S>& g, S x_icr, const HbzGeometry<T>& k, const T& x_e, const T& y_e,
+/// c, in T or in scalars: a scalar geometry is a constant of a jet law),
+/// errors x_e, y_e [m], curvature c [1/m] and its derivative dc [1/m^2],
+/// speed v [m/s] and yaw rate w [rad/s]: no transcendental call.
+template <class T, class S, class G>
+inline HbzTerms<T> hbz_terms(const HbzGains<S>& g, S x_icr, const HbzGeometry<G>& k, const T& x_e, const T& y_e,
                              const T& c, const T& dc, const T& v, const T& w) noexcept {
+  const T st(k.st), ct(k.ct), u(k.u), factor(k.factor);
   HbzTerms<T> r;
-  T s_dot = v * k.ct + T(x_icr) * w * k.st + T(g.gamma) * x_e;
+  T s_dot = v * ct + T(x_icr) * w * st + T(g.gamma) * x_e;
   r.s_clamped = value_of(s_dot) < S(0);
   if (r.s_clamped) s_dot = T(S(0));
   r.s_dot = s_dot;
-  r.y_e_dot = v * k.st - T(x_icr) * w * k.ct - c * s_dot * x_e;
-  r.psi = k.psi;
-  r.psi_dot = k.psi_gain * r.y_e_dot;
-  if (g.crab_compensation) r.psi_dot = r.psi_dot + T(x_icr) * dc * s_dot / k.crab_den;
-  r.u = k.u;
-  const T bracket = -T(g.sigma) * y_e * v * k.st + T(g.sigma * x_icr) * y_e * w * k.ct - T(g.zeta) * k.u * k.u;
-  r.factor = k.factor;
-  r.phi = r.psi_dot + k.factor * bracket;
+  r.y_e_dot = v * st - T(x_icr) * w * ct - c * s_dot * x_e;
+  r.psi = T(k.psi);
+  r.psi_dot = T(k.psi_gain) * r.y_e_dot;
+  if (g.crab_compensation) r.psi_dot = r.psi_dot + T(x_icr) * dc * s_dot / T(k.crab_den);
+  r.u = u;
+  const T bracket = -T(g.sigma) * y_e * v * st + T(g.sigma * x_icr) * y_e * w * ct - T(g.zeta) * u * u;
+  r.factor = factor;
+  r.phi = r.psi_dot + factor * bracket;
   r.omega = r.phi + c * s_dot;
   return r;
 }
@@ -206,7 +176,7 @@ inline HbzTerms<T> hbz_terms(const HbzGains<S>& g, S x_icr, const HbzGeometry<T>
 template <class T, class S>
 inline HbzTerms<T> hbz_law(const HbzGains<S>& g, S x_icr, const T& x_e, const T& y_e, const T& th_e,
                            const T& c, const T& dc, const T& v, const T& w) noexcept {
-  return hbz_terms<T, S>(g, x_icr, hbz_geometry<T, S>(g, x_icr, y_e, th_e, c), x_e, y_e, c, dc, v, w);
+  return hbz_terms<T, S, T>(g, x_icr, hbz_geometry<T, S>(g, x_icr, y_e, th_e, c), x_e, y_e, c, dc, v, w);
 }
 
 /// The sine term of V: |sin u| for |u| <= pi/2, 2 - |sin u| beyond (so V

@@ -108,7 +108,6 @@ class IcrEkf {
     S min_track{S(0.05)};     ///< [m]
     S max_abs_x_icr{S(2.0)};  ///< [m]
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

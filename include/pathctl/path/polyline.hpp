@@ -39,6 +39,8 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/detail/path_storage.hpp"
+#include "pathctl/detail/projection_index.hpp"
 
 namespace pathctl {
 
@@ -260,95 +262,6 @@ struct BuildStatus {
 
 namespace detail {
 
-/// Segments held by a leaf node of a path's projection index.
-constexpr Index kIndexChunk = 16;
-/// Fewest segments for which a heap path builds its projection index
-/// (build_index): below it every search scans the path, which costs less
-/// than building the index (docs/benchmarks.md, "Path construction").
-constexpr Index kIndexMinSegments = 32;
-/// Children of an inner node of the projection index.
-constexpr Index kIndexFan = 8;
-
-/// Arc length of a block of the turning bounds that certify the local
-/// projection search [m]: at least this, and at least length / segments.
-constexpr double kTurnBlock = 0.5;
-/// Most blocks a certified local search reads; a longer window is searched
-/// through the index.
-constexpr Index kMaxTurnBlocks = 24;
-
-/// Nodes of all levels of the projection index for n vertices: at most
-/// ceil(segments / kIndexChunk) leaves, each level above at most
-/// ceil(previous / kIndexFan).
-constexpr Index index_nodes(Index n) noexcept {
-  Index total = 0;
-  Index count = n > 1 ? (n - 1 + kIndexChunk - 1) / kIndexChunk : 0;
-  while (count > 0) {
-    total += count;
-    if (count <= kIndexFan) break;
-    count = (count + kIndexFan - 1) / kIndexFan;
-  }
-  return total;
-}
-
-/// A vector-like array of fixed capacity Cap stored inline (no heap). Only
-/// the members that BasicPolyline uses; callers check capacity() first.
-template <class T, Index Cap>
-class FixedArray {
- public:
-  /// Number of elements.
-  Index size() const noexcept { return n_; }
-  /// Fixed capacity.
-  static constexpr Index capacity() noexcept { return Cap; }
-  /// True when there is no element.
-  bool empty() const noexcept { return n_ == 0; }
-  /// Remove every element.
-  void clear() noexcept { n_ = 0; }
-  /// No-op: the capacity is fixed.
-  void reserve(Index) noexcept {}
-  /// Set the size to n (<= Cap; larger values are cut to Cap).
-  void resize(Index n) noexcept { n_ = n < Cap ? n : Cap; }
-  /// Append; ignored when full (callers check the capacity first).
-  void push_back(const T& v) noexcept {
-    if (n_ < Cap) data_[n_++] = v;
-  }
-  /// Element i.
-  T& operator[](Index i) noexcept { return data_[i]; }
-  /// Element i.
-  const T& operator[](Index i) const noexcept { return data_[i]; }
-  /// Last element. Requires !empty().
-  T& back() noexcept { return data_[n_ - 1]; }
-  /// Last element. Requires !empty().
-  const T& back() const noexcept { return data_[n_ - 1]; }
-  /// First element.
-  const T* begin() const noexcept { return data_; }
-  /// One past the last element.
-  const T* end() const noexcept { return data_ + n_; }
-
- private:
-  T data_[Cap > 0 ? Cap : 1]{};
-  Index n_{0};
-};
-
-/// Storage of Polyline: growable std::vector arrays (unbounded capacity).
-struct HeapStorage {
-  /// Array type for elements T; the capacity hint is unused.
-  template <class T, Index Cap>
-  using array = std::vector<T>;
-  /// 0: no fixed capacity.
-  static constexpr Index capacity = 0;
-};
-
-/// Storage of StaticPolyline: inline arrays for at most N vertices.
-template <Index N>
-struct FixedStorage {
-  static_assert(N >= 2, "pathctl: a StaticPolyline needs room for at least two vertices");
-  /// Array type for elements T with capacity Cap.
-  template <class T, Index Cap>
-  using array = FixedArray<T, Cap>;
-  /// Most vertices a path can hold.
-  static constexpr Index capacity = N;
-};
-
 /// The static message for a failed path build.
 inline const char* build_message(Status st) noexcept {
   switch (st) {
@@ -479,8 +392,7 @@ class BasicPolyline {
   void reserve(Index n) {
     v_.reserve(n);
     seg_.reserve(n);
-    nodes_.reserve(detail::index_nodes(n));
-    blocks_.reserve(n + 1);
+    index_.reserve(n);
   }
 
   /// Number of vertices (0 for an empty path).
@@ -695,58 +607,12 @@ class BasicPolyline {
   static constexpr Index npos = static_cast<Index>(-1);
 
  private:
-  struct Vertex {
-    S x, y, s, theta, kappa, dkappa;
-  };
-  struct Segment {
-    S ux, uy;  // unit direction
-    S len;     // length [m]
-    S inv_len; // 1 / length [1/m]
-  };
-  // A node of the projection index: the capsule (chord ab with radius r)
-  // that holds a run of consecutive vertices, and the arc lengths just
-  // outside the run (of the vertex before its first one, -inf for the
-  // first node; of its last vertex) for window and arc-length tests.
-  struct Node {
-    S ax, ay, bx, by;  // chord from the run's first to its last vertex [m]
-    S inv_len2;        // 1 / |b - a|^2, 0 for a point [1/m^2]
-    S r;               // every vertex of the run lies within r of the chord [m]
-    S s_before;        // arc length of the vertex before the run [m]
-    S s_last;          // arc length of the run's last vertex [m]
-  };
-  struct Candidate {
-    S d2{std::numeric_limits<S>::max()};
-    Index seg{0};
-    S t{0};  // fraction along the segment
-  };
-  // Turning bounds over the arc-length block [b L, (b + 1) L) of the path
-  // (L = block_len_), for the certified local search (see local_search):
-  // the vertices whose arc length falls in the block, and the segments
-  // that overlap it.
-  struct Block {
-    S k{0};     // max over its vertices of |turn| / (shorter adjacent segment) [1/m]
-    S phi{0};   // max |turn| at one of its vertices [rad]
-    S lmax{0};  // longest segment overlapping the block [m]
-  };
-  // The bounds of two blocks together (the larger of each).
-  static Block merged(const Block& a, const Block& b) noexcept {
-    return {std::max(a.k, b.k), std::max(a.phi, b.phi), std::max(a.lmax, b.lmax)};
-  }
-  // The projection index: a hierarchy of bounding capsules over runs of
-  // consecutive segments. A node of level 0 holds kChunk segments (both
-  // end vertices included); a node of level k + 1 holds kFan nodes of level
-  // k; the top level has at most kFan nodes. Level k lives in nodes_ from
-  // level_begin_[k]. A capsule hugs a smooth path far more tightly than an
-  // axis-aligned box (its radius is the chord's sagitta, kappa L^2 / 8), so
-  // a query that descends nearest-first and skips every node farther than
-  // the best match so far opens about one node per level: a windowed search
-  // costs O(log N) node tests whatever the vertex density, and a global
-  // search is sub-linear.
-  static constexpr Index kChunk = detail::kIndexChunk;
-  static constexpr Index kFan = detail::kIndexFan;
-  // Most levels of the index (heap storage only): kChunk * kFan^19
-  // segments, beyond any memory.
-  static constexpr unsigned kMaxLevels = 20;
+  using Vertex = detail::PathVertex<S>;
+  using Segment = detail::PathSegment<S>;
+  using Candidate = detail::SegmentMatch<S>;
+  // The projection index: heap storage only (see detail/projection_index.hpp).
+  using IndexType = std::conditional_t<capacity == 0, detail::ProjectionIndex<S>, detail::NoProjectionIndex<S>>;
+
   // Longest window each way (segments) that the windowed search scans
   // linearly instead of through the index.
   static constexpr Index kLinearWindow = 24;
@@ -820,7 +686,7 @@ class BasicPolyline {
     for (const auto& a : v_) {
       max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(a.kappa));
     }
-    build_index();
+    index_.build(arrays());
     id_ = fingerprint();
     return Status::ok;
   }
@@ -846,10 +712,7 @@ class BasicPolyline {
   void clear_all() noexcept {
     v_.clear();
     seg_.clear();
-    nodes_.clear();
-    blocks_.clear();
-    block_len_ = inv_block_len_ = S(0);
-    levels_ = 0;
+    index_.clear();
     id_ = 0;
   }
 
@@ -921,238 +784,11 @@ class BasicPolyline {
     }
   }
 
-  // Distance from q to the chord of node n [m].
-  static S chord_distance(const Node& n, S qx, S qy) noexcept {
-    const S dx = n.bx - n.ax, dy = n.by - n.ay;
-    const S t = clamp(((qx - n.ax) * dx + (qy - n.ay) * dy) * n.inv_len2, S(0), S(1));
-    const S ex = qx - n.ax - t * dx, ey = qy - n.ay - t * dy;
-    return std::sqrt(ex * ex + ey * ey);  // +inf on overflow: never prunes wrongly (see node_d2)
-  }
-
-  // A node over vertices [first, last] with its chord (radius still 0).
-  Node make_node(Index first, Index last) const noexcept {
-    Node n;
-    n.ax = v_[first].x;
-    n.ay = v_[first].y;
-    n.bx = v_[last].x;
-    n.by = v_[last].y;
-    const S len2 = sq(n.bx - n.ax) + sq(n.by - n.ay);
-    n.inv_len2 = len2 > S(0) && is_finite(S(1) / len2) ? S(1) / len2 : S(0);
-    n.r = S(0);
-    n.s_before = first > 0 ? v_[first - 1].s : -std::numeric_limits<S>::infinity();
-    n.s_last = v_[last].s;
-    return n;
-  }
-
-  // Widen r by a few rounding errors of the coordinates so that a rounded
-  // distance never prunes a node that holds the true nearest point.
-  static S padded(S r, const Node& n) noexcept {
-    const S scale = std::abs(n.ax) + std::abs(n.ay) + std::abs(n.bx) + std::abs(n.by) + r;
-    return r + S(64) * std::numeric_limits<S>::epsilon() * scale;
-  }
-
-  void build_index() noexcept {
-    const Index nseg = seg_.size();
-    nodes_.clear();
-    levels_ = 0;
-    blocks_.clear();
-    block_len_ = inv_block_len_ = S(0);
-    // Fixed storage has no index (its paths are small, and flash is saved);
-    // a heap path below kIndexMinSegments segments neither: scanning all of
-    // it costs less than building the index (docs/benchmarks.md, "Path
-    // construction"), so the planners' short local paths stay cheap.
-    if constexpr (capacity != 0) return;
-    if (nseg < detail::kIndexMinSegments) return;
-    nodes_.reserve(detail::index_nodes(v_.size()));
-    level_begin_[0] = 0;
-    for (Index c = 0; c * kChunk < nseg; ++c) {
-      const Index lo = c * kChunk, hi = std::min(nseg, lo + kChunk);
-      Node n = make_node(lo, hi);
-      for (Index i = lo + 1; i < hi; ++i) {
-        n.r = std::max(n.r, chord_distance(n, v_[i].x, v_[i].y));
-      }
-      n.r = padded(n.r, n);
-      nodes_.push_back(n);
-    }
-    levels_ = 1;
-    level_size_[0] = nodes_.size();
-    while (level_size_[levels_ - 1] > kFan && levels_ < kMaxLevels) {
-      const Index below = level_begin_[levels_ - 1], count = level_size_[levels_ - 1];
-      const Index span = chunk_span(levels_);
-      level_begin_[levels_] = nodes_.size();
-      for (Index c = 0; c < count; c += kFan) {
-        const Index j = c / kFan;
-        Node n = make_node(j * span, std::min(nseg, (j + 1) * span));
-        // Every point of a child lies within r_child of the child's chord,
-        // and the distance to the parent chord is convex along the child's
-        // chord: the children's chord ends bound the parent's radius.
-        for (Index k = c; k < std::min(count, c + kFan); ++k) {
-          const Node& o = nodes_[below + k];
-          const S d = std::max(chord_distance(n, o.ax, o.ay), chord_distance(n, o.bx, o.by));
-          n.r = std::max(n.r, d + o.r);
-        }
-        n.r = padded(n.r, n);
-        nodes_.push_back(n);
-      }
-      level_size_[levels_] = nodes_.size() - level_begin_[levels_];
-      ++levels_;
-    }
-    build_blocks();
-  }
-
-  // The turning bounds of the certified local search (see local_search),
-  // block by block of arc length block_len_ (at most segments + 1 blocks,
-  // O(segments + blocks)): first each block's own, then in place the
-  // maximum over blocks [b - 2, b + 5] stored at b, so that a window of up
-  // to three blocks reads one entry.
-  void build_blocks() noexcept(capacity != 0) {
-    const Index nseg = seg_.size();
-    const S len = length();
-    block_len_ = std::max(S(detail::kTurnBlock), len / S(nseg));
-    inv_block_len_ = S(1) / block_len_;
-    const S count = std::floor(len / block_len_) + S(1);
-    blocks_.resize(static_cast<Index>(std::min(count, S(nseg + 1))));
-    const Index nb = blocks_.size();
-    for (Index b = 0; b < nb; ++b) blocks_[b] = Block{};
-    for (Index i = 0; i < nseg; ++i) {
-      for (Index b = block_of(v_[i].s), e = block_of(v_[i + 1].s); b <= e; ++b) {
-        blocks_[b].lmax = std::max(blocks_[b].lmax, seg_[i].len);
-      }
-    }
-    for (Index k = 1; k < nseg; ++k) {
-      const Segment& g0 = seg_[k - 1];
-      const Segment& g1 = seg_[k];
-      // An upper bound of the turn without trigonometry: tan(phi) >= phi.
-      const S dot = g0.ux * g1.ux + g0.uy * g1.uy;
-      const S cross = std::abs(g0.ux * g1.uy - g0.uy * g1.ux);
-      const S half_pi = S(1.5707963267948966);
-      const S phi = dot > S(0) ? std::min(cross / dot, half_pi) : S(2) * half_pi;
-      Block& b = blocks_[block_of(v_[k].s)];
-      b.phi = std::max(b.phi, phi);
-      b.k = std::max(b.k, phi / std::min(g0.len, g1.len));
-    }
-    // Ascending: b takes [b, b + 7] (entries above b are still their own).
-    for (Index b = 0; b < nb; ++b) {
-      for (Index c = b + 1; c < std::min(nb, b + 8); ++c) blocks_[b] = merged(blocks_[b], blocks_[c]);
-    }
-    // Descending: b takes what b - 2 holds, [b - 2, b + 5].
-    for (Index b = nb; b-- > 2;) blocks_[b] = blocks_[b - 2];
-  }
-
-  // Block holding arc length s (clamped to the path's blocks).
-  Index block_of(S s) const noexcept {
-    const S q = s * inv_block_len_;
-    if (!(q > S(0))) return 0;
-    const std::int64_t last = static_cast<std::int64_t>(blocks_.size()) - 1;
-    return static_cast<Index>(q >= S(last) ? last : static_cast<std::int64_t>(q));
-  }
-
-  // Segments held by a node of `level`.
-  static constexpr Index chunk_span(unsigned level) noexcept {
-    Index r = kChunk;
-    for (unsigned k = 0; k < level; ++k) r *= kFan;
-    return r;
-  }
-
-  // Lower bound of the squared distance from p to the points of node n.
-  static S node_d2(const Vec2<S>& p, const Node& n) noexcept {
-    const S g = chord_distance(n, p.x, p.y) - n.r;
-    // Overflowing coordinates give inf or NaN: bound 0, the node is opened.
-    return g > S(0) && g < std::numeric_limits<S>::infinity() ? g * g : S(0);
-  }
-
-  // Best-first descent of the index. key(node, &k) returns false for a node
-  // to skip and sets its priority k (smaller first); open(k) says whether a
-  // node of priority k is still worth opening when it is popped (the bound
-  // may have tightened since it was pushed); leaf(first, last) is called for
-  // the segments of each level-0 node opened.
-  template <class Key, class Open, class Leaf>
-  void descend(Key&& key, Open&& open, Leaf&& leaf) const noexcept {
-    struct Item {
-      unsigned level;
-      Index j;
-      S k;
-    };
-    // Each opened node replaces itself with at most kFan children: the
-    // stack never holds more than (kFan - 1) per level plus the top level.
-    Item stack[(kFan - 1) * kMaxLevels + kFan + 1];
-    int top = 0;
-    const Index nseg = seg_.size();
-    // Push nodes [c0, c1) of `level`, the smallest priority on top.
-    auto push = [&](unsigned level, Index c0, Index c1) {
-      const int first = top;
-      for (Index c = c0; c < c1; ++c) {
-        S k{};
-        if (!key(nodes_[level_begin_[level] + c], k)) continue;
-        int at = top++;
-        while (at > first && stack[at - 1].k < k) {
-          stack[at] = stack[at - 1];
-          --at;
-        }
-        stack[at] = {level, c, k};
-      }
-    };
-    push(levels_ - 1, 0, level_size_[levels_ - 1]);
-    while (top > 0) {
-      const Item n = stack[--top];
-      if (!open(n.k)) continue;
-      if (n.level == 0) {
-        leaf(n.j * kChunk, std::min(n.j * kChunk + kChunk, nseg) - 1);
-        continue;
-      }
-      push(n.level - 1, n.j * kFan, std::min((n.j + 1) * kFan, level_size_[n.level - 1]));
-    }
-  }
-
-  // The nearest point to p among the segments whose arc-length range meets
-  // the window: segment i when v_{i+1}.s > s_lo and v_{i-1}.s <= s_hi.
-  // Starts from `best`; ties go to the lower segment index, as a scan in
-  // path order would give.
-  Candidate nearest(const Vec2<S>& p, S s_lo, S s_hi, Candidate best) const noexcept {
-    auto key = [&](const Node& n, S& k) {
-      if (!(n.s_last > s_lo && n.s_before <= s_hi)) return false;
-      k = node_d2(p, n);
-      return k <= best.d2;
-    };
-    auto open = [&best](S k) { return k <= best.d2; };
-    descend(key, open, [&](Index a, Index b) {
-      for (Index i = a; i <= b; ++i) {
-        // Segment i spans [v_i.s, v_{i+1}.s]; it is in the window when it
-        // reaches past s_lo and its predecessor starts at or before s_hi.
-        if (!(v_[i + 1].s > s_lo && (i == 0 || v_[i - 1].s <= s_hi))) continue;
-        const Candidate c = on_segment(p, i);
-        if (c.d2 < best.d2 || (c.d2 == best.d2 && c.seg < best.seg)) {
-          best = c;
-        }
-      }
-    });
-    return best;
-  }
+  // The vertices and segments as the searches read them (a path with a segment).
+  detail::PathArrays<S> arrays() const noexcept { return {&v_[0], &seg_[0], seg_.size(), length()}; }
 
   // Segment index i with v_[i].s <= s <= v_[i+1].s.
-  Index locate(S s, Index hint) const noexcept {
-    const Index nseg = seg_.size();
-    if (hint < nseg) {
-      Index i = hint;
-      // Walk a few segments from the hint; fall back to bisection when far.
-      for (int k = 0; k < 16; ++k) {
-        if (s < v_[i].s) {
-          if (i == 0) return 0;
-          --i;
-        } else if (s > v_[i + 1].s) {
-          if (i + 1 >= nseg) return nseg - 1;
-          ++i;
-        } else {
-          return i;
-        }
-      }
-    }
-    auto it = std::upper_bound(v_.begin(), v_.end(), s,
-                               [](S value, const Vertex& a) { return value < a.s; });
-    Index i = static_cast<Index>(it - v_.begin());
-    i = i == 0 ? 0 : i - 1;
-    return std::min(i, nseg - 1);
-  }
+  Index locate(S s, Index hint) const noexcept { return arrays().locate(s, hint); }
 
   // One field of the vertices interpolated at arc length s as at() does
   // (clamped s, located from the hint `segment`, which is updated).
@@ -1189,181 +825,7 @@ class BasicPolyline {
   }
 
   // Closest point on segment i to p.
-  PATHCTL_ALWAYS_INLINE Candidate on_segment(const Vec2<S>& p, Index i) const noexcept {
-    const Vertex& a = v_[i];
-    const Segment& g = seg_[i];
-    const S dx = p.x - a.x, dy = p.y - a.y;
-    const S along = dx * g.ux + dy * g.uy;
-    const S t = clamp(along * g.inv_len, S(0), S(1));
-    const S qx = a.x + t * g.len * g.ux, qy = a.y + t * g.len * g.uy;
-    Candidate c;
-    c.d2 = sq(p.x - qx) + sq(p.y - qy);
-    c.seg = i;
-    c.t = t;
-    return c;
-  }
-
-  // The certified local search (heap storage): the nearest point of the
-  // window [s_lo, s_hi] (segment i when v_{i+1}.s > s_lo and v_{i-1}.s <=
-  // s_hi) from a few segments around the predicted projection, with a
-  // proof that no other segment of the window is as near, so that a warm
-  // step costs the same at any vertex density. Returns false when the proof
-  // does not go through (sharp corners, a robot far off a curved path, a
-  // long window); the caller then searches the whole window.
-  //
-  // The proof. Let f be the nearest point of the scanned segments [a, b]
-  // (segment j, fraction t), d = |p - f|, and y a point of the window at
-  // arc length D from f beyond [a, b]. Let u be the path's direction
-  // leaving f towards y and T the total |turn| of the vertices strictly
-  // between f and y. Every tangent between f and y is within T of u, so
-  // for T < pi / 2 (y - f).u >= D cos T and (p - f).(y - f) <= D (e + d sin T)
-  // with e = max(0, (p - f).u) (0 when f is a local minimum). Hence
-  //   |p - y|^2 - d^2 >= D (D cos^2 T - 2 e - 2 d sin T) >= D h(D),
-  //   h(D) = D (1 - T^2) - 2 e - 2 d T.
-  // Over the window, T <= phi + K D with phi the largest turn at one vertex
-  // and K the largest turn per adjacent segment length (each turn after the
-  // first has its preceding, or going back its following, segment between
-  // f and y), so h is concave in D: positive on [D1, D_end] when positive at
-  // both ends (D1: the arc length to the first unscanned segment, D_end: to
-  // the window's end; h > 0 implies T < 1). The ends are checked with e and
-  // d widened by the rounding of the coordinates and D1 shortened by that
-  // of the arc lengths, and the gap D1 h must exceed the rounding of two
-  // computed squared distances: the result is the one a scan of the whole
-  // window returns, ties included (the earliest segment).
-  //
-  // Inlined into window_search: as a call it cost a warm step about 15 ns
-  // more (bench BM_ProjectionDensity at 1e4 vertices).
-  PATHCTL_ALWAYS_INLINE bool local_search(const Vec2<S>& p, const ProjectionHint<S>& hint, Index start,
-                                          S s_lo, S s_hi, Candidate& out) const noexcept {
-    const Index nseg = seg_.size();
-    if (blocks_.empty()) return false;
-    // Turning bounds over blocks [block(s_lo) - 2, block(s_hi) + 3], which
-    // hold every vertex of the window's segments when no segment there is
-    // longer than a block (checked); entry c covers [c - 2, c + 5].
-    const Index blk_lo = block_of(s_lo), blk_hi = block_of(s_hi);
-    if (blk_hi - blk_lo >= detail::kMaxTurnBlocks) return false;
-    Block w = blocks_[blk_lo];
-    for (Index c = blk_lo + 8; c < blocks_.size() && c <= blk_hi + 5; c += 8) w = merged(w, blocks_[c]);
-    if (!(w.lmax <= block_len_) || !(w.phi < S(1))) return false;
-    auto in_window = [&](Index k) PATHCTL_LAMBDA_INLINE { return v_[k + 1].s > s_lo && (k == 0 || v_[k - 1].s <= s_hi); };
-    // The predicted projection: the hint's arc length moved by the motion
-    // along the hint's segment, scaled by 1 + kappa n to first order for a
-    // point n to the left of a path curving by kappa (its projection moves
-    // by m / (1 - kappa n)), located from an estimate of uniform spacing.
-    const Segment& g = seg_[start];
-    const S n_lat = (hint.position.y - v_[start].y) * g.ux - (hint.position.x - v_[start].x) * g.uy;
-    const S stretch = clamp(S(1) + v_[start].kappa * n_lat, S(0.5), S(2));
-    const S s_raw = hint.s + stretch * ((p.x - hint.position.x) * g.ux + (p.y - hint.position.y) * g.uy);
-    const S s_pred = clamp(clamp(s_raw, s_lo, s_hi), S(0), length());
-    if (!is_finite(s_pred)) return false;
-    // The first guess of its segment comes from the unclamped prediction
-    // (four clamps fewer between the hint and the first segment read: the
-    // chain from one call's result to the next call's first load is what a
-    // warm step costs); the clamped one corrects it below. In signed
-    // integers (cheaper conversions than the unsigned Index); a jump of a
-    // path's length or more, or not a number, takes the clamped prediction,
-    // clamped again so that it always fits.
-    const S n = S(static_cast<std::int64_t>(nseg));
-    const S jump_raw = (s_raw - v_[start].s) * g.inv_len;
-    Index i = start;
-    {
-      const S jump = std::abs(jump_raw) < n ? jump_raw : clamp((s_pred - v_[start].s) * g.inv_len, -n, n);
-      const std::int64_t to = static_cast<std::int64_t>(i) + static_cast<std::int64_t>(jump);
-      i = static_cast<Index>(std::min<std::int64_t>(std::max<std::int64_t>(to, 0), static_cast<std::int64_t>(nseg) - 1));
-      for (int k = 0; k < 8 && !(v_[i].s <= s_pred && s_pred <= v_[i + 1].s); ++k) {
-        if (s_pred < v_[i].s) {
-          if (i == 0) break;
-          --i;
-        } else {
-          if (i + 1 >= nseg) break;
-          ++i;
-        }
-      }
-      if (!(v_[i].s <= s_pred && s_pred <= v_[i + 1].s)) i = locate(s_pred, npos);
-    }
-    if (!in_window(i)) return false;
-    // Its segment and both neighbours, then down the distance while the
-    // best is at an end of the scanned run (ties: the lower index).
-    Candidate best = on_segment(p, i);
-    Index a = i, b = i;
-    bool down = a > 0 && in_window(a - 1), up = b + 1 < nseg && in_window(b + 1);
-    // Scan one more segment below a (above b); `down` (`up`) says whether
-    // the window has another one there.
-    auto step_down = [&]() PATHCTL_LAMBDA_INLINE {
-      const Candidate c = on_segment(p, --a);
-      if (c.d2 <= best.d2) best = c;
-      down = a > 0 && in_window(a - 1);
-    };
-    auto step_up = [&]() PATHCTL_LAMBDA_INLINE {
-      const Candidate c = on_segment(p, ++b);
-      if (c.d2 < best.d2) best = c;
-      up = b + 1 < nseg && in_window(b + 1);
-    };
-    if (down) step_down();
-    if (up) step_up();
-    for (int steps = 0; down && best.seg == a && steps < 64; ++steps) step_down();
-    for (int steps = 0; up && best.seg == b && steps < 64; ++steps) step_up();
-    const S eps = std::numeric_limits<S>::epsilon();
-    const S ds = S(8) * eps * (length() + S(1));  // rounding of the arc lengths [m]
-    for (int round = 0; round < 3; ++round) {
-      if ((down && best.seg == a) || (up && best.seg == b)) return false;
-      const Index j = best.seg;
-      const Segment& gj = seg_[j];
-      const S sf = v_[j].s + best.t * gj.len;
-      const S d = std::sqrt(best.d2);
-      // Rounding of the coordinates [m] (it also bounds (p - f).u for a
-      // foot inside its segment, taken as 0) and of two squared distances.
-      const S tol_d = S(64) * eps * (std::abs(p.x) + std::abs(p.y) + S(2) * d + gj.len);
-      const S tol2 = S(4) * d * tol_d + S(2) * tol_d * tol_d;
-      const S dw2 = S(2) * (d + tol_d);
-      // (p - f).u for a foot at a vertex: u is the next segment's direction
-      // going up from the end of segment j, the previous one's going down
-      // from its start.
-      S e_up = S(0), e_down = S(0);
-      if (!(best.t < S(1)) || !(best.t > S(0))) {
-        const S fx = v_[j].x + best.t * gj.len * gj.ux, fy = v_[j].y + best.t * gj.len * gj.uy;
-        const Segment& uu = best.t < S(1) || j + 1 >= nseg ? gj : seg_[j + 1];
-        const Segment& ud = best.t > S(0) || j == 0 ? gj : seg_[j - 1];
-        e_up = std::max(S(0), (p.x - fx) * uu.ux + (p.y - fy) * uu.uy);
-        e_down = std::max(S(0), -((p.x - fx) * ud.ux + (p.y - fy) * ud.uy));
-      }
-      e_up = S(2) * (e_up + tol_d);
-      e_down = S(2) * (e_down + tol_d);
-      // h at the first unscanned arc length D1 and at the window's end on
-      // each side; a side holds when D1 h > tol2 at both.
-      const S d1u = v_[b + 1].s - sf - ds;
-      const S deu = std::max(std::min(s_hi + S(2) * w.lmax, length()) - sf + ds, d1u);
-      const S d1d = sf - v_[a].s - ds;
-      const S ded = std::max(sf - std::max(s_lo - w.lmax, S(0)) + ds, d1d);
-      const S t1u = w.phi + w.k * d1u, t2u = w.phi + w.k * deu;
-      const S t1d = w.phi + w.k * d1d, t2d = w.phi + w.k * ded;
-      const S h1u = d1u * (S(1) - t1u * t1u) - e_up - dw2 * t1u;
-      const S h2u = deu * (S(1) - t2u * t2u) - e_up - dw2 * t2u;
-      const S h1d = d1d * (S(1) - t1d * t1d) - e_down - dw2 * t1d;
-      const S h2d = ded * (S(1) - t2d * t2d) - e_down - dw2 * t2d;
-      // The far end cannot be helped by scanning more.
-      if ((up && !(h2u > S(0))) || (down && !(h2d > S(0)))) return false;
-      const bool up_ok = !up || (d1u > S(0) && h1u > S(0) && d1u * std::min(h1u, h2u) > tol2);
-      const bool down_ok = !down || (d1d > S(0) && h1d > S(0) && d1d * std::min(h1d, h2d) > tol2);
-      if (up_ok && down_ok) {
-        out = best;
-        // The next step will likely read the segments as far ahead again.
-        const Index ahead = std::min(j + (j > start ? j - start : 0), nseg - 2);
-        const Index before = ahead > 0 ? ahead - 1 : 0;
-        prefetch(&v_[before]);
-        prefetch(&v_[ahead + 2]);
-        prefetch(&seg_[before]);
-        prefetch(&seg_[ahead + 1]);
-        return true;
-      }
-      // The near end failed: scan eight more segments on that side.
-      for (int k = 0; k < 8; ++k) {
-        if (!up_ok && up) step_up();
-        if (!down_ok && down) step_down();
-      }
-    }
-    return false;
-  }
+  Candidate on_segment(const Vec2<S>& p, Index i) const noexcept { return arrays().on_segment(p, i); }
 
   Candidate window_search(const Vec2<S>& p, const ProjectionHint<S>& hint,
                           const ProjectionParams<S>& params) const noexcept {
@@ -1374,11 +836,7 @@ class BasicPolyline {
       start = locate(clamp(hint.s, S(0), length()), npos);
     }
     const S s_lo = hint.s - std::max(params.window_back, S(0));
-    // sqrt of the squares (hypot only when they overflow): the window's
-    // end moves by an ulp at most, and a call saves a hypot.
-    const S mx = p.x - hint.position.x, my = p.y - hint.position.y;
-    const S m2 = mx * mx + my * my;
-    const S moved = m2 < std::numeric_limits<S>::max() ? std::sqrt(m2) : std::hypot(mx, my);
+    const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
     if (indexed()) {
@@ -1387,7 +845,8 @@ class BasicPolyline {
       // scanned at once.
       Candidate local;
       if ((s_hi - s_lo) * seg_[start].inv_len > S(kLocalMin) &&
-          local_search(p, hint, start, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), local)) {
+          index_.local_search(arrays(), p, hint.s, hint.position, start, std::min(s_lo, v_[start].s),
+                              std::max(s_hi, v_[start].s), local)) {
         return local;
       }
     }
@@ -1422,7 +881,7 @@ class BasicPolyline {
         if (c.d2 < best.d2) best = c;
       }
     } else if (indexed()) {
-      best = nearest(p, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), on_segment(p, start));
+      best = index_.nearest(arrays(), p, std::min(s_lo, v_[start].s), std::max(s_hi, v_[start].s), on_segment(p, start));
     }
     return best;
   }
@@ -1440,7 +899,7 @@ class BasicPolyline {
       return best;
     } else {
       const S inf = std::numeric_limits<S>::infinity();
-      return nearest(p, -inf, inf, best);
+      return index_.nearest(arrays(), p, -inf, inf, best);
     }
   }
 
@@ -1448,39 +907,13 @@ class BasicPolyline {
   // length is closest to s_ref (ties: the lower segment index). `fallback`
   // if none.
   Candidate nearest_in_s(const Vec2<S>& p, S limit, S s_ref, const Candidate& fallback) const noexcept {
-    const S limit2 = limit * limit;
-    Candidate best = fallback;
-    S best_ds = std::abs(v_[fallback.seg].s + fallback.t * seg_[fallback.seg].len - s_ref);
-    bool fallback_best = true;
-    // Nodes nearest in arc length first; a node opens when it may hold a
-    // point within `limit` whose arc length is no farther from s_ref than
-    // the best so far.
-    auto key = [&](const Node& n, S& k) {
-      if (node_d2(p, n) > limit2) return false;
-      k = std::max({n.s_before - s_ref, s_ref - n.s_last, S(0)});
-      return k <= best_ds;
-    };
-    auto open = [&best_ds](S k) { return k <= best_ds; };
-    auto leaf = [&](Index a, Index b) {
-      for (Index i = a; i <= b; ++i) {
-        const Candidate k = on_segment(p, i);
-        if (k.d2 <= limit2) {
-          const S ds = std::abs(v_[i].s + k.t * seg_[i].len - s_ref);
-          // The fallback keeps ties; among the others the lower index wins.
-          if (ds < best_ds || (ds == best_ds && !fallback_best && i < best.seg)) {
-            best = k;
-            best_ds = ds;
-            fallback_best = false;
-          }
-        }
-      }
-    };
-    if (!indexed()) {
-      leaf(0, seg_.size() - 1);  // no index: one scan of a small path (first call, re-acquisition)
+    detail::NearestInArcLength<S> q(arrays(), p, limit, s_ref, fallback);
+    if (indexed()) {
+      index_.nearest_in_s(q);
     } else {
-      descend(key, open, leaf);
+      q.consider(0, seg_.size() - 1);  // no index: one scan of a small path (first call, re-acquisition)
     }
-    return best;
+    return q.best;
   }
 
   // The local minimum of the distance around a tie-broken candidate: a
@@ -1500,16 +933,10 @@ class BasicPolyline {
   // was built: heap storage with at least detail::kIndexMinSegments
   // segments. Constant false for fixed storage, so its searches compile to
   // the scans alone.
-  bool indexed() const noexcept {
-    if constexpr (capacity != 0) {
-      return false;
-    } else {
-      return levels_ > 0;
-    }
-  }
+  bool indexed() const noexcept { return index_.built(); }
 
   // Arc length of a candidate [m].
-  S arc_length_of(const Candidate& c) const noexcept { return v_[c.seg].s + c.t * seg_[c.seg].len; }
+  S arc_length_of(const Candidate& c) const noexcept { return arrays().arc_length_of(c); }
 
   // True when a search found a segment at a representable squared distance
   // (false when every one overflowed and the start value was kept).
@@ -1557,16 +984,9 @@ class BasicPolyline {
   }
 
   static constexpr Index kVertexCap = Storage::capacity;
-  static constexpr Index kNodeCap = 1;  // fixed storage keeps no index (see global_search)
   typename Storage::template array<Vertex, kVertexCap> v_;
   typename Storage::template array<Segment, kVertexCap> seg_;
-  typename Storage::template array<Node, kNodeCap> nodes_;
-  typename Storage::template array<Block, kNodeCap> blocks_;
-  S block_len_{0};      // arc length of a block of blocks_ [m]
-  S inv_block_len_{0};  // 1 / block_len_ [1/m]
-  Index level_begin_[kMaxLevels]{};
-  Index level_size_[kMaxLevels]{};
-  unsigned levels_{0};
+  IndexType index_;
   Direction direction_{Direction::forward};
   S max_abs_kappa_{0};
   std::uint64_t id_{0};
@@ -1647,13 +1067,6 @@ inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const 
   return path.project(p, hint, params);
 }
 
-/// A law's projection: path.project() when its diagnostics want the Frenet
-/// errors (`errors`), else project_point().
-template <class Path, class S, class Hint, class Params>
-inline auto project_for(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, bool errors) noexcept
-    -> decltype(path.project(p, hint, params)) {
-  return errors ? path.project(p, hint, params) : project_point(path, p, hint, params, 0);
-}
 
 }  // namespace detail
 

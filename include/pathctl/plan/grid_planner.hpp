@@ -63,7 +63,6 @@ class KinematicAStar {
     int max_expansions{200000}; ///< search budget
     S sample_spacing{S(0.1)};   ///< collision-check and output spacing [m]
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -112,7 +112,6 @@ class LocalPlanner {
     PathFrame frame{PathFrame::world};  ///< frame of the output path
     S sample_spacing{S(0.1)};    ///< spacing of the output path and of edge checks [m]
 
-    /// True when every field is finite and within its documented range.
     /// Field-by-field check: the first field out of its documented range
     /// (static strings: firmware-safe).
     Validation validate() const noexcept {

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
@@ -66,11 +65,6 @@ struct GoalApproach {
       return S(0);
     }
     const S x = S(2) * max_decel * (remaining - tolerance);
-    // Far from the goal sqrt(x) >= v_max: with a correctly rounded sqrt,
-    // sqrt(fl(v_max^2)) == v_max (v_max^2 normal), and sqrt is monotone, so
-    // x >= v_max^2 gives v_max without the sqrt, bit for bit.
-    const S vm2 = v_max * v_max;
-    if (x >= vm2 && vm2 >= std::numeric_limits<S>::min()) return v_max;
     return clamp(std::sqrt(x), std::min(min_speed, v_max), v_max);
   }
 };

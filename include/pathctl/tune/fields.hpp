@@ -393,7 +393,6 @@ void fields_PurePursuitParams(B& b) {
   b.field("lookahead_max", &P::lookahead_max, "l_max [m], >= l_min");
   b.field("speed_source", &P::speed_source, "Speed of the look-ahead l = k_l |v| (eqs. 6.18-6.20): the vehicle's (measured) or the commanded one.");
   b.field("projection", &P::projection, "windowed projection settings");
-  b.field("diagnostics", &P::diagnostics, "Fill the Frenet errors of the diagnostics (x_e, y_e, theta_e): the projection's sincos of the path heading and an angle difference per step. false leaves them 0 for a loop that does not read them; the command, the status and every other field are the same.");
 }
 
 /// The fields of Stanley::Params (control/stanley.hpp).
@@ -406,7 +405,6 @@ void fields_StanleyParams(B& b) {
   b.field("cruise", &P::cruise, "speed, lateral-acceleration limit, goal");
   b.field("speed_source", &P::speed_source, "Speed in the denominator of eq. 6.21: the vehicle's (measured, as the equation means) or the commanded one.");
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
-  b.field("diagnostics", &P::diagnostics, "Fill the Frenet errors of the diagnostics (x_e, y_e, theta_e of the reference point, and omega): the reference point's projection's sincos, an angle difference and the tan of the steering angle per step. false leaves them 0 for a loop that does not read them; the command, the status and every other field are the same.");
 }
 
 /// The fields of Hbz::Params (control/hbz.hpp).
@@ -857,7 +855,7 @@ void fields_TuneObjective(B& b) {
   b.field("penalty", &P::penalty, "cost of a run that fails a constraint, plus its violation [m]");
 }
 
-/// The fields of Options (tune/tune.hpp).
+/// The fields of TuneOptions (tune/tune.hpp).
 template <class B>
 void fields_TuneOptions(B& b) {
   using P = typename B::type;
@@ -900,7 +898,7 @@ void fields_TuneEvaluation(B& b) {
   b.field("detail", &P::detail, "per case, in the order of the cases");
 }
 
-/// The fields of Result (tune/tune.hpp).
+/// The fields of TuneResult (tune/tune.hpp).
 template <class B>
 void fields_TuneResult(B& b) {
   using P = typename B::type;

@@ -114,7 +114,7 @@ struct Evaluation {
 };
 
 /// Settings of the search.
-struct Options {
+struct TuneOptions {
   int max_evaluations{120};     ///< budget: gain sets evaluated, the default included (>= 2)
   double global_fraction{0.6};  ///< share of the budget for the global stage [0, 1]
   unsigned seed{1};             ///< NLopt's random seed: same seed, same result
@@ -122,7 +122,7 @@ struct Options {
 };
 
 /// What the tuner found.
-struct Result {
+struct TuneResult {
   std::vector<double> gains;     ///< the best gain set (in the order of the law's gains)
   std::vector<double> defaults;  ///< the published defaults
   Evaluation best;               ///< its figures on the tuning cases
@@ -214,7 +214,7 @@ struct Minimum {
 /// rest. Deterministic for a seed. f returns a finite value (NaN counts as
 /// +inf).
 inline Minimum minimize(const std::function<double(const std::vector<double>&)>& f, const std::vector<Gain>& vars,
-                        const Options& opt) {
+                        const TuneOptions& opt) {
   Minimum m;
   const std::size_t n = vars.size();
   if (n == 0) {
@@ -300,9 +300,9 @@ inline Minimum minimize(const std::function<double(const std::vector<double>&)>&
 /// the options' budget. The result holds the best gains, their figures and
 /// the defaults' figures on the same cases.
 template <class Model>
-Result tune(const Law<Model>& law, const std::vector<Case<Model>>& cases, const Objective& obj = {},
-            const Options& opt = {}) {
-  Result r;
+TuneResult tune(const Law<Model>& law, const std::vector<Case<Model>>& cases, const Objective& obj = {},
+            const TuneOptions& opt = {}) {
+  TuneResult r;
   const auto t0 = std::chrono::steady_clock::now();
   for (const Gain& g : law.gains) r.defaults.push_back(g.initial);
   if (cases.empty()) {

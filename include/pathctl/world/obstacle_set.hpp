@@ -178,7 +178,7 @@ class ObstacleSet {
     long r1 = std::max({cx, gx - cx, cy, gy - cy, r0});
     const S range_rings = max_range / cell_;
     if (range_rings < S(1e9)) r1 = std::min(r1, static_cast<long>(std::ceil(range_rings)) + 1);
-    auto consider_point = [&](std::size_t i, const Vec2<S>& p) PATHCTL_LAMBDA_INLINE {
+    auto consider_point = [&](std::size_t i, const Vec2<S>& p) {
       const S d2 = std::min((p - q).squared_norm(), big);
       if (d2 < best_d2 || (best == npos && d2 <= best_d2)) {
         best_d2 = d2;
@@ -186,7 +186,7 @@ class ObstacleSet {
       }
     };
     // A cell is searched only when its box is nearer than the best so far.
-    auto consider_cell = [&](long ix, long iy) PATHCTL_LAMBDA_INLINE {
+    auto consider_cell = [&](long ix, long iy) {
       const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
       if (start_[cell] == start_[cell + 1]) return;
       const S ax = x0_ + S(ix) * cell_, ay = y0_ + S(iy) * cell_;
@@ -303,7 +303,7 @@ class ObstacleSet {
     S best2 = reach * reach;
     // The smallest squared distance over the points of cells [x0, x1] of
     // row iy (one contiguous run; max() for none).
-    auto run = [&](long iy, long x0, long x1) PATHCTL_LAMBDA_INLINE {
+    auto run = [&](long iy, long x0, long x1) {
       S m = std::numeric_limits<S>::max();
       if (x0 > x1) return m;
       const std::size_t row = static_cast<std::size_t>(iy) * nx_;
@@ -413,7 +413,7 @@ class ObstacleSet {
   template <class F>
   void for_each_point_within(const Vec2<S>& q, S r, F&& f) const noexcept {
     const S r2 = r * r;
-    for_each_cell(q, r, [&](const Vec2<S>* first, std::size_t count) PATHCTL_LAMBDA_INLINE {
+    for_each_cell(q, r, [&](const Vec2<S>* first, std::size_t count) {
       const std::size_t k0 = static_cast<std::size_t>(first - sorted_.data());
       for (std::size_t k = k0; k < k0 + count; ++k) {
         if ((sorted_[k] - q).squared_norm() <= r2) f(order_[k], sorted_[k]);
@@ -452,7 +452,7 @@ class ObstacleSet {
     return static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
   }
   template <class F>
-  PATHCTL_ALWAYS_INLINE void visit_cell(long ix, long iy, F&& f) const noexcept {
+  void visit_cell(long ix, long iy, F&& f) const noexcept {
     if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_)) return;
     const std::size_t c = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
     for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k], sorted_[k]);
