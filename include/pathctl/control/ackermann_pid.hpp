@@ -22,6 +22,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/interface.hpp"
@@ -30,46 +31,21 @@
 
 namespace pathctl {
 
-/// PID steering on the weighted front and rear axle errors to a waypoint line, with a dead-time prediction (thesis eq. 6.22); Bicycle and BiSteer.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of AckermannPid<Model>.)
 template <class Model>
-class AckermannPid {
- public:
+struct AckermannPidParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
-  static_assert(std::is_same<Command, SteerCommand<S>>::value, "pathctl: AckermannPid drives Bicycle<S> and BiSteer<S> models only (eq. 6.22 steers)");
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    S k1{S(2.0)};                ///< weight of the front-axle distance [rad/m]
-    S k2{S(0.5)};                ///< weight of the rear-axle distance [rad/m]
-    S dead_time{S(0.3)};         ///< prediction horizon [s], >= 0
-    S waypoint_spacing{S(0.5)};  ///< distance between waypoints along the path [m], > 0
-    /// Steering PID (kp 1, ki 1 1/s, kd 0.05 s, tau_d 0.05 s); its output
-    /// limits are intersected with the model's steering limit.
-    typename Pid<S>::Params pid{default_pid()};
-    Cruise<S> cruise{};  ///< desired speed, lateral-acceleration limit, goal approach
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("AckermannPid::Params")
-          .nonnegative("k1", k1)
-          .nonnegative("k2", k2)
-          .that(k1 + k2 > S(0), "k2", k2, "such that k1 + k2 > 0")
-          .nonnegative("dead_time", dead_time)
-          .positive("waypoint_spacing", waypoint_spacing)
-          .sub("pid", pid.validate())
-          .sub("cruise", cruise.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
+  S k1{S(2.0)};                ///< weight of the front-axle distance [rad/m]
+  S k2{S(0.5)};                ///< weight of the rear-axle distance [rad/m]
+  S dead_time{S(0.3)};         ///< prediction horizon [s], >= 0
+  S waypoint_spacing{S(0.5)};  ///< distance between waypoints along the path [m], > 0
+  /// Steering PID (kp 1, ki 1 1/s, kd 0.05 s, tau_d 0.05 s); its output
+  /// limits are intersected with the model's steering limit.
+  typename Pid<S>::Params pid{default_pid()};
+  Cruise<S> cruise{};  ///< desired speed, lateral-acceleration limit, goal approach
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
 
   /// The default PID of the steering loop: kp 1, ki 1 [1/s], kd 0.05 [s],
   /// derivative filter 0.05 s (tuned on the Gloin scenarios, docs/car-like.md).
@@ -81,6 +57,38 @@ class AckermannPid {
     p.tau_d = S(0.05);
     return p;
   }
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("AckermannPid::Params")
+        .nonnegative("k1", k1)
+        .nonnegative("k2", k2)
+        .that(k1 + k2 > S(0), "k2", k2, "such that k1 + k2 > 0")
+        .nonnegative("dead_time", dead_time)
+        .positive("waypoint_spacing", waypoint_spacing)
+        .sub("pid", pid.validate())
+        .sub("cruise", cruise.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// PID steering on the weighted front and rear axle errors to a waypoint line, with a dead-time prediction (thesis eq. 6.22); Bicycle and BiSteer.
+template <class Model>
+class AckermannPid : public detail::LawBase<Model, AckermannPidParams<Model>> {
+  using Base = detail::LawBase<Model, AckermannPidParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (AckermannPidParams).
+  using Params = AckermannPidParams<Model>;
+  static_assert(std::is_same<Command, SteerCommand<S>>::value, "pathctl: AckermannPid drives Bicycle<S> and BiSteer<S> models only (eq. 6.22 steers)");
+
+  /// The default PID of the steering loop (AckermannPidParams::default_pid).
+  static typename Pid<S>::Params default_pid() noexcept { return Params::default_pid(); }
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -102,25 +110,14 @@ class AckermannPid {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit AckermannPid(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), pid_(steering_pid(model, params.pid)), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("AckermannPid", model_, p_); }
+      : Base("AckermannPid", model, params), pid_(steering_pid(model, params.pid)) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(is_finite(st.s_next))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
@@ -216,10 +213,7 @@ class AckermannPid {
     return p;
   }
 
-  Model model_;
-  Params p_;
   Pid<S> pid_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -35,6 +35,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/world/clearance.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/interface.hpp"
@@ -64,76 +65,80 @@ inline S dwa_deciding_length(S dist_max, S brake_v, S brake_w, S step, S horizon
 
 }  // namespace detail
 
-/// Dynamic window approach (thesis eqs. 5.5-5.14): samples (v, w) in the reachable window, scores heading, clearance and speed along exact arcs.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of Dwa<Model>.)
 template <class Model>
-class Dwa {
- public:
+struct DwaParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  S v_max{S(2.5)};          ///< speed limit of V_s [m/s] (capped at the model's)
+  S omega_max{S(1.5)};      ///< yaw-rate limit of V_s [rad/s]
+  S accel_v{S(2.0)};        ///< a_v of the window [m/s^2]
+  S accel_w{S(3.0)};        ///< a_w of the window [rad/s^2]
+  S brake_v{S(2.0)};        ///< b_v of eq. 5.11 [m/s^2]
+  S brake_w{S(3.0)};        ///< b_w of eq. 5.11 [rad/s^2]
+  S window_time{S(0.25)};   ///< T of the window [s] (at least the control period)
+  int samples_v{9};         ///< n_v
+  int samples_w{21};        ///< n_w
+  S horizon{S(4.0)};        ///< rollout length for dist [m]
+  S rollout_step{S(0.1)};   ///< sample spacing along the arcs [m]
+  S heading_time{S(1.0)};   ///< prediction time of the heading term [s]
+  S dist_max{S(3.0)};       ///< dist normalisation [m]
+  S alpha{S(0.3)};          ///< heading weight
+  S beta{S(0.2)};           ///< clearance weight
+  S gamma{S(0.3)};          ///< velocity weight
+  S aim_distance{S(2.0)};   ///< aim point this far ahead on the path [m]
+  Footprint<S> footprint{}; ///< robot; its bounding radius is the disc radius
+  S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
+  bool use_measured_velocity{false};  ///< centre the window on the measured twist
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Dwa::Params")
+        .positive("v_max", v_max)
+        .positive("omega_max", omega_max)
+        .positive("accel_v", accel_v)
+        .positive("accel_w", accel_w)
+        .positive("brake_v", brake_v)
+        .positive("brake_w", brake_w)
+        .positive("window_time", window_time)
+        .that(samples_v >= 2 && samples_v <= 101, "samples_v", samples_v, "in [2, 101]")
+        .that(samples_w >= 3 && samples_w <= 201, "samples_w", samples_w, "in [3, 201]")
+        .positive("horizon", horizon)
+        .positive("rollout_step", rollout_step)
+        .positive("heading_time", heading_time)
+        .positive("dist_max", dist_max)
+        .nonnegative("alpha", alpha)
+        .nonnegative("beta", beta)
+        .nonnegative("gamma", gamma)
+        .that(alpha + beta + gamma > S(0), "gamma", gamma, "such that alpha + beta + gamma > 0")
+        .positive("aim_distance", aim_distance)
+        .sub("footprint", footprint.validate())
+        .nonnegative("safety_margin", safety_margin)
+        .sub("goal", goal.validate())
+        // Bounded work per step: at most 10,000 samples per rollout.
+        .that(horizon <= S(100), "horizon", horizon, "at most 100 s")
+        .that(horizon / rollout_step <= S(10000), "rollout_step", rollout_step, "at least horizon / 10000")
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// Dynamic window approach (thesis eqs. 5.5-5.14): samples (v, w) in the reachable window, scores heading, clearance and speed along exact arcs.
+template <class Model>
+class Dwa : public detail::LawBase<Model, DwaParams<Model>> {
+  using Base = detail::LawBase<Model, DwaParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (DwaParams).
+  using Params = DwaParams<Model>;
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    S v_max{S(2.5)};          ///< speed limit of V_s [m/s] (capped at the model's)
-    S omega_max{S(1.5)};      ///< yaw-rate limit of V_s [rad/s]
-    S accel_v{S(2.0)};        ///< a_v of the window [m/s^2]
-    S accel_w{S(3.0)};        ///< a_w of the window [rad/s^2]
-    S brake_v{S(2.0)};        ///< b_v of eq. 5.11 [m/s^2]
-    S brake_w{S(3.0)};        ///< b_w of eq. 5.11 [rad/s^2]
-    S window_time{S(0.25)};   ///< T of the window [s] (at least the control period)
-    int samples_v{9};         ///< n_v
-    int samples_w{21};        ///< n_w
-    S horizon{S(4.0)};        ///< rollout length for dist [m]
-    S rollout_step{S(0.1)};   ///< sample spacing along the arcs [m]
-    S heading_time{S(1.0)};   ///< prediction time of the heading term [s]
-    S dist_max{S(3.0)};       ///< dist normalisation [m]
-    S alpha{S(0.3)};          ///< heading weight
-    S beta{S(0.2)};           ///< clearance weight
-    S gamma{S(0.3)};          ///< velocity weight
-    S aim_distance{S(2.0)};   ///< aim point this far ahead on the path [m]
-    Footprint<S> footprint{}; ///< robot; its bounding radius is the disc radius
-    S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
-    bool use_measured_velocity{false};  ///< centre the window on the measured twist
-    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Dwa::Params")
-          .positive("v_max", v_max)
-          .positive("omega_max", omega_max)
-          .positive("accel_v", accel_v)
-          .positive("accel_w", accel_w)
-          .positive("brake_v", brake_v)
-          .positive("brake_w", brake_w)
-          .positive("window_time", window_time)
-          .that(samples_v >= 2 && samples_v <= 101, "samples_v", samples_v, "in [2, 101]")
-          .that(samples_w >= 3 && samples_w <= 201, "samples_w", samples_w, "in [3, 201]")
-          .positive("horizon", horizon)
-          .positive("rollout_step", rollout_step)
-          .positive("heading_time", heading_time)
-          .positive("dist_max", dist_max)
-          .nonnegative("alpha", alpha)
-          .nonnegative("beta", beta)
-          .nonnegative("gamma", gamma)
-          .that(alpha + beta + gamma > S(0), "gamma", gamma, "such that alpha + beta + gamma > 0")
-          .positive("aim_distance", aim_distance)
-          .sub("footprint", footprint.validate())
-          .nonnegative("safety_margin", safety_margin)
-          .sub("goal", goal.validate())
-          // Bounded work per step: at most 10,000 samples per rollout.
-          .that(horizon <= S(100), "horizon", horizon, "at most 100 s")
-          .that(horizon / rollout_step <= S(10000), "rollout_step", rollout_step, "at least horizon / 10000")
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Samples whose rollout is kept between the two passes of a step.
   static constexpr int kCachedSamples = 256;
@@ -167,25 +172,14 @@ class Dwa {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Dwa(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Dwa", model_, p_); }
+      : Base("Dwa", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(all_finite(st.v, st.w, st.last_dist))) return detail::reset_state<Output>(model_, x, st);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
@@ -322,9 +316,6 @@ class Dwa {
     }
   }
 
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -25,6 +25,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/detail/hbz_law.hpp"
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/detail/virtual_target.hpp"
@@ -91,59 +92,63 @@ inline S implicit_omega(F f, S w_prev) noexcept {
 
 }  // namespace detail
 
+/// Parameters; defaults are the thesis's (Summit XL, section 4.9.1).
+/// (The Params of Hbz<Model>.)
+template <class Model>
+struct HbzParams {
+  /// Scalar type (float or double).
+  using S = typename Model::Scalar;
+  detail::HbzGains<S> gains{};     ///< gamma 8, zeta 40, sigma 1, theta_a pi/4, k_psi 1
+  S v_max{S(2.5)};                 ///< commanded V_m [m/s], capped at the model's tread limit
+  S epsilon{S(0.5)};               ///< threshold on V for the speed scheme eq. 4.33
+  /// Curvature preview of the speed scheme [s]: eq. 4.33 uses the largest
+  /// |c| within v_m * preview metres ahead of the virtual target instead of
+  /// c(s) alone, so the robot slows before a curve rather than in it (the
+  /// look-ahead idea of eq. 3.6). 0 gives eq. 4.33 as printed.
+  S speed_preview{S(0.4)};
+  /// Keep v |c| within this fraction of max_omega, c the (previewed)
+  /// curvature, so that the yaw-rate limit never makes the path
+  /// infeasible; 0 disables (eq. 4.33 alone). Beyond the thesis, like the
+  /// preview: eq. 4.33 knows the tread limit but not the yaw-rate limit.
+  S omega_margin{S(0.8)};
+  S max_omega{S(1.5)};             ///< yaw-rate limit [rad/s]
+  OmegaSource omega_source{OmegaSource::implicit};  ///< yaw rate on the right-hand side of eq. 4.15
+  GoalApproach<S> goal{};          ///< stop at the end of the path
+  S reset_distance{S(3.0)};        ///< re-project the virtual target when the robot is farther [m]
+  ProjectionParams<S> projection{};  ///< initial projection settings
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Hbz::Params")
+        .sub("gains", gains.validate())
+        .positive("v_max", v_max)
+        .positive("epsilon", epsilon)
+        .nonnegative("speed_preview", speed_preview)
+        .in("omega_margin", omega_margin, S(0), S(1), "in [0, 1]")
+        .positive("max_omega", max_omega)
+        .positive("reset_distance", reset_distance)
+        .sub("goal", goal.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
 /// HBZ path following (Huskić, Buck and Zell 2017; thesis section 4.4, eqs.
 /// 4.12-4.16, with the speed scheme of eq. 4.33) for SkidSteer (the law
 /// needs the ICR model).
 template <class Model>
-class Hbz {
+class Hbz : public detail::LawBase<Model, HbzParams<Model>> {
+  using Base = detail::LawBase<Model, HbzParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
  public:
-  /// Scalar type (float or double).
-  using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (HbzParams).
+  using Params = HbzParams<Model>;
   static_assert(detail::is_skid_steer<Model>::value,
                 "pathctl: Hbz drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
-
-  /// Parameters; defaults are the thesis's (Summit XL, section 4.9.1).
-  struct Params {
-    detail::HbzGains<S> gains{};     ///< gamma 8, zeta 40, sigma 1, theta_a pi/4, k_psi 1
-    S v_max{S(2.5)};                 ///< commanded V_m [m/s], capped at the model's tread limit
-    S epsilon{S(0.5)};               ///< threshold on V for the speed scheme eq. 4.33
-    /// Curvature preview of the speed scheme [s]: eq. 4.33 uses the largest
-    /// |c| within v_m * preview metres ahead of the virtual target instead of
-    /// c(s) alone, so the robot slows before a curve rather than in it (the
-    /// look-ahead idea of eq. 3.6). 0 gives eq. 4.33 as printed.
-    S speed_preview{S(0.4)};
-    /// Keep v |c| within this fraction of max_omega, c the (previewed)
-    /// curvature, so that the yaw-rate limit never makes the path
-    /// infeasible; 0 disables (eq. 4.33 alone). Beyond the thesis, like the
-    /// preview: eq. 4.33 knows the tread limit but not the yaw-rate limit.
-    S omega_margin{S(0.8)};
-    S max_omega{S(1.5)};             ///< yaw-rate limit [rad/s]
-    OmegaSource omega_source{OmegaSource::implicit};  ///< yaw rate on the right-hand side of eq. 4.15
-    GoalApproach<S> goal{};          ///< stop at the end of the path
-    S reset_distance{S(3.0)};        ///< re-project the virtual target when the robot is farther [m]
-    ProjectionParams<S> projection{};  ///< initial projection settings
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Hbz::Params")
-          .sub("gains", gains.validate())
-          .positive("v_max", v_max)
-          .positive("epsilon", epsilon)
-          .nonnegative("speed_preview", speed_preview)
-          .in("omega_margin", omega_margin, S(0), S(1), "in [0, 1]")
-          .positive("max_omega", max_omega)
-          .positive("reset_distance", reset_distance)
-          .sub("goal", goal.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state.
   struct State {
@@ -156,25 +161,14 @@ class Hbz {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Hbz(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Hbz", model_, p_); }
+      : Base("Hbz", model, params) {}
 
   /// One control step.
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(all_finite(st.target.s, st.omega_prev, st.v_prev))) return detail::reset_state<Output>(model_, x, st);
 
@@ -267,9 +261,6 @@ class Hbz {
     return law(st.omega_prev).omega;
   }
 
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -33,6 +33,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
@@ -52,55 +53,61 @@ struct DynamicOutput : Output<Command, S> {
   S omega_dot{0};  ///< commanded yaw acceleration [rad/s^2]
 };
 
-/// HBZ (Huskić, Buck and Zell) on the dynamic extension (thesis eqs. 4.44-4.50): integrated speed and yaw-rate commands by backstepping, with acceleration limits; SkidSteer.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of HbzDynamic<Model>.)
 template <class Model>
-class HbzDynamic {
- public:
+struct HbzDynamicParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
+  detail::HbzGains<S> gains{};  ///< as Hbz
+  S k_eps{S(5)};      ///< k_eps [1/s]
+  S k_v{S(3)};        ///< k_vd [1/s]
+  S tau_d{S(0.3)};    ///< time constant of the desired-speed filter [s]
+  S v_max{S(2.5)};    ///< V_m of the speed scheme [m/s], capped at the tread limit
+  S epsilon{S(0.5)};  ///< threshold of the speed scheme
+  S max_omega{S(3.0)};      ///< limit of the integrated yaw-rate command [rad/s]
+  S max_v_dot{S(5.0)};      ///< acceleration limit [m/s^2]
+  S max_omega_dot{S(20.0)}; ///< yaw acceleration limit [rad/s^2]
+  bool use_measured_velocity{true};  ///< eta from the observation (else the integrated command)
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  S reset_distance{S(3.0)};  ///< re-project the virtual target when the robot is farther [m]
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("HbzDynamic::Params")
+        .sub("gains", gains.validate())
+        .positive("k_eps", k_eps)
+        .positive("k_v", k_v)
+        .positive("tau_d", tau_d)
+        .positive("v_max", v_max)
+        .positive("epsilon", epsilon)
+        .positive("max_omega", max_omega)
+        .positive("max_v_dot", max_v_dot)
+        .positive("max_omega_dot", max_omega_dot)
+        .sub("goal", goal.validate())
+        .positive("reset_distance", reset_distance)
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// HBZ (Huskić, Buck and Zell) on the dynamic extension (thesis eqs. 4.44-4.50): integrated speed and yaw-rate commands by backstepping, with acceleration limits; SkidSteer.
+template <class Model>
+class HbzDynamic : public detail::LawBase<Model, HbzDynamicParams<Model>> {
+  using Base = detail::LawBase<Model, HbzDynamicParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command;
+  /// The parameters (HbzDynamicParams).
+  using Params = HbzDynamicParams<Model>;
   /// Result of one step, with the commanded accelerations.
   using Output = DynamicOutput<Command, S>;
   static_assert(detail::is_skid_steer<Model>::value,
                 "pathctl: HbzDynamic drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    detail::HbzGains<S> gains{};  ///< as Hbz
-    S k_eps{S(5)};      ///< k_eps [1/s]
-    S k_v{S(3)};        ///< k_vd [1/s]
-    S tau_d{S(0.3)};    ///< time constant of the desired-speed filter [s]
-    S v_max{S(2.5)};    ///< V_m of the speed scheme [m/s], capped at the tread limit
-    S epsilon{S(0.5)};  ///< threshold of the speed scheme
-    S max_omega{S(3.0)};      ///< limit of the integrated yaw-rate command [rad/s]
-    S max_v_dot{S(5.0)};      ///< acceleration limit [m/s^2]
-    S max_omega_dot{S(20.0)}; ///< yaw acceleration limit [rad/s^2]
-    bool use_measured_velocity{true};  ///< eta from the observation (else the integrated command)
-    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
-    S reset_distance{S(3.0)};  ///< re-project the virtual target when the robot is farther [m]
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("HbzDynamic::Params")
-          .sub("gains", gains.validate())
-          .positive("k_eps", k_eps)
-          .positive("k_v", k_v)
-          .positive("tau_d", tau_d)
-          .positive("v_max", v_max)
-          .positive("epsilon", epsilon)
-          .positive("max_omega", max_omega)
-          .positive("max_v_dot", max_v_dot)
-          .positive("max_omega_dot", max_omega_dot)
-          .sub("goal", goal.validate())
-          .positive("reset_distance", reset_distance)
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -115,25 +122,14 @@ class HbzDynamic {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit HbzDynamic(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("HbzDynamic", model_, p_); }
+      : Base("HbzDynamic", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(all_finite(st.target.s, st.v_d, st.v_cmd, st.w_cmd))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
@@ -227,10 +223,6 @@ class HbzDynamic {
     return out;
   }
 
- private:
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

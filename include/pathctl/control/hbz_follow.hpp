@@ -29,6 +29,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
 #include "pathctl/control/hbz.hpp"
@@ -38,44 +39,48 @@
 
 namespace pathctl {
 
-/// HBZ (Huskić, Buck and Zell) following a moving target along a path at a desired distance (thesis eqs. 5.2-5.4); SkidSteer.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of HbzFollow<Model>.)
 template <class Model>
-class HbzFollow {
- public:
+struct HbzFollowParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  typename Hbz<Model>::Params hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
+  S distance{S(3.0)};   ///< desired curvilinear distance l [m]
+  S k_e{S(1.0)};        ///< following gain k_e [1/s]
+  S cos_min{S(0.3)};    ///< lower bound of cos th_e in eq. 5.4
+  S min_gap{S(1.0)};    ///< stop when the robot is this close behind the target along the path [m]
+  ObstacleFactor<S> obstacle{};  ///< eq. 5.2
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("HbzFollow::Params")
+        .sub("hbz", hbz.validate())
+        .positive("distance", distance)
+        .positive("k_e", k_e)
+        .that(is_finite(cos_min) && cos_min > S(0) && cos_min <= S(1), "cos_min", cos_min, "in (0, 1]")
+        .nonnegative("min_gap", min_gap)
+        .that(min_gap < distance, "min_gap", min_gap, "less than distance")
+        .sub("obstacle", obstacle.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// HBZ (Huskić, Buck and Zell) following a moving target along a path at a desired distance (thesis eqs. 5.2-5.4); SkidSteer.
+template <class Model>
+class HbzFollow : public detail::LawBase<Model, HbzFollowParams<Model>> {
+  using Base = detail::LawBase<Model, HbzFollowParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (HbzFollowParams).
+  using Params = HbzFollowParams<Model>;
   static_assert(detail::is_skid_steer<Model>::value,
                 "pathctl: HbzFollow drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.1-4.8)");
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    typename Hbz<Model>::Params hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
-    S distance{S(3.0)};   ///< desired curvilinear distance l [m]
-    S k_e{S(1.0)};        ///< following gain k_e [1/s]
-    S cos_min{S(0.3)};    ///< lower bound of cos th_e in eq. 5.4
-    S min_gap{S(1.0)};    ///< stop when the robot is this close behind the target along the path [m]
-    ObstacleFactor<S> obstacle{};  ///< eq. 5.2
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("HbzFollow::Params")
-          .sub("hbz", hbz.validate())
-          .positive("distance", distance)
-          .positive("k_e", k_e)
-          .that(is_finite(cos_min) && cos_min > S(0) && cos_min <= S(1), "cos_min", cos_min, "in (0, 1]")
-          .nonnegative("min_gap", min_gap)
-          .that(min_gap < distance, "min_gap", min_gap, "less than distance")
-          .sub("obstacle", obstacle.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -90,17 +95,7 @@ class HbzFollow {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit HbzFollow(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("HbzFollow", model_, p_); }
+      : Base("HbzFollow", model, params) {}
 
   /// One step with the desired distance of the parameters.
   template <class Path>
@@ -194,10 +189,6 @@ class HbzFollow {
     return out;
   }
 
- private:
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

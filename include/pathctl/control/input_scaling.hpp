@@ -70,6 +70,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/detail/jet.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/unicycle.hpp"
@@ -159,14 +160,49 @@ inline std::array<S, 2> chained_car_alphas(S d, S th, S phi, S c, S dc, S ddc, S
 
 }  // namespace detail
 
-/// Input-scaling control of the chained form (thesis eqs. 6.1-6.17): Unicycle, Bicycle and BiSteer.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of InputScaling<Model>.)
 template <class Model>
-class InputScaling {
- public:
+struct InputScalingParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
+  /// Pole location k [1/m]: gains k1 = k^2, k2 = 2k (unicycle) or
+  /// k1 = k^3, k2 = 3 k^2, k3 = 3k (steered models), poles at -k in x1.
+  S k{S(3.0)};
+  Cruise<S> cruise{};   ///< desired path speed u1, goal approach
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+  /// |heading error| against the driving direction beyond which the robot
+  /// turns toward it before the law takes over [rad], in (0, pi/2).
+  S turn_heading{S(1.2)};
+  /// Speed of the recovery manoeuvre of steered models [m/s], > 0 (capped
+  /// by the model's limit and the cruise speed).
+  S turn_speed{S(0.3)};
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("InputScaling::Params")
+        .positive("k", k)
+        .sub("cruise", cruise.validate())
+        .that(is_finite(turn_heading) && turn_heading > S(0.2) && turn_heading < pi<S>() / S(2), "turn_heading",
+              turn_heading, "in (0.2, pi/2)")
+        .positive("turn_speed", turn_speed)
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// Input-scaling control of the chained form (thesis eqs. 6.1-6.17): Unicycle, Bicycle and BiSteer.
+template <class Model>
+class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
+  using Base = detail::LawBase<Model, InputScalingParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command;
+  /// The parameters (InputScalingParams).
+  using Params = InputScalingParams<Model>;
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
   static_assert(steered || std::is_same<Model, Unicycle<S>>::value,
                 "pathctl: InputScaling drives Unicycle<S>, Bicycle<S> and BiSteer<S> models only (the chained form, eqs. 6.1-6.17)");
@@ -176,35 +212,6 @@ class InputScaling {
     S steer_rate{0};  ///< commanded steering rate phi' [rad/s] (steered models)
     S u1{0};          ///< chained input u1 = s' [m/s]
     S u2{0};          ///< chained input u2
-  };
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    /// Pole location k [1/m]: gains k1 = k^2, k2 = 2k (unicycle) or
-    /// k1 = k^3, k2 = 3 k^2, k3 = 3k (steered models), poles at -k in x1.
-    S k{S(3.0)};
-    Cruise<S> cruise{};   ///< desired path speed u1, goal approach
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-    /// |heading error| against the driving direction beyond which the robot
-    /// turns toward it before the law takes over [rad], in (0, pi/2).
-    S turn_heading{S(1.2)};
-    /// Speed of the recovery manoeuvre of steered models [m/s], > 0 (capped
-    /// by the model's limit and the cruise speed).
-    S turn_speed{S(0.3)};
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("InputScaling::Params")
-          .positive("k", k)
-          .sub("cruise", cruise.validate())
-          .that(is_finite(turn_heading) && turn_heading > S(0.2) && turn_heading < pi<S>() / S(2), "turn_heading",
-                turn_heading, "in (0.2, pi/2)")
-          .positive("turn_speed", turn_speed)
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
   };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
@@ -222,25 +229,14 @@ class InputScaling {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit InputScaling(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("InputScaling", model_, p_); }
+      : Base("InputScaling", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output_as<Output>(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(is_finite(st.steer_cmd))) return detail::reset_state<Output>(model_, x, st);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
@@ -369,10 +365,6 @@ class InputScaling {
     return out;
   }
 
- private:
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -20,6 +20,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/interface.hpp"
@@ -28,70 +29,76 @@
 
 namespace pathctl {
 
-/// OFC, object-following control (thesis section 6.4.5): keeps an object (target mode) or a point ahead on the path (path mode) at a goal position in the body frame.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of Ofc<Model>.)
 template <class Model>
-class Ofc {
- public:
+struct OfcParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  /// What the controller follows.
+  enum class Mode { target, path };
+  Mode mode{Mode::target};  ///< follow the object (target) or a point ahead on the path
+  Vec2<S> goal{S(1.5), S(0)};     ///< G in the robot frame [m], |G| > 0
+  typename Pid<S>::Params angle_pid{angle_defaults()};     ///< yaw rate from the angle error
+  typename Pid<S>::Params distance_pid{distance_defaults()};  ///< speed from the distance error
+  bool target_speed_feedforward{true};  ///< add the object's speed to the speed
+  bool allow_reverse{false};  ///< may drive backwards to keep the distance
+  S path_lookahead{S(1.5)};       ///< path mode: target this far ahead [m]
+  Cruise<S> cruise{};             ///< path mode: speed and goal approach
+  S max_speed{S(2.0)};            ///< [m/s]
+  S max_omega{S(1.5)};            ///< [rad/s]
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Default PID of the angle channel.
+  static typename Pid<S>::Params angle_defaults() noexcept {
+    typename Pid<S>::Params p;
+    p.kp = S(2.0);
+    p.kd = S(0.1);
+    p.tau_d = S(0.05);
+    return p;
+  }
+  /// Default PID of the distance channel.
+  static typename Pid<S>::Params distance_defaults() noexcept {
+    typename Pid<S>::Params p;
+    p.kp = S(1.0);
+    p.ki = S(0.2);
+    p.i_min = S(-2);
+    p.i_max = S(2);
+    return p;
+  }
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Ofc::Params")
+        .finite("goal.x", goal.x)
+        .finite("goal.y", goal.y)
+        .that(goal.norm() > S(1e-3), "goal.x", goal.x, "such that |goal| > 1e-3 m")
+        .positive("path_lookahead", path_lookahead)
+        .positive("max_speed", max_speed)
+        .positive("max_omega", max_omega)
+        .sub("angle_pid", angle_pid.validate())
+        .sub("distance_pid", distance_pid.validate())
+        .sub("cruise", cruise.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// OFC, object-following control (thesis section 6.4.5): keeps an object (target mode) or a point ahead on the path (path mode) at a goal position in the body frame.
+template <class Model>
+class Ofc : public detail::LawBase<Model, OfcParams<Model>> {
+  using Base = detail::LawBase<Model, OfcParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (OfcParams).
+  using Params = OfcParams<Model>;
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
 
   /// What the controller follows.
-  enum class Mode { target, path };
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    Mode mode{Mode::target};  ///< follow the object (target) or a point ahead on the path
-    Vec2<S> goal{S(1.5), S(0)};     ///< G in the robot frame [m], |G| > 0
-    typename Pid<S>::Params angle_pid{angle_defaults()};     ///< yaw rate from the angle error
-    typename Pid<S>::Params distance_pid{distance_defaults()};  ///< speed from the distance error
-    bool target_speed_feedforward{true};  ///< add the object's speed to the speed
-    bool allow_reverse{false};  ///< may drive backwards to keep the distance
-    S path_lookahead{S(1.5)};       ///< path mode: target this far ahead [m]
-    Cruise<S> cruise{};             ///< path mode: speed and goal approach
-    S max_speed{S(2.0)};            ///< [m/s]
-    S max_omega{S(1.5)};            ///< [rad/s]
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Default PID of the angle channel.
-    static typename Pid<S>::Params angle_defaults() noexcept {
-      typename Pid<S>::Params p;
-      p.kp = S(2.0);
-      p.kd = S(0.1);
-      p.tau_d = S(0.05);
-      return p;
-    }
-    /// Default PID of the distance channel.
-    static typename Pid<S>::Params distance_defaults() noexcept {
-      typename Pid<S>::Params p;
-      p.kp = S(1.0);
-      p.ki = S(0.2);
-      p.i_min = S(-2);
-      p.i_max = S(2);
-      return p;
-    }
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Ofc::Params")
-          .finite("goal.x", goal.x)
-          .finite("goal.y", goal.y)
-          .that(goal.norm() > S(1e-3), "goal.x", goal.x, "such that |goal| > 1e-3 m")
-          .positive("path_lookahead", path_lookahead)
-          .positive("max_speed", max_speed)
-          .positive("max_omega", max_omega)
-          .sub("angle_pid", angle_pid.validate())
-          .sub("distance_pid", distance_pid.validate())
-          .sub("cruise", cruise.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
+  using Mode = typename OfcParams<Model>::Mode;
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -106,17 +113,7 @@ class Ofc {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Ofc(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Ofc", model_, p_); }
+      : Base("Ofc", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
@@ -181,9 +178,6 @@ class Ofc {
   Pid<S> pid_angle() const noexcept { return Pid<S>(p_.angle_pid); }
   Pid<S> pid_dist() const noexcept { return Pid<S>(p_.distance_pid); }
 
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

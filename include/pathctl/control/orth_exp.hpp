@@ -28,6 +28,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/control/pid.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
@@ -44,61 +45,65 @@ enum class HeadingMode {
   look_at,     ///< towards a world point (the thesis's look-at point)
 };
 
-/// The orthogonal-exponential law (thesis eqs. 3.1-3.11): drives the robot onto the path along an exponential approach; every model.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of OrthExp<Model>.)
 template <class Model>
-class OrthExp {
- public:
+struct OrthExpParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  S k{S(2.0)};            ///< convergence of the exponential, eq. 3.1 [1/m]
+  Cruise<S> cruise{};     ///< v_n (constant, the original approach), goal approach
+  // Unicycle / skid-steer PD on the robot-frame angle.
+  S kp{S(2.0)};           ///< [1/s]
+  S kd{S(0.1)};           ///< [-]
+  // Steered models: PID on the robot-frame angle (Kp = 1 in the thesis).
+  typename Pid<S>::Params steer_pid{steer_defaults()};  ///< steering PID of the car-like variant
+  // Omni heading control: w = k1 (e + k2 e').
+  HeadingMode heading_mode{HeadingMode::along_path};  ///< what the omni robot's heading follows
+  S heading{S(0)};        ///< fixed heading [rad]
+  Vec2<S> look_at{};      ///< look-at point [m]
+  S k1{S(2.0)};           ///< [1/s]
+  S k2{S(0.1)};           ///< [s]
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Default steering PID of the car-like variant.
+  static typename Pid<S>::Params steer_defaults() noexcept {
+    typename Pid<S>::Params p;
+    p.kp = S(1);
+    return p;
+  }
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("OrthExp::Params")
+        .positive("k", k)
+        .positive("kp", kp)
+        .nonnegative("kd", kd)
+        .finite("heading", heading)
+        .finite("look_at.x", look_at.x)
+        .finite("look_at.y", look_at.y)
+        .positive("k1", k1)
+        .nonnegative("k2", k2)
+        .sub("cruise", cruise.validate())
+        .sub("steer_pid", steer_pid.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// The orthogonal-exponential law (thesis eqs. 3.1-3.11): drives the robot onto the path along an exponential approach; every model.
+template <class Model>
+class OrthExp : public detail::LawBase<Model, OrthExpParams<Model>> {
+  using Base = detail::LawBase<Model, OrthExpParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (OrthExpParams).
+  using Params = OrthExpParams<Model>;
   static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;  ///< true for the omnidirectional model
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    S k{S(2.0)};            ///< convergence of the exponential, eq. 3.1 [1/m]
-    Cruise<S> cruise{};     ///< v_n (constant, the original approach), goal approach
-    // Unicycle / skid-steer PD on the robot-frame angle.
-    S kp{S(2.0)};           ///< [1/s]
-    S kd{S(0.1)};           ///< [-]
-    // Steered models: PID on the robot-frame angle (Kp = 1 in the thesis).
-    typename Pid<S>::Params steer_pid{steer_defaults()};  ///< steering PID of the car-like variant
-    // Omni heading control: w = k1 (e + k2 e').
-    HeadingMode heading_mode{HeadingMode::along_path};  ///< what the omni robot's heading follows
-    S heading{S(0)};        ///< fixed heading [rad]
-    Vec2<S> look_at{};      ///< look-at point [m]
-    S k1{S(2.0)};           ///< [1/s]
-    S k2{S(0.1)};           ///< [s]
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Default steering PID of the car-like variant.
-    static typename Pid<S>::Params steer_defaults() noexcept {
-      typename Pid<S>::Params p;
-      p.kp = S(1);
-      return p;
-    }
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("OrthExp::Params")
-          .positive("k", k)
-          .positive("kp", kp)
-          .nonnegative("kd", kd)
-          .finite("heading", heading)
-          .finite("look_at.x", look_at.x)
-          .finite("look_at.y", look_at.y)
-          .positive("k1", k1)
-          .nonnegative("k2", k2)
-          .sub("cruise", cruise.validate())
-          .sub("steer_pid", steer_pid.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -113,25 +118,14 @@ class OrthExp {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit OrthExp(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), pid_(limited(model, params.steer_pid)), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("OrthExp", model_, p_); }
+      : Base("OrthExp", model, params), pid_(limited(model, params.steer_pid)) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(is_finite(st.prev_error))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
@@ -208,10 +202,7 @@ class OrthExp {
     return p;
   }
 
-  Model model_;
-  Params p_;
   Pid<S> pid_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -37,6 +37,7 @@
 #include <limits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/detail/offset_path.hpp"
 #include "pathctl/estimate/icr_ekf.hpp"
 #include "pathctl/model/skid_steer.hpp"
@@ -47,46 +48,50 @@
 
 namespace pathctl {
 
+/// Parameters. The thesis gives no gains; the defaults are the "tuned
+/// across the speed range" set of docs/skid-steer.md.
+/// (The Params of Pbr<Model>.)
+template <class Model>
+struct PbrParams {
+  /// Scalar type (float or double).
+  using S = typename Model::Scalar;
+  S k1{S(2.0)};          ///< lateral gain [1/m^2]
+  S k2{S(2.0)};          ///< heading gain [1/m]
+  S speed{S(1.0)};       ///< desired speed u of the virtual drive [m/s]
+  S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
+  bool curvature_feedforward{false};  ///< add v_P c to w (not in eq. 4.57)
+  typename IcrEkf<S>::Params ekf{};   ///< the estimator
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Pbr::Params")
+        .positive("k1", k1)
+        .positive("k2", k2)
+        .positive("speed", speed)
+        .positive("max_omega", max_omega)
+        .sub("ekf", ekf.validate())
+        .sub("goal", goal.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
 /// PBR path following (Pentzer, Brennan and Reichard 2014; thesis section
 /// 4.8, eqs. 4.55-4.58): the ICR offset path and its IcrEkf; SkidSteer.
 template <class Model>
-class Pbr {
+class Pbr : public detail::LawBase<Model, PbrParams<Model>> {
+  using Base = detail::LawBase<Model, PbrParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
  public:
-  /// Scalar type (float or double).
-  using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (PbrParams).
+  using Params = PbrParams<Model>;
   static_assert(std::is_same<Command, TreadSpeeds<S>>::value, "pathctl: Pbr drives SkidSteer<S> models only (the law needs the ICR model, eqs. 4.55-4.58)");
-
-  /// Parameters. The thesis gives no gains; the defaults are the "tuned
-  /// across the speed range" set of docs/skid-steer.md.
-  struct Params {
-    S k1{S(2.0)};          ///< lateral gain [1/m^2]
-    S k2{S(2.0)};          ///< heading gain [1/m]
-    S speed{S(1.0)};       ///< desired speed u of the virtual drive [m/s]
-    S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
-    bool curvature_feedforward{false};  ///< add v_P c to w (not in eq. 4.57)
-    typename IcrEkf<S>::Params ekf{};   ///< the estimator
-    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Pbr::Params")
-          .positive("k1", k1)
-          .positive("k2", k2)
-          .positive("speed", speed)
-          .positive("max_omega", max_omega)
-          .sub("ekf", ekf.validate())
-          .sub("goal", goal.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -104,25 +109,14 @@ class Pbr {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Pbr(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), ekf_(params.ekf), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Pbr", model_, p_); }
+      : Base("Pbr", model, params), ekf_(params.ekf) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S, true>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(st.ekf.x.allFinite() && st.ekf.P.allFinite() && all_finite(st.last.left, st.last.right, st.s_offset))) return detail::reset_state<Output>(model_, x, st);
 
@@ -198,10 +192,7 @@ class Pbr {
   IcrParams<S> estimate(const State& st) const noexcept { return ekf_.icr(st.ekf); }
 
  private:
-  Model model_;
-  Params p_;
   IcrEkf<S> ekf_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/world/clearance.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/model/omni.hpp"
@@ -30,57 +31,61 @@
 
 namespace pathctl {
 
-/// Potential-field navigation along the path: attraction to a point ahead, repulsion from obstacle points, braking by the free arc length.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of PotentialField<Model>.)
 template <class Model>
-class PotentialField {
- public:
+struct PotentialFieldParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  S k_att{S(1.0)};          ///< attractive gain [1/s]
+  S k_rep{S(0.5)};          ///< repulsive gain [m^3/s]
+  S rho0{S(1.5)};           ///< influence distance rho_0 [m]
+  S goal_distance{S(1.5)};  ///< goal point this far ahead on the path [m]
+  S speed{S(1.0)};          ///< v_ref [m/s]
+  S k_heading{S(2.0)};      ///< heading gain [1/s]
+  S max_omega{S(1.5)};      ///< [rad/s]
+  S brake{S(2.0)};          ///< b of the braking rule [m/s^2]
+  S horizon{S(4.0)};        ///< rollout length of the braking rule [m]
+  Footprint<S> footprint{};  ///< robot footprint; its bounding radius is the disc radius
+  S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("PotentialField::Params")
+        .positive("k_att", k_att)
+        .nonnegative("k_rep", k_rep)
+        .positive("rho0", rho0)
+        .positive("goal_distance", goal_distance)
+        .positive("speed", speed)
+        .positive("k_heading", k_heading)
+        .positive("max_omega", max_omega)
+        .positive("brake", brake)
+        // Bounded rollout: at most 1,000 samples of 0.1 m.
+        .that(is_finite(horizon) && horizon > S(0) && horizon <= S(100), "horizon", horizon, "in (0, 100] m")
+        .sub("footprint", footprint.validate())
+        .nonnegative("safety_margin", safety_margin)
+        .sub("goal", goal.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// Potential-field navigation along the path: attraction to a point ahead, repulsion from obstacle points, braking by the free arc length.
+template <class Model>
+class PotentialField : public detail::LawBase<Model, PotentialFieldParams<Model>> {
+  using Base = detail::LawBase<Model, PotentialFieldParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (PotentialFieldParams).
+  using Params = PotentialFieldParams<Model>;
   static constexpr bool steered = std::is_same<Command, SteerCommand<S>>::value;  ///< true for car-like (steered) models
   static constexpr bool omni = std::is_same<Command, OmniCommand<S>>::value;  ///< true for the omnidirectional model
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    S k_att{S(1.0)};          ///< attractive gain [1/s]
-    S k_rep{S(0.5)};          ///< repulsive gain [m^3/s]
-    S rho0{S(1.5)};           ///< influence distance rho_0 [m]
-    S goal_distance{S(1.5)};  ///< goal point this far ahead on the path [m]
-    S speed{S(1.0)};          ///< v_ref [m/s]
-    S k_heading{S(2.0)};      ///< heading gain [1/s]
-    S max_omega{S(1.5)};      ///< [rad/s]
-    S brake{S(2.0)};          ///< b of the braking rule [m/s^2]
-    S horizon{S(4.0)};        ///< rollout length of the braking rule [m]
-    Footprint<S> footprint{};  ///< robot footprint; its bounding radius is the disc radius
-    S safety_margin{S(0.05)};  ///< added to the footprint's bounding radius [m], >= 0
-    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("PotentialField::Params")
-          .positive("k_att", k_att)
-          .nonnegative("k_rep", k_rep)
-          .positive("rho0", rho0)
-          .positive("goal_distance", goal_distance)
-          .positive("speed", speed)
-          .positive("k_heading", k_heading)
-          .positive("max_omega", max_omega)
-          .positive("brake", brake)
-          // Bounded rollout: at most 1,000 samples of 0.1 m.
-          .that(is_finite(horizon) && horizon > S(0) && horizon <= S(100), "horizon", horizon, "in (0, 100] m")
-          .sub("footprint", footprint.validate())
-          .nonnegative("safety_margin", safety_margin)
-          .sub("goal", goal.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -93,25 +98,14 @@ class PotentialField {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit PotentialField(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("PotentialField", model_, p_); }
+      : Base("PotentialField", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Projection<S> pr = path.project(obs.pose.position(), st.hint, p_.projection);
     Output out;
     detail::fill_errors(out.diag, pr, obs.pose, path.length(), path.direction());
@@ -181,10 +175,6 @@ class PotentialField {
     return out;
   }
 
- private:
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -19,6 +19,7 @@
 #include <limits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/core/angles.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
@@ -29,44 +30,47 @@
 
 namespace pathctl {
 
+/// Parameters with defaults; speeds in m/s, distances in m.
+/// (The Params of PurePursuit<Model>.)
+template <class Model>
+struct PurePursuitParams {
+  /// Scalar type (float or double).
+  using S = typename Model::Scalar;
+  Cruise<S> cruise{};           ///< desired speed, lateral-acceleration limit, goal approach
+  S lookahead_gain{S(0.8)};     ///< k_l in l = k_l |v| [s] (0.8 in the original code)
+  S lookahead_min{S(0.4)};      ///< l_min [m], > 0
+  S lookahead_max{S(6.0)};      ///< l_max [m], >= l_min
+  /// Speed of the look-ahead l = k_l |v| (eqs. 6.18-6.20): the vehicle's
+  /// (measured) or the commanded one.
+  SpeedSource speed_source{SpeedSource::measured};
+  ProjectionParams<S> projection{};  ///< windowed projection settings
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("PurePursuit::Params")
+        .sub("cruise", cruise.validate())
+        .nonnegative("lookahead_gain", lookahead_gain)
+        .positive("lookahead_min", lookahead_min)
+        .finite("lookahead_max", lookahead_max)
+        .that(lookahead_max >= lookahead_min, "lookahead_max", lookahead_max, "at least lookahead_min")
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
 /// Pure pursuit path follower for any model (Unicycle, SkidSteer, Bicycle,
 /// BiSteer, Omni): every model maps (speed, curvature) to its command.
 template <class Model>
-class PurePursuit {
+class PurePursuit : public detail::LawBase<Model, PurePursuitParams<Model>> {
+  using Base = detail::LawBase<Model, PurePursuitParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
  public:
-  /// Scalar type (float or double).
-  using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
-
-  /// Parameters with defaults; speeds in m/s, distances in m.
-  struct Params {
-    Cruise<S> cruise{};           ///< desired speed, lateral-acceleration limit, goal approach
-    S lookahead_gain{S(0.8)};     ///< k_l in l = k_l |v| [s] (0.8 in the original code)
-    S lookahead_min{S(0.4)};      ///< l_min [m], > 0
-    S lookahead_max{S(6.0)};      ///< l_max [m], >= l_min
-    /// Speed of the look-ahead l = k_l |v| (eqs. 6.18-6.20): the vehicle's
-    /// (measured) or the commanded one.
-    SpeedSource speed_source{SpeedSource::measured};
-    ProjectionParams<S> projection{};  ///< windowed projection settings
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("PurePursuit::Params")
-          .sub("cruise", cruise.validate())
-          .nonnegative("lookahead_gain", lookahead_gain)
-          .positive("lookahead_min", lookahead_min)
-          .finite("lookahead_max", lookahead_max)
-          .that(lookahead_max >= lookahead_min, "lookahead_max", lookahead_max, "at least lookahead_min")
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
-
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (PurePursuitParams).
+  using Params = PurePursuitParams<Model>;
   /// Caller-owned state.
   struct State {
     ProjectionHint<S> hint{};  ///< windowed projection hint
@@ -78,26 +82,14 @@ class PurePursuit {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit PurePursuit(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when model and parameters are valid; otherwise every step returns
-  /// Status::invalid_params and a stop.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("PurePursuit", model_, p_); }
+      : Base("PurePursuit", model, params) {}
 
   /// One control step.
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
 
     const Direction dir = path.direction();
     // The law needs the projection's arc length only; its Frenet errors are diagnostics.
@@ -149,10 +141,6 @@ class PurePursuit {
     return out;
   }
 
- private:
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/control/hbz.hpp"
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/path/interface.hpp"
@@ -29,55 +30,58 @@
 
 namespace pathctl {
 
+/// Parameters. The thesis gives no values; the defaults are the
+/// "tuned across the speed range" set of docs/skid-steer.md.
+/// (The Params of Slpinl<Model>.)
+template <class Model>
+struct SlpinlParams {
+  /// Scalar type (float or double).
+  using S = typename Model::Scalar;
+  S k1{S(0.25)};         ///< virtual target gain [1/s]
+  S k2{S(2.0)};          ///< heading-error gain [1/s]
+  S gamma{S(2.0)};       ///< weight of the cross term [1/m^2]
+  S theta_a{pi<S>() / S(4)};  ///< largest approach angle of delta [rad]
+  S k_delta{S(1.0)};     ///< slope of delta [1/m]
+  S b{S(1.0)};           ///< curvature speed factor of eq. 4.54 [m]
+  S epsilon{S(0.5)};     ///< threshold on V for eq. 4.54
+  S v_max{S(1.0)};       ///< V_m [m/s], capped at the model's speed limit
+  S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
+  GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
+  S reset_distance{S(3.0)};  ///< re-project the virtual target when farther [m]
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Slpinl::Params")
+        .positive("k1", k1)
+        .positive("k2", k2)
+        .positive("gamma", gamma)
+        .that(is_finite(theta_a) && theta_a > S(0) && theta_a < pi<S>() / S(2), "theta_a", theta_a, "in (0, pi/2)")
+        .positive("k_delta", k_delta)
+        .nonnegative("b", b)
+        .positive("epsilon", epsilon)
+        .positive("v_max", v_max)
+        .positive("max_omega", max_omega)
+        .positive("reset_distance", reset_distance)
+        .sub("goal", goal.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
 /// SLPINL path following (Soetanto, Lapierre and Pascoal 2003, extended by
 /// Indiveri, Nüchter and Lingemann 2007; thesis section 4.7, eqs. 4.51-4.54) with a virtual target; Unicycle and SkidSteer.
 template <class Model>
-class Slpinl {
+class Slpinl : public detail::LawBase<Model, SlpinlParams<Model>> {
+  using Base = detail::LawBase<Model, SlpinlParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
  public:
-  /// Scalar type (float or double).
-  using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
-
-  /// Parameters. The thesis gives no values; the defaults are the
-  /// "tuned across the speed range" set of docs/skid-steer.md.
-  struct Params {
-    S k1{S(0.25)};         ///< virtual target gain [1/s]
-    S k2{S(2.0)};          ///< heading-error gain [1/s]
-    S gamma{S(2.0)};       ///< weight of the cross term [1/m^2]
-    S theta_a{pi<S>() / S(4)};  ///< largest approach angle of delta [rad]
-    S k_delta{S(1.0)};     ///< slope of delta [1/m]
-    S b{S(1.0)};           ///< curvature speed factor of eq. 4.54 [m]
-    S epsilon{S(0.5)};     ///< threshold on V for eq. 4.54
-    S v_max{S(1.0)};       ///< V_m [m/s], capped at the model's speed limit
-    S max_omega{S(1.5)};   ///< yaw-rate limit [rad/s]
-    GoalApproach<S> goal{};  ///< slow down and stop at the end of the path
-    S reset_distance{S(3.0)};  ///< re-project the virtual target when farther [m]
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Slpinl::Params")
-          .positive("k1", k1)
-          .positive("k2", k2)
-          .positive("gamma", gamma)
-          .that(is_finite(theta_a) && theta_a > S(0) && theta_a < pi<S>() / S(2), "theta_a", theta_a, "in (0, pi/2)")
-          .positive("k_delta", k_delta)
-          .nonnegative("b", b)
-          .positive("epsilon", epsilon)
-          .positive("v_max", v_max)
-          .positive("max_omega", max_omega)
-          .positive("reset_distance", reset_distance)
-          .sub("goal", goal.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
-
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (SlpinlParams).
+  using Params = SlpinlParams<Model>;
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
     detail::VirtualTarget<S> target{};  ///< virtual target s
@@ -87,25 +91,14 @@ class Slpinl {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Slpinl(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Slpinl", model_, p_); }
+      : Base("Slpinl", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     // Never keep a non-finite state: reset it and report numerical_error.
     if (!(is_finite(st.target.s))) return detail::reset_state<Output>(model_, x, st);
     const Direction dir = path.direction();
@@ -158,9 +151,6 @@ class Slpinl {
     }
   }
 
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

@@ -21,6 +21,7 @@
 #include <type_traits>
 
 #include "pathctl/core/contract.hpp"
+#include "pathctl/detail/law_base.hpp"
 #include "pathctl/model/bicycle.hpp"
 #include "pathctl/path/interface.hpp"
 #include "pathctl/path/polyline.hpp"
@@ -28,42 +29,46 @@
 
 namespace pathctl {
 
-/// Stanley steering (thesis eq. 6.21): heading error plus atan of the front-axle cross-track error over speed; Bicycle and BiSteer.
+/// Parameters, immutable once the object is built (defaults and units per field).
+/// (The Params of Stanley<Model>.)
 template <class Model>
-class Stanley {
- public:
+struct StanleyParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  /// The model's native command.
-  using Command = typename Model::Command;
-  /// Result of one step: command, status, diagnostics.
-  using Output = pathctl::Output<Command, S>;
+  S k{S(2.0)};          ///< cross-track gain k [1/s] (1-3 in the original implementation)
+  S k_soft{S(0.5)};     ///< softening speed [m/s], > 0
+  S k_heading{S(1.0)};  ///< weight of the heading term [-] (1 in eq. 6.21)
+  Cruise<S> cruise{};   ///< speed, lateral-acceleration limit, goal
+  /// Speed in the denominator of eq. 6.21: the vehicle's (measured, as the
+  /// equation means) or the commanded one.
+  SpeedSource speed_source{SpeedSource::measured};
+  ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
+
+  /// Field-by-field check: the first field out of its documented range
+  /// (static strings: firmware-safe).
+  Validation validate() const noexcept {
+    return detail::Validator("Stanley::Params")
+        .positive("k", k)
+        .positive("k_soft", k_soft)
+        .positive("k_heading", k_heading)
+        .sub("cruise", cruise.validate())
+        .result();
+  }
+  /// True when every field is finite and within its documented range (validate().ok()).
+  bool valid() const noexcept { return validate().ok(); }
+};
+
+/// Stanley steering (thesis eq. 6.21): heading error plus atan of the front-axle cross-track error over speed; Bicycle and BiSteer.
+template <class Model>
+class Stanley : public detail::LawBase<Model, StanleyParams<Model>> {
+  using Base = detail::LawBase<Model, StanleyParams<Model>>;
+  using Base::model_, Base::p_, Base::valid_;
+
+ public:
+  using typename Base::S, typename Base::Command, typename Base::Output;
+  /// The parameters (StanleyParams).
+  using Params = StanleyParams<Model>;
   static_assert(std::is_same<Command, SteerCommand<S>>::value, "pathctl: Stanley drives Bicycle<S> and BiSteer<S> models only (eq. 6.21 steers a front axle)");
-
-  /// Parameters, immutable once the object is built (defaults and units per field).
-  struct Params {
-    S k{S(2.0)};          ///< cross-track gain k [1/s] (1-3 in the original implementation)
-    S k_soft{S(0.5)};     ///< softening speed [m/s], > 0
-    S k_heading{S(1.0)};  ///< weight of the heading term [-] (1 in eq. 6.21)
-    Cruise<S> cruise{};   ///< speed, lateral-acceleration limit, goal
-    /// Speed in the denominator of eq. 6.21: the vehicle's (measured, as the
-    /// equation means) or the commanded one.
-    SpeedSource speed_source{SpeedSource::measured};
-    ProjectionParams<S> projection{};  ///< settings of the windowed projection onto the path
-
-    /// Field-by-field check: the first field out of its documented range
-    /// (static strings: firmware-safe).
-    Validation validate() const noexcept {
-      return detail::Validator("Stanley::Params")
-          .positive("k", k)
-          .positive("k_soft", k_soft)
-          .positive("k_heading", k_heading)
-          .sub("cruise", cruise.validate())
-          .result();
-    }
-    /// True when every field is finite and within its documented range (validate().ok()).
-    bool valid() const noexcept { return validate().ok(); }
-  };
 
   /// Caller-owned state of one run; a default-constructed State starts afresh.
   struct State {
@@ -76,25 +81,14 @@ class Stanley {
   /// compile) with `params` (default: the documented gains); check valid()
   /// before use.
   explicit Stanley(Model model, Params params = Params{}) noexcept
-      : model_(model), p_(params), valid_(model.valid() && params.valid()) {}
-
-  /// The parameters.
-  const Params& params() const noexcept { return p_; }
-  /// The model the law was built with.
-  const Model& model() const noexcept { return model_; }
-  /// True when the model and the parameters passed validation; when false every step returns Status::invalid_params and the safe command.
-  bool valid() const noexcept { return valid_; }
-  /// Why valid() is false: the first failing field of the model or of the
-  /// parameters, as static strings (firmware-safe); ok when valid.
-  Validation validation() const noexcept { return detail::law_validation("Stanley", model_, p_); }
+      : Base("Stanley", model, params) {}
 
   /// One control step: the command for `obs` on `path`, updating `st` (const, noexcept, no allocation).
   template <class Path>
   Output operator()(const Observation<S>& obs, const Path& path, State& st) const noexcept {
     const typename Model::State x = model_.make_state(obs.pose, obs.steering);
     static_assert(detail::PathInterface<Path, S>::ok, "pathctl: see the path-interface error above");
-    const Status pre = detail::precheck(valid_, obs, path, model_);
-    if (pre != Status::ok) return detail::safe_output(model_, x, pre);
+    if (const Status pre = this->checked(obs, path); pre != Status::ok) return detail::safe_output(model_, x, pre);
     const Direction dir = path.direction();
     const bool fwd = dir == Direction::forward;
     // The axle that leads in the direction of travel.
@@ -141,9 +135,6 @@ class Stanley {
     }
   }
 
-  Model model_;
-  Params p_;
-  bool valid_;
 };
 
 }  // namespace pathctl

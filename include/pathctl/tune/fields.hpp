@@ -383,7 +383,7 @@ void fields_Obstacle(B& b) {
   b.field("angle", &P::angle, "box orientation [rad]");
 }
 
-/// The fields of PurePursuit::Params (control/pure_pursuit.hpp).
+/// The fields of PurePursuitParams (control/pure_pursuit.hpp).
 template <class B>
 void fields_PurePursuitParams(B& b) {
   using P = typename B::type;
@@ -395,7 +395,7 @@ void fields_PurePursuitParams(B& b) {
   b.field("projection", &P::projection, "windowed projection settings");
 }
 
-/// The fields of Stanley::Params (control/stanley.hpp).
+/// The fields of StanleyParams (control/stanley.hpp).
 template <class B>
 void fields_StanleyParams(B& b) {
   using P = typename B::type;
@@ -407,7 +407,7 @@ void fields_StanleyParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of Hbz::Params (control/hbz.hpp).
+/// The fields of HbzParams (control/hbz.hpp).
 template <class B>
 void fields_HbzParams(B& b) {
   using P = typename B::type;
@@ -423,7 +423,7 @@ void fields_HbzParams(B& b) {
   b.field("projection", &P::projection, "initial projection settings");
 }
 
-/// The fields of HbzDynamic::Params (control/hbz_dynamic.hpp).
+/// The fields of HbzDynamicParams (control/hbz_dynamic.hpp).
 template <class B>
 void fields_HbzDynamicParams(B& b) {
   using P = typename B::type;
@@ -442,7 +442,7 @@ void fields_HbzDynamicParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of HbzFollow::Params (control/hbz_follow.hpp).
+/// The fields of HbzFollowParams (control/hbz_follow.hpp).
 template <class B>
 void fields_HbzFollowParams(B& b) {
   using P = typename B::type;
@@ -454,7 +454,7 @@ void fields_HbzFollowParams(B& b) {
   b.field("obstacle", &P::obstacle, "eq. 5.2");
 }
 
-/// The fields of Slpinl::Params (control/slpinl.hpp).
+/// The fields of SlpinlParams (control/slpinl.hpp).
 template <class B>
 void fields_SlpinlParams(B& b) {
   using P = typename B::type;
@@ -472,7 +472,7 @@ void fields_SlpinlParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of Pbr::Params (control/pbr.hpp).
+/// The fields of PbrParams (control/pbr.hpp).
 template <class B>
 void fields_PbrParams(B& b) {
   using P = typename B::type;
@@ -486,7 +486,7 @@ void fields_PbrParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of InputScaling::Params (control/input_scaling.hpp).
+/// The fields of InputScalingParams (control/input_scaling.hpp).
 template <class B>
 void fields_InputScalingParams(B& b) {
   using P = typename B::type;
@@ -497,7 +497,7 @@ void fields_InputScalingParams(B& b) {
   b.field("turn_speed", &P::turn_speed, "Speed of the recovery manoeuvre of steered models [m/s], > 0 (capped by the model's limit and the cruise speed).");
 }
 
-/// The fields of OrthExp::Params (control/orth_exp.hpp).
+/// The fields of OrthExpParams (control/orth_exp.hpp).
 template <class B>
 void fields_OrthExpParams(B& b) {
   using P = typename B::type;
@@ -514,7 +514,7 @@ void fields_OrthExpParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of AckermannPid::Params (control/ackermann_pid.hpp).
+/// The fields of AckermannPidParams (control/ackermann_pid.hpp).
 template <class B>
 void fields_AckermannPidParams(B& b) {
   using P = typename B::type;
@@ -527,7 +527,7 @@ void fields_AckermannPidParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of Ofc::Params (control/ofc.hpp).
+/// The fields of OfcParams (control/ofc.hpp).
 template <class B>
 void fields_OfcParams(B& b) {
   using P = typename B::type;
@@ -544,7 +544,7 @@ void fields_OfcParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of Dwa::Params (control/dwa.hpp).
+/// The fields of DwaParams (control/dwa.hpp).
 template <class B>
 void fields_DwaParams(B& b) {
   using P = typename B::type;
@@ -572,7 +572,7 @@ void fields_DwaParams(B& b) {
   b.field("projection", &P::projection, "settings of the windowed projection onto the path");
 }
 
-/// The fields of PotentialField::Params (control/potential_field.hpp).
+/// The fields of PotentialFieldParams (control/potential_field.hpp).
 template <class B>
 void fields_PotentialFieldParams(B& b) {
   using P = typename B::type;
