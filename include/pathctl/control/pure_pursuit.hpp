@@ -126,7 +126,7 @@ class PurePursuit : public detail::LawBase<Model, PurePursuitParams<Model>> {
     // the path) is steered to as if it were abeam: the tightest look-ahead
     // circle towards it (eq. 6.18 as written gives kappa -> 0 as alpha -> 180
     // degrees, and the robot drives away from it).
-    const S b_norm = b.norm();
+    const S b_norm = std::sqrt(b.squared_norm());  // a point on the path near the robot: no overflow
     const S l_ah = std::max(b_norm, p_.lookahead_min / S(2));
     const S sin_alpha = b.x < S(0) ? (b.y < S(0) ? S(-1) : S(1)) : (b_norm > tiny<S>() ? b.y / b_norm : S(0));
     const S kappa = S(2) * sin_alpha / l_ah;

@@ -189,7 +189,8 @@ inline Status check_magnitudes(const Observation<S>& o, const Model& model) noex
 /// measured body velocity, or the commanded speed (its magnitude).
 template <class S>
 inline S law_speed(SpeedSource source, const Observation<S>& obs, S commanded) noexcept {
-  return source == SpeedSource::measured ? std::hypot(obs.twist.vx, obs.twist.vy) : std::abs(commanded);
+  // The twist is bounded by check_magnitudes: its squares cannot overflow.
+  return source == SpeedSource::measured ? std::sqrt(sq(obs.twist.vx) + sq(obs.twist.vy)) : std::abs(commanded);
 }
 
 /// The safe output: the model's stop command and the given status.

@@ -39,7 +39,11 @@
 #include "pathctl/core/scalar.hpp"
 #include "pathctl/core/status.hpp"
 #include "pathctl/core/types.hpp"
+#include "pathctl/path/build_status.hpp"
+#include "pathctl/path/curvature.hpp"
+#include "pathctl/path/projection.hpp"
 #include "pathctl/detail/path_storage.hpp"
+#include "pathctl/detail/polyline_geometry.hpp"
 #include "pathctl/detail/projection_index.hpp"
 
 namespace pathctl {
@@ -77,207 +81,6 @@ struct PolylineOptions {
   /// Driving direction along the path.
   Direction direction{Direction::forward};
 };
-
-/// Parameters of the windowed projection.
-template <class S>
-struct ProjectionParams {
-  /// Arc length behind the hint that the windowed search may go back [m].
-  S window_back{S(0.3)};
-  /// Arc length ahead of the hint that the windowed search always covers [m].
-  /// The window grows by `motion_gain` times the distance the queried point
-  /// moved since the previous call, so fast robots and slow loops are covered
-  /// (the projection moves at most m / (1 - d kappa) for a motion m).
-  S window_ahead{S(0.6)};
-  /// Growth of the forward window per metre of motion since the last call [-].
-  /// The window is searched through the path's hierarchy of bounding
-  /// capsules, so its cost does not grow with the vertices it spans.
-  S motion_gain{S(3)};
-  /// When the windowed match is farther than this from the robot, a global
-  /// search runs [m].
-  S reacquire_distance{S(1.0)};
-  /// The global match replaces the windowed one only when it is closer by at
-  /// least this margin [m] (hysteresis against flicker near crossings).
-  S reacquire_margin{S(0.5)};
-  /// Keep the place through a loss (issue 39): with true, a global match
-  /// beyond the window (a jump of the progress) is never taken backwards,
-  /// and one farther ahead than jump_reach only as jump_distance and
-  /// jump_travel say. false (the default for now) takes any match nearer by
-  /// reacquire_margin at once, as before: turning it on changes the scores
-  /// of oscillating and lost runs in the comparison tables
-  /// (docs/concepts.md, "Projection").
-  bool keep_place{false};
-  /// With keep_place: a global match at most this far ahead of the hint in
-  /// arc length [m] is reachable from the last progress (the robot cut a
-  /// turn) and taken at once. A match farther ahead skips path the robot has
-  /// not driven.
-  S jump_reach{S(20.0)};
-  /// With keep_place: a match beyond jump_reach is taken at once only when
-  /// the windowed match is farther than this [m]: the robot has really left
-  /// its part of the path (a localisation jump).
-  S jump_distance{S(3.0)};
-  /// With keep_place: otherwise the far part must stay nearer (by
-  /// reacquire_margin, with the windowed match beyond reacquire_distance)
-  /// while the queried point moves this far [m], the step aside included,
-  /// before the progress jumps to it:
-  /// a robot pushed towards another pass of its path (the end of a
-  /// near-closed loop beside its start, the next turn of a spiral) steers
-  /// back to its own progress instead of skipping the path between.
-  S jump_travel{S(3.0)};
-  /// Global searches treat matches within this distance of the best one as
-  /// ties and take the one nearest in arc length to the hint (to s = 0 on the
-  /// first call), so overlaid laps and crossings resolve to progress [m].
-  S tie_margin{S(0.25)};
-};
-
-/// Caller-owned state of the windowed projection: the last projection.
-template <class S>
-struct ProjectionHint {
-  S s{0};              ///< arc length of the last projection [m]
-  Index segment{0};    ///< segment of the last projection
-  Vec2<S> position{};  ///< the point projected last time [m]
-  bool valid{false};   ///< false until the first projection
-  /// Identity (Polyline::id()) of the path the hint was made on; a hint
-  /// used on another path is discarded, the projection starts afresh and
-  /// says so (Projection::hint_discarded). A hint for a chosen arc length
-  /// comes from the path: Polyline::hint_at(s).
-  std::uint64_t path{0};
-  /// How far the queried point has moved [m] while a part of the path
-  /// beyond the window has been nearer than the windowed match (see
-  /// ProjectionParams::jump_travel); 0 otherwise.
-  S far_travel{0};
-};
-
-/// Result of projecting a point onto a path.
-template <class S>
-struct Projection {
-  S s{0};            ///< arc length of the closest point [m]
-  Vec2<S> point{};   ///< closest point on the path [m]
-  S theta{0};        ///< path heading at the closest point [rad]
-  S kappa{0};        ///< path curvature at the closest point [1/m]
-  S dkappa{0};       ///< d kappa / ds at the closest point [1/m^2]
-  S lateral{0};      ///< signed lateral error, positive left of the path [m]
-  S along{0};        ///< along-track offset in the path frame (non-zero beyond the ends) [m]
-  S distance{0};     ///< Euclidean distance to the closest point [m]
-  Index segment{0};  ///< segment holding the closest point
-  bool reacquired{false};  ///< true when the global search supplied the result
-  /// True when the call was given a hint marked valid that does not belong
-  /// to this path (made on another path, or by hand without the path's
-  /// identity: use Polyline::hint_at) or that is not finite: the hint was
-  /// dropped and this answer is a cold acquisition (global search, earliest
-  /// near-tie along the path).
-  bool hint_discarded{false};
-  /// True when the fields describe the closest point of a non-empty path to
-  /// the queried point. False for an empty path, a non-finite query point, or
-  /// one so far away that its squared distance overflows: every field is then
-  /// still finite (the point, heading and curvature of the hint's arc length,
-  /// or of the path's start; lateral, along and distance 0) and the hint is
-  /// left as it was.
-  bool valid{false};
-};
-
-namespace detail {
-
-/// Most samples a curvature sum evaluates. Beyond it the samples are spread
-/// evenly over the look-ahead and the sum is scaled by (samples wanted /
-/// samples taken), so the cost is bounded whatever the look-ahead and the
-/// spacing (a 1e17 m path, a 1e-9 m spacing); a scaled sum beyond the
-/// scalar's range is its largest finite value.
-constexpr Index kMaxCurvatureSamples = 4096;
-
-/// Most samples a generated path (shapes::, smooth_path) may have; a larger
-/// request (length / spacing) fails with Status::invalid_params before any
-/// count is converted to an integer or any memory is sized from it.
-constexpr double kMaxGeneratedSamples = 2e6;
-
-/// Which interpolated field path_curvature reads.
-enum class CurvatureField { kappa, dkappa };
-
-/// The curvature kappa [1/m] or its derivative dkappa [1/m^2] (F) at arc
-/// length s of any path type: through its curvature_at / curvature_rate_at
-/// (s, segment) when it has them (BasicPolyline: the value at() returns,
-/// without the heading and position), else through at(s, segment).
-/// `segment` is the lookup's hint and is updated to the segment found;
-/// pass 0 as the last argument (it selects this overload when it exists).
-template <CurvatureField F, class Path, class S>
-inline auto path_curvature(const Path& path, S s, Index& segment, int) noexcept
-    -> decltype(path.curvature_at(s, segment) + path.curvature_rate_at(s, segment)) {
-  return F == CurvatureField::kappa ? path.curvature_at(s, segment) : path.curvature_rate_at(s, segment);
-}
-/// Fallback of path_curvature for path types with at() only.
-template <CurvatureField F, class Path, class S>
-inline S path_curvature(const Path& path, S s, Index& segment, long) noexcept {
-  const auto q = path.at(s, segment);
-  segment = q.segment;
-  return F == CurvatureField::kappa ? q.kappa : q.dkappa;
-}
-
-/// Sum of |kappa| sampled every `spacing` metres over [s0, s0 + lookahead]
-/// (clipped to the path), the discrete curvature measure of eq. 3.6. The
-/// sample count is computed in integers before the loop starts. Works on any
-/// path type with length() and at(s, hint).
-template <class Path, class S>
-inline S curvature_sum(const Path& path, S s0, S lookahead, S spacing, Index hint) noexcept {
-  if (path.empty() || !all_finite(s0, lookahead, spacing) || !(spacing > S(0)) || !(lookahead > S(0))) {
-    return S(0);
-  }
-  const S a = clamp(s0, S(0), path.length());
-  const S b = std::min(a + lookahead, path.length());
-  const double span = static_cast<double>(b - a) / static_cast<double>(spacing);
-  // Samples at a, a + spacing, ... up to b, with a rounding allowance of the
-  // scalar's precision (0.5 / 0.1 is 4.99999992 in float).
-  const double eps = 64.0 * static_cast<double>(std::numeric_limits<S>::epsilon());
-  const double wanted = std::floor(span + eps * (span + 1.0)) + 1.0;
-  // Every sample wanted, or kMaxCurvatureSamples spread evenly (wanted may
-  // be inf for a denormal spacing: never converted to an integer then).
-  const bool all_samples = wanted <= static_cast<double>(kMaxCurvatureSamples);
-  const Index n = all_samples ? static_cast<Index>(wanted) : kMaxCurvatureSamples;
-  const S step = all_samples ? spacing : (b - a) / S(n - 1);
-  S sum = S(0);
-  Index h = hint;
-  for (Index k = 0; k < n; ++k) {
-    sum += std::abs(path_curvature<CurvatureField::kappa>(path, a + S(k) * step, h, 0));
-  }
-  if (all_samples || sum == S(0)) {
-    return sum;
-  }
-  // Scaled to the samples wanted; a count beyond any scalar (a denormal
-  // spacing) gives the largest finite sum, never inf or 0 x inf.
-  const double scaled = static_cast<double>(sum) * (wanted / static_cast<double>(n));
-  return static_cast<S>(std::min(scaled, static_cast<double>(std::numeric_limits<S>::max())));
-}
-
-}  // namespace detail
-
-/// Outcome of building a path in place: a status, a static message and the
-/// index of the offending input. Allocates nothing (firmware-safe).
-struct BuildStatus {
-  Status status{Status::ok};  ///< Status::ok or why the build failed
-  const char* message{""};    ///< static text saying what was wrong ("" when ok)
-  Index index{static_cast<Index>(-1)};  ///< offending waypoint/sample, or Index(-1) when none
-  /// True when the build succeeded.
-  constexpr bool ok() const noexcept { return status == Status::ok; }
-  /// True when the build succeeded.
-  constexpr explicit operator bool() const noexcept { return ok(); }
-};
-
-namespace detail {
-
-/// The static message for a failed path build.
-inline const char* build_message(Status st) noexcept {
-  switch (st) {
-    case Status::ok: return "";
-    case Status::empty_path: return "no waypoints given";
-    case Status::invalid_params: return "PolylineOptions::min_spacing must be finite";
-    case Status::capacity_exceeded: return "more points than the path's fixed capacity";
-    case Status::degenerate_path: return "fewer than two distinct points (all within min_spacing of their predecessor)";
-    case Status::invalid_input:
-      return "the waypoints' geometry overflows: a segment length, the arc length or a curvature is not finite "
-             "(coordinates too large or too close together)";
-    default: return "the path could not be built";
-  }
-}
-
-}  // namespace detail
 
 /// A planar path made of straight segments between vertices, over the
 /// arrays of `Storage` (see Polyline and StaticPolyline).
@@ -691,23 +494,8 @@ class BasicPolyline {
     return Status::ok;
   }
 
-  // FNV-1a style mix of the vertices' bit patterns and the direction.
-  std::uint64_t fingerprint() const noexcept {
-    if (v_.empty()) return 0;
-    std::uint64_t h = 1469598103934665603ULL ^ static_cast<std::uint64_t>(v_.size());
-    auto mix = [&h](S value) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &value, sizeof(S));
-      h = (h ^ bits) * 1099511628211ULL;
-      h ^= h >> 29;
-    };
-    for (const auto& a : v_) {
-      mix(a.x);
-      mix(a.y);
-    }
-    h = (h ^ static_cast<std::uint64_t>(direction_ == Direction::forward ? 1 : 2)) * 1099511628211ULL;
-    return h == 0 ? 1 : h;
-  }
+  // The identity of the vertices and the direction (see id()).
+  std::uint64_t fingerprint() const noexcept { return v_.empty() ? 0 : detail::path_fingerprint(&v_[0], v_.size(), direction_); }
 
   void clear_all() noexcept {
     v_.clear();
@@ -717,72 +505,7 @@ class BasicPolyline {
   }
 
   // Heading, curvature and its derivative from positions only.
-  void compute_geometry() noexcept {
-    const Index n = v_.size();
-    auto seg_heading = [&](Index i) { return std::atan2(seg_[i].uy, seg_[i].ux); };
-    v_[0].theta = seg_heading(0);
-    v_[n - 1].theta = seg_heading(n - 2);
-    for (Index i = 1; i + 1 < n; ++i) {
-      const S h0 = seg_[i - 1].len, h1 = seg_[i].len;
-      const S t0 = seg_heading(i - 1);
-      const S turn = angle_diff(seg_heading(i), t0);
-      // On a circle the chord direction is the tangent at the arc midpoint,
-      // so the vertex tangent splits the turn in proportion to the chords.
-      v_[i].theta = wrap_angle(t0 + turn * h0 / (h0 + h1));
-      // Menger curvature: 2 * cross(b - a, c - b) / (|ab| |bc| |ca|).
-      const S ax = v_[i - 1].x, ay = v_[i - 1].y, bx = v_[i].x, by = v_[i].y;
-      const S cx = v_[i + 1].x, cy = v_[i + 1].y;
-      const S cr = (bx - ax) * (cy - by) - (by - ay) * (cx - bx);
-      const S ac = std::hypot(cx - ax, cy - ay);
-      const S denom = h0 * h1 * ac;
-      v_[i].kappa = denom > S(0) ? S(2) * cr / denom : S(0);
-    }
-    // The Menger circle through vertices at s_i - h0, s_i, s_i + h1 has the
-    // curvature of the curve at s_i + (h1 - h0) / 3 (to second order), which
-    // matters when the spacing is uneven and the curvature varies. Re-locate
-    // each estimate there and interpolate back to the vertices.
-    if (n > 4) {
-      // located(i) for interior i; the interpolation at vertex i reads the
-      // original estimates k[a], k[a + 1] with a in {i - 1, i}, so the
-      // estimate of i - 1 is kept before it is overwritten (no scratch array).
-      auto located = [&](Index i) { return v_[i].s + (seg_[i].len - seg_[i - 1].len) / S(3); };
-      S k_prev = v_[0].kappa;  // original estimate of vertex i - 1
-      for (Index i = 1; i + 1 < n; ++i) {
-        const S k_i = v_[i].kappa;  // original estimate of vertex i
-        Index a = v_[i].s >= located(i) ? i : i - 1;
-        if (a < 1) a = 1;
-        if (a + 2 > n - 1) a = n - 3;
-        const S span = located(a + 1) - located(a);
-        if (span > S(0)) {
-          const S ka = a == i ? k_i : k_prev;
-          const S kb = a == i ? v_[i + 1].kappa : k_i;
-          const S t = (v_[i].s - located(a)) / span;
-          v_[i].kappa = ka + t * (kb - ka);
-        }
-        k_prev = k_i;
-      }
-    }
-    if (n > 2) {
-      v_[0].kappa = v_[1].kappa;
-      v_[n - 1].kappa = v_[n - 2].kappa;
-    } else {
-      v_[0].kappa = v_[1].kappa = S(0);
-    }
-    // dkappa/ds: derivative of the quadratic through three neighbours (exact
-    // for quadratic kappa(s), valid for uneven spacing); one-sided at ends.
-    for (Index i = 0; i < n; ++i) {
-      if (i == 0) {
-        v_[i].dkappa = (v_[1].kappa - v_[0].kappa) / seg_[0].len;
-      } else if (i + 1 == n) {
-        v_[i].dkappa = (v_[i].kappa - v_[i - 1].kappa) / seg_[i - 1].len;
-      } else {
-        const S h0 = seg_[i - 1].len, h1 = seg_[i].len;
-        const S d0 = (v_[i].kappa - v_[i - 1].kappa) / h0;
-        const S d1 = (v_[i + 1].kappa - v_[i].kappa) / h1;
-        v_[i].dkappa = (d0 * h1 + d1 * h0) / (h0 + h1);
-      }
-    }
-  }
+  void compute_geometry() noexcept { detail::vertex_geometry(&v_[0], &seg_[0], v_.size()); }
 
   // The vertices and segments as the searches read them (a path with a segment).
   detail::PathArrays<S> arrays() const noexcept { return {&v_[0], &seg_[0], seg_.size(), length()}; }
@@ -836,7 +559,9 @@ class BasicPolyline {
       start = locate(clamp(hint.s, S(0), length()), npos);
     }
     const S s_lo = hint.s - std::max(params.window_back, S(0));
-    const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
+    // How far the point moved since the hint [m] (inf if its square
+    // overflows: then no motion term).
+    const S moved = std::sqrt(sq(p.x - hint.position.x) + sq(p.y - hint.position.y));
     const S s_hi = hint.s + std::max(params.window_ahead, S(0)) +
                    std::max(params.motion_gain, S(0)) * (is_finite(moved) ? moved : S(0));
     if (indexed()) {
@@ -1049,25 +774,5 @@ class Polyline : public BasicPolyline<S, detail::HeapStorage> {
 /// about N * 11 scalars (vertices, segments, index nodes) inside the object.
 template <class S, Index N>
 using StaticPolyline = BasicPolyline<S, detail::FixedStorage<N>>;
-
-namespace detail {
-
-/// The projection without Frenet errors of any path type: its
-/// project_point() when it has one (BasicPolyline), else its project().
-/// Pass 0 as the last argument (it selects this overload when it exists).
-template <class Path, class S, class Hint, class Params>
-inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, int) noexcept
-    -> decltype(path.project_point(p, hint, params)) {
-  return path.project_point(p, hint, params);
-}
-/// Fallback of project_point for path types with project() only.
-template <class Path, class S, class Hint, class Params>
-inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const Params& params, long) noexcept
-    -> decltype(path.project(p, hint, params)) {
-  return path.project(p, hint, params);
-}
-
-
-}  // namespace detail
 
 }  // namespace pathctl

@@ -128,7 +128,7 @@ void fields_PolylineOptions(B& b) {
   b.field("direction", &P::direction, "Driving direction along the path.");
 }
 
-/// The fields of ProjectionParams (path/polyline.hpp).
+/// The fields of ProjectionParams (path/projection.hpp).
 template <class B>
 void fields_ProjectionParams(B& b) {
   using P = typename B::type;
@@ -144,7 +144,7 @@ void fields_ProjectionParams(B& b) {
   b.field("tie_margin", &P::tie_margin, "Global searches treat matches within this distance of the best one as ties and take the one nearest in arc length to the hint (to s = 0 on the first call), so overlaid laps and crossings resolve to progress [m].");
 }
 
-/// The fields of ProjectionHint (path/polyline.hpp).
+/// The fields of ProjectionHint (path/projection.hpp).
 template <class B>
 void fields_ProjectionHint(B& b) {
   using P = typename B::type;
@@ -156,7 +156,7 @@ void fields_ProjectionHint(B& b) {
   b.field("far_travel", &P::far_travel, "How far the queried point has moved [m] while a part of the path beyond the window has been nearer than the windowed match (see ProjectionParams::jump_travel); 0 otherwise.");
 }
 
-/// The fields of Projection (path/polyline.hpp).
+/// The fields of Projection (path/projection.hpp).
 template <class B>
 void fields_Projection(B& b) {
   using P = typename B::type;
