@@ -189,19 +189,7 @@ class Dwa : public detail::LawBase<Model, DwaParams<Model>> {
       st.v = st.w = S(0);
       return detail::end_of_path(model_, x, out, g, path, p_.goal);
     }
-    PathPoint<S> aim = path.at(std::min(pr.s + p_.aim_distance, path.length()), st.segment);
-    // A robot that cut a tight turn can stand beside a later part of the
-    // path while its projection stays on the earlier one (the window keeps
-    // it there until the robot is lost): the aim point 2 m ahead of the
-    // projection is then next to the robot, and the heading term has no
-    // direction to give (the robot stopped inside a 0.4 m U-turn). Aim at
-    // least half the aim distance away from the robot, further along.
-    for (int k = 0; k < 8 && aim.s < path.length() &&
-                    std::hypot(aim.x - obs.pose.x, aim.y - obs.pose.y) < p_.aim_distance / S(2);
-         ++k) {
-      aim = path.at(std::min(aim.s + p_.aim_distance / S(4), path.length()), aim.segment);
-    }
-    st.segment = aim.segment;
+    const PathPoint<S> aim = aim_point(obs, path, pr.s, st);
     detail::model_capped(p_.v_max, model_.max_speed(), out.diag);
     const S v_lim = std::min({p_.v_max, model_.max_speed(), p_.goal.limit(out.diag.remaining, p_.v_max)});
     const S w_lim = p_.omega_max;
@@ -242,12 +230,59 @@ class Dwa : public detail::LawBase<Model, DwaParams<Model>> {
       return r;
     };
 
-    // First pass: the ranges of the normalised terms over the admissible
-    // samples; second pass: the best score (eq. 5.14).
-    struct Best {
-      S v, w, dist;
-      bool ok;
-    };
+    const Best best = best_sample(st, v_lo, v_hi, w_lo, w_hi, v_lim, roll_out);
+    // Nothing admissible, or only standing still in contact: blocked.
+    if (!best.ok || (best.v < tiny<S>() && best.dist < tiny<S>())) {
+      st.v = st.w = S(0);
+      out.command = model_.stop(x);
+      out.status = Status::blocked;
+      detail::finalize(model_, x, out);
+      return out;
+    }
+    st.v = best.v;
+    st.w = best.w;
+    st.last_dist = best.dist;
+    out.command = command_for(best.v, best.w, x);
+    out.diag.v = best.v;
+    out.diag.omega = best.w;
+    out.status = pr.reacquired ? Status::lost : Status::ok;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+ private:
+  // The selected sample: speed [m/s], yaw rate [rad/s], free distance [m].
+  struct Best {
+    S v, w, dist;
+    bool ok;
+  };
+
+  // The point the heading term aims at: aim_distance ahead of the
+  // projection's arc length s [m] along the path.
+  template <class Path>
+  PathPoint<S> aim_point(const Observation<S>& obs, const Path& path, S s, State& st) const noexcept {
+    PathPoint<S> aim = path.at(std::min(s + p_.aim_distance, path.length()), st.segment);
+    // A robot that cut a tight turn can stand beside a later part of the
+    // path while its projection stays on the earlier one (the window keeps
+    // it there until the robot is lost): the aim point 2 m ahead of the
+    // projection is then next to the robot, and the heading term has no
+    // direction to give (the robot stopped inside a 0.4 m U-turn). Aim at
+    // least half the aim distance away from the robot, further along.
+    for (int k = 0; k < 8 && aim.s < path.length() &&
+                    std::hypot(aim.x - obs.pose.x, aim.y - obs.pose.y) < p_.aim_distance / S(2);
+         ++k) {
+      aim = path.at(std::min(aim.s + p_.aim_distance / S(4), path.length()), aim.segment);
+    }
+    st.segment = aim.segment;
+    return aim;
+  }
+
+  // The best admissible sample of the window [v_lo, v_hi] x [w_lo, w_hi]
+  // (eq. 5.14): a first pass for the ranges of the normalised terms over the
+  // admissible samples, a second for the score. roll_out(v, w) evaluates one
+  // sample; the first kCachedSamples are kept in the state between passes.
+  template <class RollOut>
+  Best best_sample(State& st, S v_lo, S v_hi, S w_lo, S w_hi, S v_lim, RollOut&& roll_out) const noexcept {
     S h_min = std::numeric_limits<S>::max(), h_max = -h_min, d_min = h_min, d_max = -h_min;
     S best_score = -std::numeric_limits<S>::max();
     Best best{S(0), S(0), S(0), false};
@@ -280,26 +315,9 @@ class Dwa : public detail::LawBase<Model, DwaParams<Model>> {
         }
       }
     }
-    // Nothing admissible, or only standing still in contact: blocked.
-    if (!best.ok || (best.v < tiny<S>() && best.dist < tiny<S>())) {
-      st.v = st.w = S(0);
-      out.command = model_.stop(x);
-      out.status = Status::blocked;
-      detail::finalize(model_, x, out);
-      return out;
-    }
-    st.v = best.v;
-    st.w = best.w;
-    st.last_dist = best.dist;
-    out.command = command_for(best.v, best.w, x);
-    out.diag.v = best.v;
-    out.diag.omega = best.w;
-    out.status = pr.reacquired ? Status::lost : Status::ok;
-    detail::finalize(model_, x, out);
-    return out;
+    return best;
   }
 
- private:
   S deciding_length(S v, S w) const noexcept {
     return detail::dwa_deciding_length(p_.dist_max, p_.brake_v, p_.brake_w, p_.rollout_step, p_.horizon, v, w);
   }

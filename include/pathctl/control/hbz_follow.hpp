@@ -45,7 +45,7 @@ template <class Model>
 struct HbzFollowParams {
   /// Scalar type (float or double).
   using S = typename Model::Scalar;
-  typename Hbz<Model>::Params hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
+  HbzParams<Model> hbz{};  ///< lateral law and speed scheme (hbz.v_max caps the speed)
   S distance{S(3.0)};   ///< desired curvilinear distance l [m]
   S k_e{S(1.0)};        ///< following gain k_e [1/s]
   S cos_min{S(0.3)};    ///< lower bound of cos th_e in eq. 5.4

@@ -253,7 +253,7 @@ class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
       return out;
     }
     // Path coordinates against the path tangent (no flip: see the header).
-    const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
+    const S d = pr.lateral, c = pr.kappa;
     const S th = angle_diff(obs.pose.theta, pr.theta);
     const S g = S(1) - d * c, ct = std::cos(th);
     // The true singular set (cos phi = 0): stop with the errors as diagnostics.
@@ -277,87 +277,16 @@ class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
       st.centring_heading = to_path.squared_norm() > tiny<S>() ? std::atan2(to_path.y, to_path.x) : drive_heading;
     }
     st.turning = !st.centring && std::abs(th_d) > (st.turning ? p_.turn_heading - S(0.2) : p_.turn_heading);
-    if (st.turning || st.centring) {
-      // Target heading in the driving frame: the path's, or the centring one.
-      const S target = st.turning ? drive_heading - th_d : st.centring_heading;
-      const S e = angle_diff(drive_heading, target);  // > 0: turn right (in the driving frame)
-      const S v_turn = std::min(std::min(p_.turn_speed, p_.cruise.speed), model_.max_speed());
-      if constexpr (!steered) {
-        const S w = clamp(S(-2) * e, -model_.limits().max_omega, model_.limits().max_omega);
-        const S v = std::abs(e) < S(0.3) ? sgn * v_turn : S(0);  // turn in place, then drive
-        out.command = {v, w};
-        out.diag.v = v;
-        out.diag.omega = w;
-      } else {
-        // Steering that turns the driving direction towards the target
-        // (driving backwards mirrors it), full lock for large errors.
-        // Full lock, but at most a yaw rate of 1.5 rad/s at the manoeuvre
-        // speed (a steering near pi/2 would spin the car on the spot).
-        const S lock = std::min(model_.limits().max_steer, model_.steer_for_curvature(S(1.5) / std::max(v_turn, S(0.05))));
-        const S want = clamp(S(-4) * e * sgn, -lock, lock);
-        if (!st.started) {
-          st.steer_cmd = clamp(obs.steering, -lock, lock);
-          st.started = true;
-        }
-        const S step = model_.limits().max_steer_rate * obs.dt;
-        const S change = clamp(want - st.steer_cmd, -step, step);
-        st.steer_cmd += change;
-        const S v = sgn * v_turn;
-        out.command = {v, st.steer_cmd};
-        out.steer_rate = change / obs.dt;
-        out.diag.v = v;
-        out.diag.omega = v * model_.curvature(obs.steering);
-      }
-      out.status = Status::fallback;
-      detail::finalize(model_, x, out);
-      return out;
-    }
+    if (st.turning || st.centring) return recover(obs, x, st, out, th_d, drive_heading, sgn);
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
     // stays within the model's speed limit.
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
     S u1 = p_.cruise(model_.max_speed(), to_stop, c);
     u1 = std::min(u1, model_.max_speed() * std::abs(ct) / std::abs(g));
-    const S k = p_.k;
     if constexpr (!steered) {
-      const auto xc = detail::chained_unicycle(pr.s, d, th, c);
-      const S u2 = -k * k * u1 * xc[2] - S(2) * k * std::abs(u1) * xc[1];
-      const auto vw = detail::unicycle_inputs(u1, u2, d, th, c, dc);
-      out.command = {vw[0], vw[1]};
-      out.diag.v = vw[0];
-      out.diag.omega = vw[1];
-      out.u1 = u1;
-      out.u2 = u2;
-    } else {
-      const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
-      const S L = model_.wheelbase();
-      const S phi = obs.steering;
-      const detail::CarTrig<S> trig(th, ct, phi);
-      if (!(std::abs(trig.cp) > S(1e-6))) return singular();
-      // c'' by a central difference of c' along the path.
-      const S h = S(0.05);
-      Index ahead = pr.segment, behind = pr.segment;
-      constexpr auto dkappa = detail::CurvatureField::dkappa;
-      const S ddc = (detail::path_curvature<dkappa>(path, pr.s + h, ahead, 0) -
-                     detail::path_curvature<dkappa>(path, pr.s - h, behind, 0)) /
-                    (S(2) * h);
-      const S x2 = detail::chained_car_x2_trig<S, S>(d, c, dc, trig.ct, trig.st, trig.tt, trig.tp, L, K);
-      const S x3 = g * trig.tt, x4 = d;
-      const S u2 = -k * k * k * std::abs(u1) * x4 - S(3) * k * k * u1 * x3 - S(3) * k * std::abs(u1) * x2;  // eq. 6.17
-      const auto al = detail::chained_car_alphas(d, th, c, dc, ddc, L, K, trig);
-      S rate = al[1] * (u2 - al[0] * u1);  // eq. 6.15
-      rate = clamp(rate, -model_.limits().max_steer_rate, model_.limits().max_steer_rate);
-      if (!st.started) {
-        st.steer_cmd = phi;
-        st.started = true;
-      }
-      st.steer_cmd = clamp(st.steer_cmd + rate * obs.dt, -model_.limits().max_steer, model_.limits().max_steer);
-      const S v = g / ct * u1;
-      out.command = {v, st.steer_cmd};
-      out.steer_rate = rate;
-      out.diag.v = v;
-      out.diag.omega = v * model_.curvature(phi);
-      out.u1 = u1;
-      out.u2 = u2;
+      chained_unicycle(out, u1, pr, th);
+    } else if (!chained_car(obs, path, st, out, u1, pr, th, ct)) {
+      return singular();
     }
     out.status = pr.reacquired ? Status::lost : Status::ok;
     detail::finalize(model_, x, out);
@@ -365,6 +294,103 @@ class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
     return out;
   }
 
+ private:
+  // The recovery manoeuvres outside the chart of the chained form (turning
+  // towards the path heading, or centring towards the projection): the
+  // command towards the target heading, Status::fallback.
+  Output recover(const Observation<S>& obs, const typename Model::State& x, State& st, Output& out, S th_d,
+                 S drive_heading, S sgn) const noexcept {
+    // Target heading in the driving frame: the path's, or the centring one.
+    const S target = st.turning ? drive_heading - th_d : st.centring_heading;
+    const S e = angle_diff(drive_heading, target);  // > 0: turn right (in the driving frame)
+    const S v_turn = std::min(std::min(p_.turn_speed, p_.cruise.speed), model_.max_speed());
+    if constexpr (!steered) {
+      const S w = clamp(S(-2) * e, -model_.limits().max_omega, model_.limits().max_omega);
+      const S v = std::abs(e) < S(0.3) ? sgn * v_turn : S(0);  // turn in place, then drive
+      out.command = {v, w};
+      out.diag.v = v;
+      out.diag.omega = w;
+    } else {
+      // Steering that turns the driving direction towards the target
+      // (driving backwards mirrors it), full lock for large errors.
+      // Full lock, but at most a yaw rate of 1.5 rad/s at the manoeuvre
+      // speed (a steering near pi/2 would spin the car on the spot).
+      const S lock = std::min(model_.limits().max_steer, model_.steer_for_curvature(S(1.5) / std::max(v_turn, S(0.05))));
+      const S want = clamp(S(-4) * e * sgn, -lock, lock);
+      if (!st.started) {
+        st.steer_cmd = clamp(obs.steering, -lock, lock);
+        st.started = true;
+      }
+      const S step = model_.limits().max_steer_rate * obs.dt;
+      const S change = clamp(want - st.steer_cmd, -step, step);
+      st.steer_cmd += change;
+      const S v = sgn * v_turn;
+      out.command = {v, st.steer_cmd};
+      out.steer_rate = change / obs.dt;
+      out.diag.v = v;
+      out.diag.omega = v * model_.curvature(obs.steering);
+    }
+    out.status = Status::fallback;
+    detail::finalize(model_, x, out);
+    return out;
+  }
+
+  // The unicycle's chained-form step (eqs. 6.4-6.9): u2 from the chained
+  // coordinates, then (v, omega).
+  void chained_unicycle(Output& out, S u1, const Projection<S>& pr, S th) const noexcept {
+    const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
+    const S k = p_.k;
+    const auto xc = detail::chained_unicycle(pr.s, d, th, c);
+    const S u2 = -k * k * u1 * xc[2] - S(2) * k * std::abs(u1) * xc[1];
+    const auto vw = detail::unicycle_inputs(u1, u2, d, th, c, dc);
+    out.command = {vw[0], vw[1]};
+    out.diag.v = vw[0];
+    out.diag.omega = vw[1];
+    out.u1 = u1;
+    out.u2 = u2;
+  }
+
+  // The car's chained-form step (eqs. 6.13-6.17): the steering rate from
+  // the chained coordinates, integrated into the steering command. False at
+  // the singular set cos phi = 0.
+  template <class Path>
+  bool chained_car(const Observation<S>& obs, const Path& path, State& st, Output& out, S u1,
+                   const Projection<S>& pr, S th, S ct) const noexcept {
+    const S d = pr.lateral, c = pr.kappa, dc = pr.dkappa;
+    const S g = S(1) - d * c;
+    const S k = p_.k;
+    const S K = std::is_same<Model, BiSteer<S>>::value ? S(2) : S(1);
+    const S L = model_.wheelbase();
+    const S phi = obs.steering;
+    const detail::CarTrig<S> trig(th, ct, phi);
+    if (!(std::abs(trig.cp) > S(1e-6))) return false;
+    // c'' by a central difference of c' along the path.
+    const S h = S(0.05);
+    Index ahead = pr.segment, behind = pr.segment;
+    constexpr auto dkappa = detail::CurvatureField::dkappa;
+    const S ddc = (detail::path_curvature<dkappa>(path, pr.s + h, ahead, 0) -
+                   detail::path_curvature<dkappa>(path, pr.s - h, behind, 0)) /
+                  (S(2) * h);
+    const S x2 = detail::chained_car_x2_trig<S, S>(d, c, dc, trig.ct, trig.st, trig.tt, trig.tp, L, K);
+    const S x3 = g * trig.tt, x4 = d;
+    const S u2 = -k * k * k * std::abs(u1) * x4 - S(3) * k * k * u1 * x3 - S(3) * k * std::abs(u1) * x2;  // eq. 6.17
+    const auto al = detail::chained_car_alphas(d, th, c, dc, ddc, L, K, trig);
+    S rate = al[1] * (u2 - al[0] * u1);  // eq. 6.15
+    rate = clamp(rate, -model_.limits().max_steer_rate, model_.limits().max_steer_rate);
+    if (!st.started) {
+      st.steer_cmd = phi;
+      st.started = true;
+    }
+    st.steer_cmd = clamp(st.steer_cmd + rate * obs.dt, -model_.limits().max_steer, model_.limits().max_steer);
+    const S v = g / ct * u1;
+    out.command = {v, st.steer_cmd};
+    out.steer_rate = rate;
+    out.diag.v = v;
+    out.diag.omega = v * model_.curvature(phi);
+    out.u1 = u1;
+    out.u2 = u2;
+    return true;
+  }
 };
 
 }  // namespace pathctl
