@@ -84,8 +84,9 @@ inline S sin_difference_quotient(S a, S b) noexcept {
 }
 
 /// Ask the compiler to inline a hot function into its caller (GCC and
-/// Clang; plain inline elsewhere). Used only where docs/benchmarks.md shows
-/// it pays (the certified local search of the projection).
+/// Clang; plain inline elsewhere). Used only where docs/benchmarks.md or
+/// docs/firmware.md shows that it pays: the projection's certified local
+/// search and its segment test.
 #if defined(__GNUC__) || defined(__clang__)
 #define PATHCTL_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
