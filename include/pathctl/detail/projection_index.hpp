@@ -90,9 +90,8 @@ struct PathArrays {
   Index nseg;                 ///< number of segments
   S length;                   ///< total arc length [m]
 
-  /// Closest point on segment i to p. Forced inline: on the firmware build
-  /// (-Os) a call per segment scanned cost a PurePursuit step 17 % and a
-  /// first step 25 % of its instructions (docs/firmware.md).
+  /// Closest point on segment i to p (forced inline for the firmware
+  /// build's scans: docs/firmware.md, "Size, RAM, stack, instructions").
   PATHCTL_ALWAYS_INLINE SegmentMatch<S> on_segment(const Vec2<S>& p, Index i) const noexcept {
     const PathVertex<S>& a = v[i];
     const PathSegment<S>& g = seg[i];
