@@ -37,6 +37,7 @@ STRUCTS = [
     ("Projection", "path/projection.hpp", None, "Projection"),
     ("ShapeOptions", "path/shapes.hpp", None, "ShapeOptions"),
     ("GoalApproach", "speed/goal.hpp", None, "GoalApproach"),
+    ("TightTurn", "speed/cruise.hpp", None, "TightTurn"),
     ("Cruise", "speed/cruise.hpp", None, "Cruise"),
     ("ObstacleFactor", "speed/obstacle_factor.hpp", None, "ObstacleFactor"),
     ("HbzGains", "detail/hbz_law.hpp", None, "HbzGains"),

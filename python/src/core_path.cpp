@@ -86,6 +86,9 @@ void bind_enums(py::module_& m) {
   py::enum_<Direction>(m, "Direction", "Driving direction along a path.")
       .value("forward", Direction::forward)
       .value("reverse", Direction::reverse);
+  py::enum_<TightTurnMode>(m, "TightTurnMode", "What a car-like law does at a turn tighter than it can drive.")
+      .value("cut", TightTurnMode::cut)
+      .value("stop", TightTurnMode::stop);
   py::enum_<SpeedSource>(m, "SpeedSource", "Speed that sizes a look-ahead: measured or commanded.")
       .value("measured", SpeedSource::measured)
       .value("commanded", SpeedSource::commanded);
@@ -170,6 +173,8 @@ void bind_core(py::module_& m) {
                               [](auto& b) { fields_Diagnostics(b); });
   bind_struct<GoalApproach<S>>(m, "GoalApproach", "Slow down and stop at the end of the path.",
                                [](auto& b) { fields_GoalApproach(b); });
+  bind_struct<TightTurn<S>>(m, "TightTurn", "A car-like law at a turn tighter than it can drive: cut it (bounded) or stop.",
+                            [](auto& b) { fields_TightTurn(b); });
   bind_struct<Cruise<S>>(m, "Cruise", "Speed of the geometric laws: desired speed, lateral-acceleration cap, goal approach.",
                          [](auto& b) { fields_Cruise(b); });
   bind_struct<ObstacleFactor<S>>(m, "ObstacleFactor", "Speed factor near obstacles (eq. 5.2).",

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Issue 39.1: re-acquisition keeps the place (ProjectionParams::keep_place;
-// off by default for now, see docs/concepts.md "Projection"). On courses whose far parts
+// Issue 39.1: re-acquisition keeps the place (ProjectionParams::keep_place,
+// the default; see docs/concepts.md "Projection"). On courses whose far parts
 // pass 1.2-1.5 m from each other (a near-closed loop whose end runs beside
 // its start, a spiral, a hairpin), a point driven along the path at dt 0.02
 // and 0.1 s is pushed towards the other pass, far enough that the windowed
 // match is beyond reacquire_distance and the other pass is nearer by more
 // than reacquire_margin (before the fix: an immediate jump of the progress),
-// for less than jump_travel of motion (the step aside included), where the
+// for less than jump_travel of motion after the step aside, where the
 // other pass is more than jump_reach ahead or behind. Required at every step: no backward
 // jump; no forward jump beyond the window unless flagged (reacquired); after
 // a push the progress is the place the point drives at, not the other pass.
@@ -154,7 +154,7 @@ Counts drive(const Polyline<S>& path, double speed, double dt, Rng& rng, const s
 }
 
 // Put the point on the other pass for good: re-acquired there, flagged,
-// once it has moved jump_travel (the step aside included), not before.
+// once it has moved jump_travel after the step aside, not before.
 template <class S>
 void stays_on_other_pass(const Polyline<S>& path, double s0, double side, double dt) {
   ProjectionParams<S> prm;
@@ -172,8 +172,9 @@ void stays_on_other_pass(const Polyline<S>& path, double s0, double side, double
     const Vec2<S> p{S(double(q.x) - side * std::sin(double(q.theta))),
                     S(double(q.y) + side * std::cos(double(q.theta)))};
     const Projection<S> r = path.project(p, hint, prm);
-    // The point's motion: the step aside onto the other pass, then along.
-    travelled += k == 0 ? side : 1.0 * dt;
+    // The point's motion after the step aside onto the other pass (which
+    // does not count: a localisation jump is no travel).
+    travelled += k == 0 ? 0.0 : 1.0 * dt;
     if (r.reacquired) {
       jumped = true;
       INFO("moved " << travelled << " m, s " << r.s << ", the other pass at " << s_other);
@@ -232,17 +233,24 @@ TEMPLATE_TEST_CASE("Issue 39: a pushed robot keeps its progress; a far pass need
   const Projection<S> pr = oval.project(oval.at(oval.length() / 2).position(), hint, keep);
   CHECK(pr.reacquired);
   CHECK(std::abs(double(pr.s - oval.length() / 2)) < 0.05);
-  // The default (keep_place false, the behaviour before issue 39): the push
-  // onto the near-closed loop's end is taken at once, 69 m ahead, flagged.
+  // keep_place false (the behaviour before issue 39): the push onto the
+  // near-closed loop's end is taken at once, 69 m ahead, flagged. The
+  // default keeps the place.
   {
     const auto loop = near_closed_loop<S>();
+    ProjectionParams<S> jump;
+    jump.keep_place = false;
     ProjectionHint<S> h = loop.hint_at(S(3));
-    const Projection<S> r = loop.project({S(3.05), S(1.15)}, h);
+    const Projection<S> r = loop.project({S(3.05), S(1.15)}, h, jump);
     CHECK(r.reacquired);
     CHECK(double(r.s) > 70.0);
     ProjectionHint<S> k = loop.hint_at(S(3));
     const Projection<S> stay = loop.project({S(3.05), S(1.15)}, k, keep);
     CHECK_FALSE(stay.reacquired);
     CHECK(std::abs(double(stay.s) - 3.05) < 0.05);
+    ProjectionHint<S> d = loop.hint_at(S(3));
+    const Projection<S> by_default = loop.project({S(3.05), S(1.15)}, d);
+    CHECK_FALSE(by_default.reacquired);
+    CHECK(std::abs(double(by_default.s) - 3.05) < 0.05);
   }
 }

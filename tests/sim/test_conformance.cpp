@@ -91,7 +91,10 @@ void conform(const Model& robot, const Footprint<double>& fp, const std::vector<
         }
       }
       if (sc.name == "u_turn_0.4m" && std::string(Model::name) == "bicycle") {
-        CHECK(m.final_status == Status::infeasible_path);  // 0.81 m is the car's smallest radius
+        // 0.81 m is the car's smallest radius: it cuts the turn (the default
+        // TightTurnMode::cut), within 2 R of the path, and completes.
+        CHECK(m.completed);
+        CHECK(m.max_abs_error <= 2 * 0.81);
       }
       // Continuous progress, no ok stall, commands within the limits.
       const auto limits = sc.nominal.channel_limits();  // the limits the controller is told
@@ -107,8 +110,12 @@ void conform(const Model& robot, const Footprint<double>& fp, const std::vector<
         // to about 2.5 times the distance to the path (before or after the
         // step): that is the same pass, not a jump.
         const double off = k > 0 ? std::max(std::abs(row.error), std::abs(r.trace[k - 1].error)) : 0.0;
-        if (k > 0 && row.subpath == r.trace[k - 1].subpath && row.status != Status::lost &&
-            std::abs(row.progress - r.trace[k - 1].progress) >= 0.5 + 2.5 * off) {
+        // The pushed loop (issue 39.1): the measured pose jumps 3 m back and
+        // then forward again; the progress may follow by those 3 m, flagged
+        // or not, but never to the path's end 70 m ahead.
+        const bool pushed = sc.name == "pushed_near_closed_loop";
+        if (k > 0 && row.subpath == r.trace[k - 1].subpath && (row.status != Status::lost || pushed) &&
+            std::abs(row.progress - r.trace[k - 1].progress) >= 0.5 + 2.5 * off + (pushed ? 3.0 : 0.0)) {
           if (continuous) {
             jump = "progress jumps at t = " + std::to_string(row.t) + " s: " + std::to_string(r.trace[k - 1].progress) +
                    " -> " + std::to_string(row.progress) + " m, status " + to_string(row.status);

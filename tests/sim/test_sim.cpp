@@ -472,7 +472,7 @@ TEST_CASE("Moving obstacles are scanned and counted as collisions; the target's 
 TEST_CASE("Adversarial scenarios are the courses their names say", "[sim][scenarios][issue13]") {
   const auto robot = pathctl_test::robot<Unicycle<double>>();
   const auto all = sim::scenarios::adversarial(robot, Footprint<double>{});
-  REQUIRE(all.size() == 16);
+  REQUIRE(all.size() == 17);
   auto get = [&](const std::string& n) -> const sim::Scenario<Unicycle<double>>& {
     for (const auto& s : all) {
       if (s.name == n) return s;
@@ -493,6 +493,23 @@ TEST_CASE("Adversarial scenarios are the courses their names say", "[sim][scenar
     const auto& p = get("near_closed_loop").route.front();
     CHECK(p.length() == Approx(76).epsilon(1e-3));
     CHECK(std::hypot(p.back().x - p.front().x, p.back().y - p.front().y) == Approx(2.2).epsilon(0.01));
+  }
+  {
+    // The pushed loop: the near-closed loop with a 3 m localisation jump
+    // back, beside the path's end, for 1.5 s from t = 2 s.
+    const auto& sc = get("pushed_near_closed_loop");
+    CHECK(sc.route.front().length() == Approx(76).epsilon(1e-3));
+    REQUIRE(sc.plant.jumps.size() == 1);
+    const auto& j = sc.plant.jumps.front();
+    CHECK(j.start == 2.0);
+    CHECK(j.duration == 1.5);
+    CHECK(std::hypot(j.offset.x, j.offset.y) == Approx(3.0));
+    const auto& p = sc.route.front();
+    // At t = 2 s the robot is about 1.4 m along (it starts at rest): the
+    // measured pose is then nearer to the path's end than to its start.
+    const Vec2<double> pushed{sc.start.x + 1.4 * std::cos(sc.start.theta) + j.offset.x,
+                              sc.start.y + 1.4 * std::sin(sc.start.theta) + j.offset.y};
+    CHECK(p.project_global(pushed).s > 70.0);
   }
   {
     const auto& p = get("runs_back_beside").route.front();

@@ -114,7 +114,7 @@ TEST_CASE("bad JSON and bad fields give a message naming the file, line and fiel
   };
   const Bad bad[] = {
       {"{\"family\": \"Stanley\", \"model\": \"bicycle\",\n \"params\": {\"cruise\": {\"speeed\": 1}}}",
-       "f.json:2: params.cruise.speeed: not a field of params.cruise (fields: speed, max_lateral_accel, goal)"},
+       "f.json:2: params.cruise.speeed: not a field of params.cruise (fields: speed, max_lateral_accel, goal, tight_turn)"},
       {"{\"k\": -1}", "f.json: k (Stanley::Params) = -1: must be finite and > 0"},
       {"{\"k\": \"two\"}", "f.json:1: params.k: expected a number"},
       {"{\"speed_source\": \"radar\"}", "f.json:1: params.speed_source: 'radar' is not one of measured, commanded"},

@@ -133,13 +133,14 @@ class AckermannPid : public detail::LawBase<Model, AckermannPidParams<Model>> {
     if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
       return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
     }
-    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    // A turn ahead tighter than a car-like robot can drive: cut it slowly, or stop before it.
     S to_stop = out.diag.remaining;
-    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+    S v_top = model_.max_speed();  // capped while cutting a tight turn
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise, out.diag, to_stop, v_top, st.turn); f != Status::ok) {
       return detail::stop_at_goal(model_, x, out, f);
     }
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    const S v = p_.cruise(model_.max_speed(), to_stop, pr.kappa);
+    const S v = p_.cruise(v_top, to_stop, pr.kappa);
     // Prediction over the dead time with the current steering (flipped
     // frame when reversing: the robot seen backwards moves forwards with
     // curvature minus the real one).

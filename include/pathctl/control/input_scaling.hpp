@@ -246,9 +246,10 @@ class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
       detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
       return out;
     }
-    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    // A turn ahead tighter than a car-like robot can drive: cut it slowly, or stop before it.
     S to_stop = out.diag.remaining;
-    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+    S v_top = model_.max_speed();  // capped while cutting a tight turn
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise, out.diag, to_stop, v_top, st.turn); f != Status::ok) {
       detail::stop_at_goal(model_, x, out, f);
       return out;
     }
@@ -279,10 +280,10 @@ class InputScaling : public detail::LawBase<Model, InputScalingParams<Model>> {
     st.turning = !st.centring && std::abs(th_d) > (st.turning ? p_.turn_heading - S(0.2) : p_.turn_heading);
     if (st.turning || st.centring) return recover(obs, x, st, out, th_d, drive_heading, sgn);
     // u1 = s' from the cruise speed, scaled so that |v| = |g / cos th| u1
-    // stays within the model's speed limit.
+    // stays within the model's speed limit (or the tight-turn speed).
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    S u1 = p_.cruise(model_.max_speed(), to_stop, c);
-    u1 = std::min(u1, model_.max_speed() * std::abs(ct) / std::abs(g));
+    S u1 = p_.cruise(v_top, to_stop, c);
+    u1 = std::min(u1, v_top * std::abs(ct) / std::abs(g));
     if constexpr (!steered) {
       chained_unicycle(out, u1, pr, th);
     } else if (!chained_car(obs, path, st, out, u1, pr, th, ct)) {

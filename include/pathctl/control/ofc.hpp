@@ -143,16 +143,17 @@ class Ofc : public detail::LawBase<Model, OfcParams<Model>> {
       if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
         return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
       }
-      // A turn ahead tighter than a car-like robot can drive: stop before it.
+      // A turn ahead tighter than a car-like robot can drive: cut it slowly, or stop before it.
       S to_stop = out.diag.remaining;
-      if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn);
+      S v_top = model_.max_speed();  // capped while cutting a tight turn
+      if (const Status f = detail::turn_limit(model_, path, p_.cruise, out.diag, to_stop, v_top, st.turn);
           f != Status::ok) {
         return detail::stop_at_goal(model_, x, out, f);
       }
       const PathPoint<S> t = path.at(std::min(pr.s + p_.path_lookahead, path.length()), st.segment);
       st.segment = t.segment;
       M = to_body(obs.pose, t.position());
-      object_speed = p_.cruise(model_.max_speed(), to_stop, pr.kappa);
+      object_speed = p_.cruise(v_top, to_stop, pr.kappa);
     }
     const S e_angle = angle_diff(std::atan2(M.y, M.x), std::atan2(p_.goal.y, p_.goal.x));
     const Vec2<S> gdir = p_.goal * (S(1) / p_.goal.norm());

@@ -103,14 +103,15 @@ class PurePursuit : public detail::LawBase<Model, PurePursuitParams<Model>> {
     if (const Status g = detail::goal_status(model_, p_.cruise.goal, remaining, path, obs); g != Status::ok) {
       return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
     }
-    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    // A turn ahead tighter than a car-like robot can drive: cut it slowly, or stop before it.
     S to_stop = remaining;
-    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+    S v_top = model_.max_speed();  // capped while cutting a tight turn
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise, out.diag, to_stop, v_top, st.turn); f != Status::ok) {
       return detail::stop_at_goal(model_, x, out, f);
     }
 
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    S v = p_.cruise(model_.max_speed(), to_stop, S(0));
+    S v = p_.cruise(v_top, to_stop, S(0));
     const S l = clamp(p_.lookahead_gain * detail::law_speed(p_.speed_source, obs, v), p_.lookahead_min,
                       p_.lookahead_max);
     const PathPoint<S> target = path.at(std::min(proj.s + l, path.length()), st.target_segment);

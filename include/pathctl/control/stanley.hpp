@@ -102,15 +102,16 @@ class Stanley : public detail::LawBase<Model, StanleyParams<Model>> {
     if (const Status g = detail::goal_status(model_, p_.cruise.goal, out.diag.remaining, path, obs); g != Status::ok) {
       return detail::end_of_path(model_, x, out, g, path, p_.cruise.goal);
     }
-    // A turn ahead tighter than a car-like robot can drive: stop before it.
+    // A turn ahead tighter than a car-like robot can drive: cut it slowly, or stop before it.
     S to_stop = out.diag.remaining;
-    if (const Status f = detail::turn_limit(model_, path, p_.cruise.goal, out.diag.s, to_stop, st.turn); f != Status::ok) {
+    S v_top = model_.max_speed();  // capped while cutting a tight turn
+    if (const Status f = detail::turn_limit(model_, path, p_.cruise, out.diag, to_stop, v_top, st.turn); f != Status::ok) {
       return detail::stop_at_goal(model_, x, out, f);
     }
     const Pose2<S> drive = detail::driving_pose(obs.pose, dir);
     const S theta_e = angle_diff(drive.theta, pa.theta);
     detail::model_capped(p_.cruise.speed, model_.max_speed(), out.diag);
-    S v = p_.cruise(model_.max_speed(), to_stop, pa.kappa);
+    S v = p_.cruise(v_top, to_stop, pa.kappa);
     const S v_law = detail::law_speed(p_.speed_source, obs, v);
     const S phi_drive = -p_.k_heading * theta_e - std::atan(p_.k * pa.lateral / (p_.k_soft + v_law));  // eq. 6.21
     const S phi = fwd ? phi_drive : -phi_drive;

@@ -107,6 +107,12 @@ struct Diagnostics {
   /// command drives it back to the end point (Status::fallback; see
   /// detail::end_of_path). Speed policies leave such a command unscaled.
   bool homing{false};
+  /// A car-like robot is cutting a stretch of path tighter than it can turn
+  /// (TightTurnMode::cut): from its minimum turning radius before the
+  /// stretch until it has rejoined the path after it. Its speed is capped
+  /// by TightTurn::speed and its lateral error bounded by
+  /// TightTurn::max_deviation on those steps.
+  bool cutting{false};
 };
 
 /// Result of a control step: the model's native command, a Status and
@@ -296,6 +302,10 @@ struct has_turning_limit<Model, std::void_t<decltype(std::declval<const Model&>(
 /// robot's minimum radius (pi / 2 rad) does not.
 template <class S>
 constexpr S kInfeasibleTurn = S(0.35);
+/// Heading error [rad] under which a car that has cut a tight turn counts
+/// as back on the path (with its lateral error within TightTurn::rejoined).
+template <class S>
+constexpr S kRejoinHeading = S(0.2);
 /// Spacing at which the turn check samples the path's curvature [m].
 template <class S>
 constexpr S kTurnCheckSpacing = S(0.05);
@@ -312,6 +322,7 @@ struct TurnCheck {
   S run_start{S(-1)};     ///< start of the current run with |kappa| > kappa_max (-1: none) [m]
   S run_excess{S(0)};     ///< turning beyond the robot's reach over that run [rad]
   S infeasible_at{std::numeric_limits<S>::infinity()};  ///< start of the first infeasible run (inf: none) [m]
+  S infeasible_end{std::numeric_limits<S>::infinity()};  ///< end of that run (inf: not yet examined) [m]
   Index hint{static_cast<Index>(-1)};  ///< segment hint of the last sample
   std::uint64_t path{0};  ///< identity of the examined path (0: none yet)
 };
@@ -338,7 +349,10 @@ inline S infeasible_ahead(const Model& model, const Path& path, S s, S lookahead
     const S h = kTurnCheckSpacing<S>;
     // At most a bounded number of samples per step (a long look-ahead on a
     // first call is spread over the following steps).
-    for (int n = 0; n < 256 && tc.checked < end && tc.infeasible_at == std::numeric_limits<S>::infinity(); ++n) {
+    const S inf = std::numeric_limits<S>::infinity();
+    // The first infeasible run ahead, then its end (which may lie beyond the
+    // look-ahead: found on later steps).
+    for (int n = 0; n < 256 && tc.infeasible_end == inf && (tc.checked < end || tc.infeasible_at < inf); ++n) {
       const S a = tc.checked, b = std::min(a + h, path.length());
       const auto q = path.at(b, tc.hint);
       tc.hint = q.segment;
@@ -346,53 +360,134 @@ inline S infeasible_ahead(const Model& model, const Path& path, S s, S lookahead
       if (excess > S(0)) {
         if (tc.run_start < S(0)) tc.run_start = a;
         tc.run_excess += excess * (b - a);
-        if (tc.run_excess > kInfeasibleTurn<S>) tc.infeasible_at = tc.run_start;
+        if (tc.infeasible_at == inf && tc.run_excess > kInfeasibleTurn<S>) tc.infeasible_at = tc.run_start;
       } else {
+        if (tc.infeasible_at < inf) tc.infeasible_end = a;
         tc.run_start = S(-1);
         tc.run_excess = S(0);
       }
       tc.checked = b > a ? b : path.length();
+      if (tc.infeasible_at < inf && !(b < path.length())) tc.infeasible_end = path.length();
     }
     return tc.infeasible_at - s;
   }
 }
 
-/// The turn check of a car-like law's step: Status::infeasible_path once the
-/// robot is within the goal tolerance of a stretch it cannot turn (stop
-/// there); otherwise ok, with `remaining` [m] cut to the distance to that
-/// stretch so that the law's speed plans the stop before it. The look-ahead
+/// The turn check of a car-like law's step, with `cruise` the law's Cruise
+/// (its goal approach and TightTurn) and `d` the step's diagnostics so far
+/// (d.s its progress [m], d.y_e its lateral error [m]). The look-ahead
 /// covers the stopping distance from the top speed plus 1 m.
-template <class Model, class Path, class Goal, class S>
-inline Status turn_limit(const Model& model, const Path& path, const Goal& goal, S s, S& remaining,
-                         TurnCheck<S>& tc) noexcept {
+///  - TightTurnMode::stop: Status::infeasible_path once the robot is within
+///    the goal tolerance of a stretch it cannot turn (stop there); otherwise
+///    ok, with `remaining` [m] cut to the distance to that stretch so that
+///    the law's speed plans the stop before it.
+///  - TightTurnMode::cut: ok, with `v_max` [m/s] capped so that the robot
+///    brakes (goal.max_decel) to TightTurn::speed at its minimum turning
+///    radius R before the stretch and keeps it (d.cutting set) until it is
+///    past the stretch and back on the path (within TightTurn::rejoined and
+///    kRejoinHeading), or 10 R past it; the law's own steering, saturated by the model, drives
+///    the tightest arc. Status::infeasible_path when the lateral error
+///    exceeds TightTurn::max_deviation (0: 2 R) on those steps.
+template <class Model, class Path, class CruiseT, class S>
+inline Status turn_limit(const Model& model, const Path& path, const CruiseT& cruise, Diagnostics<S>& d, S& remaining,
+                         S& v_max, TurnCheck<S>& tc) noexcept {
   if constexpr (!has_turning_limit<Model>::value) {
-    (void)model, (void)path, (void)goal, (void)s, (void)remaining, (void)tc;
+    (void)model, (void)path, (void)cruise, (void)d, (void)remaining, (void)v_max, (void)tc;
     return Status::ok;
   } else {
+    const auto& goal = cruise.goal;
+    const auto& tt = cruise.tight_turn;
+    const bool cut = tt.mode == decltype(tt.mode)::cut;
     const S vmax = model.max_speed();
+    const S radius = S(1) / model.max_curvature();
+    const S inf = std::numeric_limits<S>::infinity();
+    if (cut && tc.infeasible_end < inf && d.s > tc.infeasible_end &&
+        ((std::abs(d.y_e) <= tt.rejoined && std::abs(d.theta_e) <= kRejoinHeading<S>) ||
+         d.s > tc.infeasible_end + S(10) * radius)) {
+      // Past the stretch and rejoined: look for the next one.
+      tc.infeasible_at = tc.infeasible_end = inf;
+      tc.run_start = S(-1);
+      tc.run_excess = S(0);
+    }
     const S lookahead = vmax * vmax / (S(2) * goal.max_decel) + S(1);
-    const S ahead = infeasible_ahead(model, path, s, lookahead, tc);
-    if (ahead <= goal.tolerance) return Status::infeasible_path;
-    remaining = std::min(remaining, ahead);
-    return Status::ok;
+    const S ahead = infeasible_ahead(model, path, d.s, lookahead, tc);
+    if (!cut) {
+      if (ahead <= goal.tolerance) return Status::infeasible_path;
+      remaining = std::min(remaining, ahead);
+      return Status::ok;
+    }
+    if (ahead > radius) {  // braking to tight_turn.speed at R before the stretch
+      v_max = std::min(v_max, std::sqrt(tt.speed * tt.speed + S(2) * goal.max_decel * (ahead - radius)));
+      return Status::ok;
+    }
+    d.cutting = true;
+    v_max = std::min(v_max, tt.speed);
+    const S bound = tt.max_deviation > S(0) ? tt.max_deviation : S(2) * radius;
+    return std::abs(d.y_e) > bound ? Status::infeasible_path : Status::ok;
   }
 }
 
 /// The command that drives a robot able to turn in place back to the end
-/// point `end` of a path it has finished beside or beyond: turn towards the
-/// point (yaw rate 2 rad/s per rad of bearing, saturated), and drive at the
-/// goal approach's speed for the distance (GoalApproach::limit: the creep
-/// speed at least, beyond the tolerance) scaled by the cosine of the bearing
-/// (no forward motion while facing away).
+/// point `end` [m] of a path it has finished beside or beyond, and, with a
+/// heading tolerance, to the final heading `end_heading` [rad]. The
+/// reference point P moves sideways by l = body_twist(from_body(0, 1)).vy
+/// [m] per rad/s of yaw rate (a skid-steer's ICR offset -x_icr; 0 for a
+/// differential drive): the point C = P - l (cos theta, sin theta) l behind
+/// it is the one that turns in place, and a point Q = C + a (cos theta,
+/// sin theta) with a != 0 moves with body velocity (v, a omega), any
+/// velocity. Q is driven straight at a target T (v and omega = v_y / a,
+/// capped at max_omega) at the goal approach's speed for the distance, at
+/// most 2 |QT| per second:
+///  - no heading condition: T is the end point, a = l (Q is P) or, when
+///    |l| is below half the lateral tolerance, a = min(half of it, 0.1 m)
+///    (Q is within it of P);
+///  - with GoalApproach::heading_tolerance: C must reach C_t = end - l (cos,
+///    sin)(end_heading), from where turning in place to end_heading puts P
+///    on the end point. While C is farther than half the lateral tolerance
+///    from C_t, a = min(a quarter of it, 0.05 m) and T = C_t + a (cos,
+///    sin)(end_heading) (C then ends within 2 a of C_t); then the robot
+///    turns in place.
 template <class Model, class Goal, class S = typename Model::Scalar>
 inline typename Model::Command home_to_end(const Model& model, const typename Model::State& x, const Vec2<S>& end,
-                                           const Goal& goal) noexcept {
-  const S dx = end.x - x.pose.x, dy = end.y - x.pose.y;
+                                           S end_heading, const Goal& goal) noexcept {
+  const S c = std::cos(x.pose.theta), s = std::sin(x.pose.theta);
+  const S l = model.body_twist(x, model.from_body(S(0), S(1), x)).vy;
+  const Vec2<S> pivot{x.pose.x - l * c, x.pose.y - l * s};
+  // The offset of Q [m]: at most half the tolerance (Q within it of the
+  // point it stands for), at most 0.1 m (a far offset swings the robot).
+  S a = std::min(goal.lateral_tolerance / S(2), S(0.1));
+  Vec2<S> target = end;
+  if (goal.heading_tolerance > S(0)) {
+    const S ce = std::cos(end_heading), se = std::sin(end_heading);
+    const Vec2<S> c_t{end.x - l * ce, end.y - l * se};
+    if (std::hypot(c_t.x - pivot.x, c_t.y - pivot.y) <= goal.lateral_tolerance / S(2)) {
+      const S w = clamp(S(2) * angle_diff(end_heading, x.pose.theta), -model.max_omega(), model.max_omega());
+      return model.saturate(model.from_body(S(0), w, x), x);
+    }
+    a /= S(2);
+    target = {c_t.x + a * ce, c_t.y + a * se};
+  } else if (std::abs(l) >= goal.lateral_tolerance / S(2)) {
+    a = l;
+  }
+  const S dx = target.x - (pivot.x + a * c), dy = target.y - (pivot.y + a * s);
   const S d = std::hypot(dx, dy);
-  const S bearing = angle_diff(std::atan2(dy, dx), x.pose.theta);
-  const S w = clamp(S(2) * bearing, -model.max_omega(), model.max_omega());
-  const S v = std::max(goal.limit(d, model.max_speed()), goal.min_speed) * std::max(std::cos(bearing), S(0));
+  S v = S(0), w = S(0);
+  if (d > tiny<S>()) {
+    const S speed = std::min(std::max(goal.limit(d, model.max_speed()), goal.min_speed), S(2) * d);
+    const S bx = (c * dx + s * dy) / d * speed, by = (-s * dx + c * dy) / d * speed;
+    const S k = std::min(S(1), model.max_omega() * std::abs(a) / std::max(std::abs(by), tiny<S>()));
+    v = k * bx;
+    w = k * by / a;
+  }
   return model.saturate(model.from_body(v, w, x), x);
+}
+
+/// The heading [rad] a robot should have at the end of `path`: the path's
+/// final heading, turned by pi when its last sub-path is driven in reverse.
+template <class Path>
+inline auto end_heading(const Path& path) noexcept {
+  const auto b = path.at(path.length());
+  return path.direction() == Direction::forward ? b.theta : wrap_angle(b.theta + pi<decltype(b.theta)>());
 }
 
 /// The goal output: the model's stop command with `status` (goal_reached,
@@ -418,7 +513,7 @@ inline Output<typename Model::Command, S>& end_of_path(const Model& model, const
                                                         const Path& path, const Goal& goal) noexcept {
   if (status != Status::fallback) return stop_at_goal(model, x, out, status);
   const auto b = path.at(path.length());
-  out.command = home_to_end(model, x, Vec2<S>{b.x, b.y}, goal);
+  out.command = home_to_end(model, x, Vec2<S>{b.x, b.y}, end_heading(path), goal);
   const Twist2<S> tw = model.body_twist(x, out.command);
   out.diag.v = tw.vx;
   out.diag.omega = tw.omega;
@@ -436,7 +531,8 @@ inline Output<typename Model::Command, S>& end_of_path(const Model& model, const
 /// end.
 ///
 /// A robot that can turn in place (every model but the car-like ones) is
-/// driven back onto the end instead: beside or beyond it, the answer is
+/// driven back onto the end instead: beside or beyond it (or, with a
+/// heading tolerance, facing away from the final heading), the answer is
 /// Status::fallback, and end_of_path() gives the command that drives it
 /// back (no ok with a stop, no unreachable_goal while it can get there).
 template <class Model, class Goal, class Path, class S>
@@ -448,7 +544,10 @@ inline Status goal_status(const Model& model, const Goal& goal, S remaining, con
   const S dx = b.x - obs.pose.x, dy = b.y - obs.pose.y;
   const S d = std::hypot(dx, dy);
   if (!has_turning_limit<Model>::value) {
-    return d <= goal.lateral_tolerance ? Status::goal_reached : Status::fallback;
+    if (d > goal.lateral_tolerance) return Status::fallback;
+    const bool facing = !(goal.heading_tolerance > S(0)) ||
+                        std::abs(angle_diff(obs.pose.theta, end_heading(path))) <= goal.heading_tolerance;
+    return facing ? Status::goal_reached : Status::fallback;
   }
   // Closing speed: the measured world velocity along the direction to the end point.
   const S c = std::cos(obs.pose.theta), s = std::sin(obs.pose.theta);

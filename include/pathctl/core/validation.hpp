@@ -51,7 +51,7 @@ class Validator {
       r_.status = Status::invalid_params;
       r_.owner = owner_;
       r_.field = field;
-      r_.rule = robot_numbers_ && std::isnan(static_cast<double>(value)) ? kGiven : rule;
+      r_.rule = robot_numbers_ && std::isnan(value) ? kGiven : rule;
       r_.value = static_cast<double>(value);
     }
     return *this;
@@ -59,22 +59,22 @@ class Validator {
   /// Finite.
   template <class T>
   Validator& finite(const char* field, T v) noexcept {
-    return that(std::isfinite(static_cast<double>(v)), field, v, "finite");
+    return that(std::isfinite(v), field, v, "finite");
   }
   /// Finite and > 0.
   template <class T>
   Validator& positive(const char* field, T v) noexcept {
-    return that(std::isfinite(static_cast<double>(v)) && v > T(0), field, v, "finite and > 0");
+    return that(std::isfinite(v) && v > T(0), field, v, "finite and > 0");
   }
   /// Finite and >= 0.
   template <class T>
   Validator& nonnegative(const char* field, T v) noexcept {
-    return that(std::isfinite(static_cast<double>(v)) && v >= T(0), field, v, "finite and >= 0");
+    return that(std::isfinite(v) && v >= T(0), field, v, "finite and >= 0");
   }
   /// Finite and in [lo, hi]; `rule` names the range.
   template <class T>
   Validator& in(const char* field, T v, T lo, T hi, const char* rule) noexcept {
-    return that(std::isfinite(static_cast<double>(v)) && v >= lo && v <= hi, field, v, rule);
+    return that(std::isfinite(v) && v >= lo && v <= hi, field, v, rule);
   }
   /// The checks that follow are of robot numbers, which have no default:
   /// a NaN (the "not set" value of every model field) fails with the rule

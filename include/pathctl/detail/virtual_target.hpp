@@ -41,8 +41,9 @@ inline TargetErrors<S> errors_at(const Path& path, S s, Index& hint, const Pose2
 /// The virtual target of the HBZ and SLPINL laws: arc length s, owned by
 /// the controller state. It starts at the robot's projection and restarts
 /// there when the robot is farther than `reset_distance` from it (start far
-/// away, a localization jump) or when the state is used on a path with
-/// another identity (Polyline::id()).
+/// away, a localization jump: re-projected from the target's place, with
+/// the projection's rules for a jump) or when the state is used on a path
+/// with another identity (Polyline::id()).
 template <class S>
 struct VirtualTarget {
   bool initialized{false};
@@ -74,8 +75,20 @@ struct VirtualTarget {
     // Squared: a hypot less per step (the poses are finite, checked by
     // every law's precheck; a square that overflows is +inf, beyond too).
     if (e.x_e * e.x_e + e.y_e * e.y_e > reset_distance * reset_distance) {
+      // Restart at the robot's projection. One that would skip more than
+      // jump_reach of path ahead (a localisation jump beside another pass
+      // of the path, issue 39.1) is redone from the target's place, where
+      // the projection's rules for a jump apply (ProjectionParams::
+      // keep_place: far ahead only when the robot has left its part of the
+      // path). A restart behind the target (it ran ahead of a robot that
+      // was pushed back or started off the path) only drives path again.
+      const S s_old = s;
       hint = {};
       s = project_point(path, measured.position(), hint, proj, 0).s;
+      if (proj.keep_place && s > s_old + std::max(proj.jump_reach, S(0))) {
+        hint = hint_for(path, s_old, 0);
+        s = project_point(path, measured.position(), hint, proj, 0).s;
+      }
       segment = Polyline<S>::npos;
       e = errors_at(path, s, segment, drive);
       reacquired = true;

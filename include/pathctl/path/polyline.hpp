@@ -338,8 +338,12 @@ class BasicPolyline {
             if (s_j < hint.s - std::max(params.window_back, S(0))) {
               take = false;  // never backwards
             } else if (s_j > hint.s + std::max(params.jump_reach, S(0)) && !(d_window > params.jump_distance)) {
+              // The motion since the far part became nearer: the step that
+              // made it nearer does not count (a localisation jump is no
+              // travel); a positive far_travel marks the count as started.
               const S moved = std::hypot(p.x - hint.position.x, p.y - hint.position.y);
-              far_travel = (is_finite(hint.far_travel) ? hint.far_travel : S(0)) + (is_finite(moved) ? moved : S(0));
+              const bool counting = hint.far_travel > S(0) && is_finite(hint.far_travel);
+              far_travel = counting ? hint.far_travel + (is_finite(moved) ? moved : S(0)) : tiny<S>();
               take = far_travel >= params.jump_travel;
             }
           }

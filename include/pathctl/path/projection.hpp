@@ -31,14 +31,12 @@ struct ProjectionParams {
   /// The global match replaces the windowed one only when it is closer by at
   /// least this margin [m] (hysteresis against flicker near crossings).
   S reacquire_margin{S(0.5)};
-  /// Keep the place through a loss (issue 39): with true, a global match
-  /// beyond the window (a jump of the progress) is never taken backwards,
-  /// and one farther ahead than jump_reach only as jump_distance and
-  /// jump_travel say. false (the default for now) takes any match nearer by
-  /// reacquire_margin at once, as before: turning it on changes the scores
-  /// of oscillating and lost runs in the comparison tables
-  /// (docs/concepts.md, "Projection").
-  bool keep_place{false};
+  /// Keep the place through a loss (issue 39): with true (the default), a
+  /// global match beyond the window (a jump of the progress) is never taken
+  /// backwards, and one farther ahead than jump_reach only as jump_distance
+  /// and jump_travel say. false takes any match nearer by reacquire_margin
+  /// at once, the behaviour before 0.1 (docs/concepts.md, "Projection").
+  bool keep_place{true};
   /// With keep_place: a global match at most this far ahead of the hint in
   /// arc length [m] is reachable from the last progress (the robot cut a
   /// turn) and taken at once. A match farther ahead skips path the robot has
@@ -50,8 +48,9 @@ struct ProjectionParams {
   S jump_distance{S(3.0)};
   /// With keep_place: otherwise the far part must stay nearer (by
   /// reacquire_margin, with the windowed match beyond reacquire_distance)
-  /// while the queried point moves this far [m], the step aside included,
-  /// before the progress jumps to it:
+  /// while the queried point moves this far [m] after the step that made it
+  /// nearer (a localisation jump is no travel), before the progress jumps
+  /// to it:
   /// a robot pushed towards another pass of its path (the end of a
   /// near-closed loop beside its start, the next turn of a spiral) steers
   /// back to its own progress instead of skipping the path between.
@@ -75,8 +74,9 @@ struct ProjectionHint {
   /// comes from the path: Polyline::hint_at(s).
   std::uint64_t path{0};
   /// How far the queried point has moved [m] while a part of the path
-  /// beyond the window has been nearer than the windowed match (see
-  /// ProjectionParams::jump_travel); 0 otherwise.
+  /// beyond the window has been nearer than the windowed match, after the
+  /// step that made it nearer (see ProjectionParams::jump_travel; a tiny
+  /// positive value on that step); 0 otherwise.
   S far_travel{0};
 };
 
@@ -125,6 +125,18 @@ inline auto project_point(const Path& path, const Vec2<S>& p, Hint& hint, const 
   return path.project(p, hint, params);
 }
 
+/// A warm hint at arc length `s` [m] of any path type: its hint_at(s) when
+/// it has one (BasicPolyline), else a default (cold) hint. Pass 0 as the
+/// last argument.
+template <class Path, class S>
+inline auto hint_for(const Path& path, S s, int) noexcept -> decltype(path.hint_at(s)) {
+  return path.hint_at(s);
+}
+/// Fallback of hint_for for path types without hint_at(): a cold hint.
+template <class Path, class S>
+inline ProjectionHint<S> hint_for(const Path&, S, long) noexcept {
+  return ProjectionHint<S>{};
+}
 
 }  // namespace detail
 

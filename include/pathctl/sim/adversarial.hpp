@@ -93,6 +93,9 @@ Result<Polyline<S>> noisy(const Polyline<S>& path, S spacing, S sigma, unsigned 
 ///    radius 3 m) repeated five times in one path.
 ///  - near_closed_loop: a 76 m circle whose start and end are 2.2 m apart,
 ///    sampled every 2 cm.
+///  - pushed_near_closed_loop: the same loop with a localisation jump: the
+///    measured pose 3 m behind the true one (beside the path's end) for
+///    1.5 s from t = 2 s.
 ///  - runs_back_beside: 20 m out, a keyhole turn (radius 2 m), 20 m back
 ///    0.5 m beside the outgoing leg.
 ///  - sine_110m_1e3, sine_110m_1e5, sine_110m_1e6: the same gentle sine
@@ -149,6 +152,22 @@ std::vector<Scenario<Model>> adversarial(const Model& robot, const Footprint<typ
     auto r = one(shapes::arc<S>(radius, len / radius, fine));
     const Pose2<S> q = start_of(r);
     add("near_closed_loop", "76 m circle, start and end 2.2 m apart, 2 cm spacing", std::move(r), q);
+  }
+  {
+    // Issue 39.1: a localisation jump of 3 m backwards for 1.5 s, 2 s into
+    // the near-closed loop, puts the measured pose beside the path's end
+    // (2.2 m behind its start), nearer to it than to the window: the
+    // progress must keep its place (ProjectionParams::keep_place), not
+    // jump 70 m ahead.
+    const S gap = S(2.2), len = S(76);
+    const S radius = (len + gap) / (S(2) * pi<S>());
+    auto r = one(shapes::arc<S>(radius, len / radius, fine));
+    const Pose2<S> q = start_of(r);
+    add("pushed_near_closed_loop", "the near-closed loop, measured pose 3 m back for 1.5 s at t = 2 s", std::move(r), q);
+    if (!out.empty() && out.back().name == std::string("pushed_near_closed_loop")) {
+      const Pose2<S> back{-S(3) * std::cos(q.theta), -S(3) * std::sin(q.theta), S(0)};
+      out.back().plant.jumps.push_back(PoseJump<S>{S(2), S(1.5), back});
+    }
   }
   {
     auto r = one(detail::keyhole(S(20), S(2), S(0.5), S(0.05)));

@@ -206,6 +206,8 @@ RunResult<typename PlantT::S> run(const Controller& controller, PlantT& plant,
   std::size_t sub = 0;
   typename Controller::State state{};
   ProjectionHint<S> ref_hint;
+  ProjectionParams<S> metric_projection;
+  metric_projection.keep_place = false;
   S s_offset = S(0);  // length of the sub-paths already completed
   double sum_abs = 0, sum_sq = 0, sum = 0, sum_speed = 0;
   long n = 0;
@@ -245,8 +247,11 @@ RunResult<typename PlantT::S> run(const Controller& controller, PlantT& plant,
     if (cfg.target) obs.target = cfg.target(t);
     const auto out = controller(obs, route[sub], state);
 
-    // Reference errors and clearance from the true pose.
-    const Projection<S> pr = route[sub].project(truth.position(), ref_hint);
+    // Reference errors and clearance from the true pose: the distance to
+    // the nearest pass of the path (with the re-acquisition's hysteresis),
+    // whatever the law's own progress (keep_place off: a robot that drives
+    // back onto a part it left is measured against that part).
+    const Projection<S> pr = route[sub].project(truth.position(), ref_hint, metric_projection);
     TraceRow<S> row;
     row.t = t;
     row.true_pose = truth;

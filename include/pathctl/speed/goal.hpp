@@ -20,7 +20,16 @@ struct GoalApproach {
   S tolerance{S(0.05)};      ///< distance to the goal counted as reached [m], > 0
   /// The end counts as reached only when the reference point is this close
   /// to the path's end point [m], > 0 (beside or beyond the end: see at_end).
-  S lateral_tolerance{S(1.0)};
+  /// 0.25 m is Nav2's default xy goal tolerance; a robot that turns in place
+  /// is driven back to within it (set it to `tolerance` for 5 cm).
+  S lateral_tolerance{S(0.25)};
+  /// Final heading tolerance [rad] for robots that turn in place (every
+  /// model but Bicycle and BiSteer, which cannot): once within
+  /// lateral_tolerance of the end point they turn in place until their
+  /// heading is within this of the path's final heading (of its direction of
+  /// travel). 0 (the default): no heading condition; >= 0 (pi or more:
+  /// any heading).
+  S heading_tolerance{S(0)};
 
   /// Field-by-field check: the first field out of its documented range.
   Validation validate() const noexcept {
@@ -29,6 +38,7 @@ struct GoalApproach {
         .nonnegative("min_speed", min_speed)
         .positive("tolerance", tolerance)
         .positive("lateral_tolerance", lateral_tolerance)
+        .nonnegative("heading_tolerance", heading_tolerance)
         .result();
   }
   /// True when the parameters are usable (validate().ok()).

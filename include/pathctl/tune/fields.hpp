@@ -94,6 +94,7 @@ void fields_Diagnostics(B& b) {
   b.field("reacquired", &P::reacquired, "the projection fell back to a global search");
   b.field("limited", &P::limited, "A model limit reduced this step's command: the law's desired speed is above the model's speed limit, or saturate() changed the command (a speed, steering, yaw-rate or tread limit). The status stays what it is (ok): this flag is how the caller sees that the robot is asked for less than the parameters say (for example a cruise speed of 8 m/s on a model limited to 1.5 m/s).");
   b.field("homing", &P::homing, "The robot finished the path beside or beyond its end and this step's command drives it back to the end point (Status::fallback; see detail::end_of_path). Speed policies leave such a command unscaled.");
+  b.field("cutting", &P::cutting, "A car-like robot is cutting a stretch of path tighter than it can turn (TightTurnMode::cut): from its minimum turning radius before the stretch until it has rejoined the path after it. Its speed is capped by TightTurn::speed and its lateral error bounded by TightTurn::max_deviation on those steps.");
 }
 
 /// The fields of PathPoint (path/polyline.hpp).
@@ -137,10 +138,10 @@ void fields_ProjectionParams(B& b) {
   b.field("motion_gain", &P::motion_gain, "Growth of the forward window per metre of motion since the last call [-]. The window is searched through the path's hierarchy of bounding capsules, so its cost does not grow with the vertices it spans.");
   b.field("reacquire_distance", &P::reacquire_distance, "When the windowed match is farther than this from the robot, a global search runs [m].");
   b.field("reacquire_margin", &P::reacquire_margin, "The global match replaces the windowed one only when it is closer by at least this margin [m] (hysteresis against flicker near crossings).");
-  b.field("keep_place", &P::keep_place, "Keep the place through a loss (issue 39): with true, a global match beyond the window (a jump of the progress) is never taken backwards, and one farther ahead than jump_reach only as jump_distance and jump_travel say. false (the default for now) takes any match nearer by reacquire_margin at once, as before: turning it on changes the scores of oscillating and lost runs in the comparison tables (docs/concepts.md, \"Projection\").");
+  b.field("keep_place", &P::keep_place, "Keep the place through a loss (issue 39): with true (the default), a global match beyond the window (a jump of the progress) is never taken backwards, and one farther ahead than jump_reach only as jump_distance and jump_travel say. false takes any match nearer by reacquire_margin at once, the behaviour before 0.1 (docs/concepts.md, \"Projection\").");
   b.field("jump_reach", &P::jump_reach, "With keep_place: a global match at most this far ahead of the hint in arc length [m] is reachable from the last progress (the robot cut a turn) and taken at once. A match farther ahead skips path the robot has not driven.");
   b.field("jump_distance", &P::jump_distance, "With keep_place: a match beyond jump_reach is taken at once only when the windowed match is farther than this [m]: the robot has really left its part of the path (a localisation jump).");
-  b.field("jump_travel", &P::jump_travel, "With keep_place: otherwise the far part must stay nearer (by reacquire_margin, with the windowed match beyond reacquire_distance) while the queried point moves this far [m], the step aside included, before the progress jumps to it: a robot pushed towards another pass of its path (the end of a near-closed loop beside its start, the next turn of a spiral) steers back to its own progress instead of skipping the path between.");
+  b.field("jump_travel", &P::jump_travel, "With keep_place: otherwise the far part must stay nearer (by reacquire_margin, with the windowed match beyond reacquire_distance) while the queried point moves this far [m] after the step that made it nearer (a localisation jump is no travel), before the progress jumps to it: a robot pushed towards another pass of its path (the end of a near-closed loop beside its start, the next turn of a spiral) steers back to its own progress instead of skipping the path between.");
   b.field("tie_margin", &P::tie_margin, "Global searches treat matches within this distance of the best one as ties and take the one nearest in arc length to the hint (to s = 0 on the first call), so overlaid laps and crossings resolve to progress [m].");
 }
 
@@ -153,7 +154,7 @@ void fields_ProjectionHint(B& b) {
   b.field("position", &P::position, "the point projected last time [m]");
   b.field("valid", &P::valid, "false until the first projection");
   b.field("path", &P::path, "Identity (Polyline::id()) of the path the hint was made on; a hint used on another path is discarded, the projection starts afresh and says so (Projection::hint_discarded). A hint for a chosen arc length comes from the path: Polyline::hint_at(s).");
-  b.field("far_travel", &P::far_travel, "How far the queried point has moved [m] while a part of the path beyond the window has been nearer than the windowed match (see ProjectionParams::jump_travel); 0 otherwise.");
+  b.field("far_travel", &P::far_travel, "How far the queried point has moved [m] while a part of the path beyond the window has been nearer than the windowed match, after the step that made it nearer (see ProjectionParams::jump_travel; a tiny positive value on that step); 0 otherwise.");
 }
 
 /// The fields of Projection (path/projection.hpp).
@@ -190,7 +191,18 @@ void fields_GoalApproach(B& b) {
   b.field("max_decel", &P::max_decel, "deceleration used to plan the stop [m/s^2], > 0");
   b.field("min_speed", &P::min_speed, "creep speed until the goal tolerance is reached [m/s], >= 0");
   b.field("tolerance", &P::tolerance, "distance to the goal counted as reached [m], > 0");
-  b.field("lateral_tolerance", &P::lateral_tolerance, "The end counts as reached only when the reference point is this close to the path's end point [m], > 0 (beside or beyond the end: see at_end).");
+  b.field("lateral_tolerance", &P::lateral_tolerance, "The end counts as reached only when the reference point is this close to the path's end point [m], > 0 (beside or beyond the end: see at_end). 0.25 m is Nav2's default xy goal tolerance; a robot that turns in place is driven back to within it (set it to `tolerance` for 5 cm).");
+  b.field("heading_tolerance", &P::heading_tolerance, "Final heading tolerance [rad] for robots that turn in place (every model but Bicycle and BiSteer, which cannot): once within lateral_tolerance of the end point they turn in place until their heading is within this of the path's final heading (of its direction of travel). 0 (the default): no heading condition; >= 0 (pi or more: any heading).");
+}
+
+/// The fields of TightTurn (speed/cruise.hpp).
+template <class B>
+void fields_TightTurn(B& b) {
+  using P = typename B::type;
+  b.field("mode", &P::mode, "cut through the stretch, or stop before it");
+  b.field("speed", &P::speed, "Top speed [m/s] from R before the stretch until the robot has rejoined the path after it, > 0; the law brakes to it with goal.max_decel before the stretch (a lateral-acceleration limit, when set, still applies to the path's curvature, which is larger there).");
+  b.field("max_deviation", &P::max_deviation, "Largest lateral error [m] while cutting; beyond it the robot stops with Status::infeasible_path. 0 (the default): 2 R, the deviation of a car driving its tightest circle through a U-turn of radius 0.");
+  b.field("rejoined", &P::rejoined, "Lateral error [m] under which the robot counts as back on the path after the stretch (with its heading error within 0.2 rad: the end of Diagnostics::cutting), > 0.");
 }
 
 /// The fields of Cruise (speed/cruise.hpp).
@@ -200,6 +212,7 @@ void fields_Cruise(B& b) {
   b.field("speed", &P::speed, "desired speed [m/s], > 0");
   b.field("max_lateral_accel", &P::max_lateral_accel, "v <= sqrt(a / |kappa|) when > 0 [m/s^2]; 0 disables");
   b.field("goal", &P::goal, "stop at the end of the path");
+  b.field("tight_turn", &P::tight_turn, "car-like robots: a stretch tighter than they can turn");
 }
 
 /// The fields of ObstacleFactor (speed/obstacle_factor.hpp).

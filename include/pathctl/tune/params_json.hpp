@@ -62,6 +62,14 @@ struct EnumNames<SpeedSource> {
     return {{"measured", SpeedSource::measured}, {"commanded", SpeedSource::commanded}};
   }
 };
+/// TightTurnMode's enumerators.
+template <>
+struct EnumNames<TightTurnMode> {
+  /// (name, value) pairs.
+  static std::vector<std::pair<const char*, TightTurnMode>> list() {
+    return {{"cut", TightTurnMode::cut}, {"stop", TightTurnMode::stop}};
+  }
+};
 /// OmegaSource's enumerators.
 template <>
 struct EnumNames<OmegaSource> {
@@ -105,6 +113,13 @@ struct StructFields<GoalApproach<S>> {
   /// Calls b.field for every field.
   template <class B>
   static void apply(B& b) { fields::fields_GoalApproach(b); }
+};
+/// TightTurn's fields.
+template <class S>
+struct StructFields<TightTurn<S>> {
+  /// Calls b.field for every field.
+  template <class B>
+  static void apply(B& b) { fields::fields_TightTurn(b); }
 };
 /// Cruise's fields.
 template <class S>
