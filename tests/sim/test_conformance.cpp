@@ -21,6 +21,7 @@
 // (PATHCTL_CONFORMANCE_STRIDE=4, tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -59,14 +60,18 @@ struct Counted {
   }
 };
 
+// `rate_hz` > 0 runs the scenarios named in `only` (all when empty) at that
+// control rate instead of the reference 50 Hz.
 template <class Model>
 void conform(const Model& robot, const Footprint<double>& fp, const std::vector<sim::ControllerEntry<Model>>& ctrls,
-             long& cell) {
+             long& cell, double rate_hz = 0, const std::vector<std::string>& only = {}) {
   const long every = stride();
   const long pick = static_cast<long>(pathctl_test::seed() % static_cast<std::uint64_t>(every));
-  const auto scs = sim::scenarios::adversarial(robot, fp);
+  auto scs = sim::scenarios::adversarial(robot, fp);
   const bool car = detail::has_turning_limit<Model>::value;
-  for (const auto& sc : scs) {
+  for (auto& sc : scs) {
+    if (!only.empty() && std::find(only.begin(), only.end(), sc.name) == only.end()) continue;
+    if (rate_hz > 0) sc.rate_hz = rate_hz;
     for (const auto& c : ctrls) {
       if (cell++ % every != pick) continue;
       const double v = commanded_speed(c.name);
@@ -166,5 +171,37 @@ TEST_CASE("Conformance: every controller x model x adversarial scenario", "[conf
   SECTION("Differential drive (presets::lab)") {
     cell = 4000;
     conform(presets::lab<Unicycle<double>>(), Footprint<double>{}, adversarial_controllers<Unicycle<double>>(), cell);
+  }
+}
+
+// Issue 39.1 at a slow loop: the loops and the pushed loop at dt 0.1 s
+// (10 Hz, one period of delay), every controller x model, the same checks.
+TEST_CASE("Conformance at dt 0.1: the near-closed loop, pushed and not, and the path that runs back beside itself",
+          "[conformance][issue39]") {
+  namespace rb = sim::robots;
+  const std::vector<std::string> only{"near_closed_loop", "pushed_near_closed_loop", "runs_back_beside"};
+  long cell = 0;
+  SECTION("Summit XL on grass") {
+    conform(rb::summit_xl(IcrParams<double>::grass()), rb::summit_xl_footprint<double>(),
+            adversarial_controllers<SkidSteer<double>>(), cell, 10.0, only);
+  }
+  SECTION("Gloin, Ackermann") {
+    cell = 1000;
+    conform(rb::gloin<Bicycle<double>>(), rb::gloin_footprint<double>(true), adversarial_controllers<Bicycle<double>>(),
+            cell, 10.0, only);
+  }
+  SECTION("Gloin, bi-steer") {
+    cell = 2000;
+    conform(rb::gloin<BiSteer<double>>(), rb::gloin_footprint<double>(false), adversarial_controllers<BiSteer<double>>(),
+            cell, 10.0, only);
+  }
+  SECTION("Arnie, omnidirectional") {
+    cell = 3000;
+    conform(rb::arnie<double>(), rb::arnie_footprint<double>(), adversarial_controllers<Omni<double>>(), cell, 10.0, only);
+  }
+  SECTION("Differential drive (presets::lab)") {
+    cell = 4000;
+    conform(presets::lab<Unicycle<double>>(), Footprint<double>{}, adversarial_controllers<Unicycle<double>>(), cell, 10.0,
+            only);
   }
 }
